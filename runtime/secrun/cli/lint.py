@@ -1,0 +1,56 @@
+"""Check action files: YAML, schema and the semantic lint.
+
+Exit 0 when every file is clean, 1 when any has findings, 2 on usage errors or unreadable paths.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from secrun.spec import lint_file
+
+_SUFFIXES = (".yaml", ".yml")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("paths", nargs="+", metavar="PATH", help="action files or folders (searched recursively)")
+    parser.add_argument("--format", choices=("text", "json"), default="text", help="output format")
+
+
+def _files(paths: list[str]) -> tuple[list[Path], list[str]]:
+    files: list[Path] = []
+    missing: list[str] = []
+    for raw in paths:
+        path = Path(raw)
+        if path.is_dir():
+            # Scenes and tasks have their own models; `secrun lint actions/` checks the actions themselves.
+            files += sorted(p for p in path.rglob("*") if p.suffix in _SUFFIXES and p.is_file()
+                            and not {"scenes", "tasks"} & set(p.relative_to(path).parts[:-1]))
+        elif path.is_file():
+            files.append(path)
+        else:
+            missing.append(raw)
+    return files, missing
+
+
+def run(args: argparse.Namespace) -> int:
+    files, missing = _files(args.paths)
+    for raw in missing:
+        print(f"secrun lint: error: {raw}: no such file or directory", file=sys.stderr)
+    if missing:
+        return 2
+    findings = [f for path in files for f in lint_file(path)]
+    if args.format == "json":
+        records = [{"path": f.path, "line": f.line, "col": f.col, "code": f.code, "message": f.message}
+                   for f in findings]
+        print(json.dumps({"files": len(files), "findings": records}, indent=2))
+    else:
+        for finding in findings:
+            print(finding)
+        bad = len({f.path for f in findings})
+        summary = f"{len(files)} file(s) checked, {len(findings)} finding(s) in {bad} file(s)"
+        print(summary, file=sys.stderr)
+    return 1 if findings else 0

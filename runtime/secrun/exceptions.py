@@ -1,0 +1,50 @@
+"""The errors secrun raises. Every error a user can cause is a SecrunError with an actionable message."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+class SecrunError(Exception):
+    """Base of every error secrun raises on purpose."""
+
+
+class SpecError(SecrunError, ValueError):
+    """A located problem in an action, scene or task file.
+
+    Printed as ``path:line:col: code: message`` (line and column are 1-based).
+    """
+
+    def __init__(self, path: str | Path, line: int, col: int, code: str, message: str) -> None:
+        self.path = str(path)
+        self.line = line
+        self.col = col
+        self.code = code
+        self.message = message
+        super().__init__(f"{self.path}:{line}:{col}: {code}: {message}")
+
+
+class CompileError(SecrunError):
+    """An action that validates but cannot be turned into a working machine."""
+
+
+class RobotModelError(SecrunError):
+    """The robot model is missing, malformed, or MuJoCo and Pinocchio disagree about it."""
+
+
+class SceneError(SecrunError):
+    """A scene that cannot be built or cannot serve its action."""
+
+
+class PrimitiveError(SecrunError):
+    """A primitive that cannot run: unreachable target, joint limit, missing object.
+
+    Attributes:
+        primitive: the primitive's label, e.g. ``move(above_obj1)``.
+        target: what it was asked to reach, in words.
+    """
+
+    def __init__(self, primitive: str, message: str, target: str = "") -> None:
+        self.primitive = primitive
+        self.target = target
+        super().__init__(f"{primitive}: {message}")

@@ -1,0 +1,96 @@
+"""The spec layer: the models of action, scene and task files, their loading, lint and schemas.
+
+Imports no other secrun layer and nothing of MuJoCo, Pinocchio or mink.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from secrun.spec.action import Action, Relations, RelationSpec, Roles, Sec, Thresholds, Timing, state_index
+from secrun.spec.lint import lint_action, lint_document, lint_file
+from secrun.spec.positions import BUILTIN_POSITIONS, Anchor, Position
+from secrun.spec.primitives import (
+    PRIMITIVE_NAMES,
+    Close,
+    Direction,
+    Exert,
+    Grasp,
+    Motion,
+    Move,
+    Open,
+    Primitive,
+    Shape,
+    Ungrasp,
+    primitive_of,
+)
+from secrun.spec.source import Document, load_file, load_text
+from secrun.spec.validate import validate
+from secrun.spec.vocabulary import (
+    PAIR_NAMES,
+    PAIRS,
+    Capability,
+    RelationType,
+    RelationValue,
+    Role,
+    Sensor,
+    pair_label,
+)
+
+
+def load_action(path: str | Path, *, lint: bool = True) -> Action:
+    """Load, validate and (by default) lint an action file.
+
+    Raises:
+        SpecError: the first problem found, located in the file.
+    """
+    doc = load_file(path)
+    action = validate(doc, Action)
+    if lint:
+        findings = lint_action(action, doc)
+        if findings:
+            raise findings[0]
+    return action
+
+
+__all__ = (
+    "BUILTIN_POSITIONS",
+    "PAIRS",
+    "PAIR_NAMES",
+    "PRIMITIVE_NAMES",
+    "Action",
+    "Anchor",
+    "Capability",
+    "Close",
+    "Direction",
+    "Document",
+    "Exert",
+    "Grasp",
+    "Motion",
+    "Move",
+    "Open",
+    "Position",
+    "Primitive",
+    "RelationSpec",
+    "RelationType",
+    "RelationValue",
+    "Relations",
+    "Role",
+    "Roles",
+    "Sec",
+    "Sensor",
+    "Shape",
+    "Thresholds",
+    "Timing",
+    "Ungrasp",
+    "lint_action",
+    "lint_document",
+    "lint_file",
+    "load_action",
+    "load_file",
+    "load_text",
+    "pair_label",
+    "primitive_of",
+    "state_index",
+    "validate",
+)

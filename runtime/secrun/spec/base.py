@@ -1,0 +1,11 @@
+"""The base of every file model: unknown keys are errors, models are immutable once loaded."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, ConfigDict
+
+
+class Model(BaseModel):
+    """A model read from a user's file: a misspelt key is an error, not silently ignored."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=False, use_enum_values=False)

@@ -1,0 +1,247 @@
+"""Semantic lint of an action file, beyond what the schema can say (DESIGN.md §3).
+
+Every finding is a located :class:`SpecError`; :func:`lint_action` returns them all, in file order.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from secrun.exceptions import SpecError
+from secrun.spec.action import Action, state_index
+from secrun.spec.positions import BUILTIN_POSITIONS, Anchor, Position
+from secrun.spec.primitives import CLOSED_SHAPES, Exert, Move, Shape, primitive_of
+from secrun.spec.source import Document, dotted, load_file
+from secrun.spec.validate import problems_or_model
+from secrun.spec.vocabulary import PAIR_NAMES, PAIRS, RelationType, RelationValue, Role, Sensor, pair_label
+
+N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
+
+
+def lint_file(path: str | Path) -> list[SpecError]:
+    """Every problem in one action file: YAML, schema and semantics."""
+    try:
+        doc = load_file(path)
+    except SpecError as exc:
+        return [exc]
+    return lint_document(doc)
+
+
+def lint_document(doc: Document) -> list[SpecError]:
+    """Schema problems, or (when the schema holds) the semantic findings."""
+    result = problems_or_model(doc, Action)
+    if isinstance(result, list):
+        return result
+    return lint_action(result, doc)
+
+
+def lint_action(action: Action, doc: Document) -> list[SpecError]:
+    """The semantic findings of a schema-valid action."""
+    findings: list[SpecError] = []
+    findings += _check_rows(action, doc)
+    if not findings:
+        findings += _check_columns(action, doc)
+        findings += _check_start(action, doc)
+        findings += _check_states(action, doc)
+    findings += _check_roles(action, doc)
+    findings += _check_sensors(action, doc)
+    findings += _check_primitives(action, doc)
+    findings += _check_name(action, doc)
+    return sorted(findings, key=lambda e: (e.line, e.col, e.code))
+
+
+def _row_path(row: int) -> tuple[str, str]:
+    return ("sec", PAIR_NAMES[row])
+
+
+def _check_rows(action: Action, doc: Document) -> list[SpecError]:
+    rows = action.sec.rows()
+    lengths = [len(r) for r in rows]
+    m = max(set(lengths), key=lengths.count)
+    out = []
+    for row, length in enumerate(lengths):
+        if length != m:
+            out.append(doc.error(_row_path(row), "row-length",
+                                 f"sec.{PAIR_NAMES[row]} has {length} columns; the other rows have {m}: "
+                                 "every row needs one value per state"))
+    if m < 2:
+        out.append(doc.error(("sec",), "too-few-columns",
+                             f"the SEC has {m} column; an action needs at least 2 (a start and an end)"))
+    return out
+
+
+def _check_columns(action: Action, doc: Document) -> list[SpecError]:
+    rows = action.sec.rows()
+    types = [spec.type for spec in action.relations.rows()]
+    out = []
+    for row, (values, kind) in enumerate(zip(rows, types, strict=True)):
+        if kind is RelationType.CONSTANT and len(set(values)) > 1:
+            col = next(c for c in range(1, len(values)) if values[c] != values[0])
+            out.append(doc.error(_row_path(row), "constant-changes",
+                                 f"sec.{PAIR_NAMES[row]} is constant but changes from {values[0].value} to "
+                                 f"{values[col].value} at S{col + 1}; make it variable or keep it "
+                                 f"{values[0].value}"))
+        if kind is RelationType.VARIABLE and len(set(values)) == 1:
+            out.append(doc.error(("relations", PAIR_NAMES[row]), "variable-never-changes",
+                                 f"relations.{PAIR_NAMES[row]} is variable but its row stays "
+                                 f"{values[0].value}; make it constant (or dont_care)"))
+    watched = [r for r, kind in enumerate(types) if kind is not RelationType.DONT_CARE]
+    columns = action.sec.columns()
+    for c in range(1, len(columns)):
+        if all(columns[c][r] == columns[c - 1][r] for r in watched):
+            out.append(doc.error(("sec",), "no-change",
+                                 f"column S{c + 1} equals S{c} on every watched (non-dont_care) row: the machine "
+                                 "could never tell the two states apart; merge them or add the relation "
+                                 "that changes"))
+    return out
+
+
+def _check_start(action: Action, doc: Document) -> list[SpecError]:
+    """The first column must be a scene the robot can start from."""
+    first = action.sec.columns()[0]
+    out = []
+    for row in (0, 1, 2):
+        if first[row] is T:
+            out.append(doc.error(_row_path(row), "cannot-start",
+                                 f"{pair_label(row)} is T in S1, but the hand starts free at home: the "
+                                 "first column must have the tool touching nothing"))
+    for role in (Role.OBJ1, Role.OBJ2):
+        if not action.roles.used(role):
+            continue
+        rows = [r for r, pair in enumerate(PAIRS) if role in pair and Role.TOOL not in pair]
+        if all(first[r] is N for r in rows):
+            out.append(doc.error(("sec",), "cannot-start",
+                                 f"in S1 {role.value} touches neither the place nor the other object "
+                                 f"({', '.join(pair_label(r) for r in rows)} are N): it would float; "
+                                 "an object must rest on something (T) or be hidden (A)"))
+    return out
+
+
+def _check_roles(action: Action, doc: Document) -> list[SpecError]:
+    out = []
+    relations = action.relations.rows()
+    rows = action.sec.rows()
+    for role in Role:
+        if action.roles.used(role):
+            continue
+        if role is Role.TOOL or role is Role.PLACE:
+            out.append(doc.error(("roles", role.value), "role-required",
+                                 f"roles.{role.value} cannot be unused: every action has a tool and a place"))
+            continue
+        for row, pair in enumerate(PAIRS):
+            if role not in pair:
+                continue
+            if relations[row].type is not RelationType.DONT_CARE:
+                out.append(doc.error(("relations", PAIR_NAMES[row]), "unused-role",
+                                     f"relations.{PAIR_NAMES[row]} involves the unused role {role.value}; "
+                                     "it must be dont_care"))
+            if any(v is not A for v in rows[row]):
+                out.append(doc.error(_row_path(row), "unused-role",
+                                     f"sec.{PAIR_NAMES[row]} involves the unused role {role.value}: an absent "
+                                     "object's relations are A in every column"))
+    for name, position in action.positions.items():
+        anchors = [position.anchor] + ([position.away_from] if position.away_from else [])
+        for anchor in anchors:
+            if anchor is not Anchor.GOAL and not action.roles.used(Role(anchor.value)):
+                out.append(doc.error(("positions", name), "unused-role",
+                                     f"positions.{name} is relative to {anchor.value}, which this action "
+                                     "leaves unused"))
+    return out
+
+
+def _check_sensors(action: Action, doc: Document) -> list[SpecError]:
+    out = []
+    for row, spec in enumerate(action.relations.rows()):
+        if spec.type is RelationType.DONT_CARE:
+            continue
+        if spec.sensor in (Sensor.TACTILE, Sensor.FORCE) and PAIRS[row][0] is not Role.TOOL:
+            out.append(doc.error(("relations", PAIR_NAMES[row], 1), "sensor-mismatch",
+                                 f"relations.{PAIR_NAMES[row]}: a {spec.sensor.value} sensor is on the robot "
+                                 "and can only sense relations of the tool; use vision (or position)"))
+    return out
+
+
+def _check_states(action: Action, doc: Document) -> list[SpecError]:
+    out = []
+    m = action.n_states
+    for key in action.states:
+        index = state_index(key)
+        if index is None or index > m:
+            valid = ", ".join(f"S{i}" for i in range(1, m + 1))
+            out.append(doc.error(("states", key), "unknown-state",
+                                 f"states.{key}: no such state; the SEC has {m} columns: {valid}", key=True))
+        elif index == m and action.states[key]:
+            out.append(doc.error(("states", key), "last-state-output",
+                                 f"states.{key} is the final state (the SEC's last column): its output must be "
+                                 "empty, since the action is done there"))
+    for index in range(1, m):
+        if not action.states.get(f"S{index}"):
+            out.append(doc.error(("states",), "missing-output",
+                                 f"states.S{index} is missing or empty: every state but the last needs "
+                                 f"primitives that bring the scene from column S{index} to S{index + 1}"))
+    for key in action.timing.timeouts:
+        index = state_index(key)
+        if index is None or index > m:
+            out.append(doc.error(("timing", "timeouts", key), "unknown-state",
+                                 f"timing.timeouts.{key}: no such state (S1..S{m})", key=True))
+    return out
+
+
+def _check_primitives(action: Action, doc: Document) -> list[SpecError]:
+    out = []
+    defined = set(action.positions) | set(BUILTIN_POSITIONS)
+    for key, items in action.states.items():
+        for i, item in enumerate(items):
+            primitive = primitive_of(item)
+            path = ("states", key, i)
+            if isinstance(primitive, Move):
+                out += _check_move(primitive, path, defined, doc, action)
+            if isinstance(primitive, Exert) and primitive.motion is not None:
+                motion = primitive.motion
+                if motion.repetitions > 1 and motion.shape not in CLOSED_SHAPES:
+                    out.append(doc.error(path, "repeat-open-shape",
+                                         f"{_where(path)}: exert motion repeats a {motion.shape.value}, whose "
+                                         "start and end differ; only closed shapes repeat"))
+                if motion.shape is Shape.DMP and motion.weights is None:
+                    out.append(doc.error(path, "missing-weights",
+                                         f"{_where(path)}: shape dmp needs weights"))
+            if isinstance(primitive, Exert) and primitive.direction.value == "toward_goal":
+                out.append(doc.error(path, "bad-value",
+                                     f"{_where(path)}: exert needs a fixed direction (down, up, +x, -x, +y, -y)"))
+    return out
+
+
+def _check_move(move: Move, path: tuple, defined: set[str], doc: Document, action: Action) -> list[SpecError]:
+    out = []
+    if isinstance(move.to, str) and move.to not in defined:
+        valid = ", ".join(sorted(defined))
+        out.append(doc.error(path, "unknown-position",
+                             f"{_where(path)}: position '{move.to}' is not defined; defined: {valid}"))
+    if isinstance(move.to, Position) and move.to.anchor is not Anchor.GOAL \
+            and not action.roles.used(Role(move.to.anchor.value)):
+        out.append(doc.error(path, "unused-role",
+                             f"{_where(path)}: moves relative to {move.to.anchor.value}, which is unused"))
+    if move.repetitions > 1 and move.shape not in CLOSED_SHAPES:
+        out.append(doc.error(path, "repeat-open-shape",
+                             f"{_where(path)}: repetitions {move.repetitions} need a closed shape (circle, saw, "
+                             "chop, dmp): a line's start and end differ (seed 002: N > 1 only if they coincide)"))
+    if move.shape is Shape.DMP and move.weights is None:
+        out.append(doc.error(path, "missing-weights", f"{_where(path)}: shape dmp needs weights (3 rows)"))
+    if move.weights is not None and move.shape is not Shape.DMP:
+        out.append(doc.error(path, "bad-value", f"{_where(path)}: weights only apply to shape dmp"))
+    if move.weights is not None and len({len(r) for r in move.weights}) != 1:
+        out.append(doc.error(path, "bad-length", f"{_where(path)}: the three weight rows differ in length"))
+    return out
+
+
+def _check_name(action: Action, doc: Document) -> list[SpecError]:
+    stem = Path(doc.path).stem
+    if doc.path.endswith((".yaml", ".yml")) and stem != action.name:
+        return [doc.error(("name",), "name-mismatch",
+                          f"name {action.name!r} differs from the file name {stem!r}; they must agree so "
+                          "`secrun run NAME` and the default scene find it")]
+    return []
+
+
+def _where(path: tuple) -> str:
+    return dotted(path)

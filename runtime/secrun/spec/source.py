@@ -1,0 +1,205 @@
+"""Safe YAML loading that remembers where every key and value came from.
+
+PyYAML composes the document into nodes; we build the plain Python tree from those nodes ourselves, so
+that (a) only the standard scalar, sequence and mapping tags are accepted and nothing is ever constructed
+from a ``!!python/...`` tag, (b) aliases cannot expand without bound ("billion laughs"), (c) duplicate
+keys are errors, and (d) every node's line and column is kept for located error messages.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
+
+from secrun.exceptions import SpecError
+
+#: A path into the document: mapping keys and sequence indices, as pydantic reports them.
+KeyPath = tuple[str | int, ...]
+
+#: More nodes than any action, scene or task file needs by orders of magnitude; an alias bomb
+#: reaches it after a few thousand steps and is stopped there, long before it could expand.
+MAX_NODES = 20_000
+MAX_BYTES = 2_000_000
+
+_STANDARD_TAGS = {
+    "tag:yaml.org,2002:str",
+    "tag:yaml.org,2002:int",
+    "tag:yaml.org,2002:float",
+    "tag:yaml.org,2002:bool",
+    "tag:yaml.org,2002:null",
+    "tag:yaml.org,2002:map",
+    "tag:yaml.org,2002:seq",
+}
+
+
+@dataclass(frozen=True)
+class Mark:
+    """A 1-based position in a source file."""
+
+    line: int
+    col: int
+
+
+@dataclass
+class Document:
+    """A loaded YAML file: its data and the position of every node in it.
+
+    Attributes:
+        path: where the text came from (used in every message).
+        data: the plain tree (dict / list / str / int / float / bool / None).
+        values: position of each value, by key path.
+        keys: position of each mapping key, by the key path of its value.
+    """
+
+    path: str
+    data: Any
+    values: dict[KeyPath, Mark] = field(default_factory=dict)
+    keys: dict[KeyPath, Mark] = field(default_factory=dict)
+
+    def locate(self, path: KeyPath, *, key: bool = False) -> Mark:
+        """Position of the deepest node on ``path`` that exists (the key itself when ``key``)."""
+        for end in range(len(path), -1, -1):
+            prefix = tuple(path[:end])
+            if key and prefix in self.keys:
+                return self.keys[prefix]
+            if prefix in self.values:
+                return self.values[prefix]
+        return Mark(1, 1)
+
+    def error(self, path: KeyPath, code: str, message: str, *, key: bool = False) -> SpecError:
+        """A SpecError located at ``path``."""
+        mark = self.locate(path, key=key)
+        return SpecError(self.path, mark.line, mark.col, code, message)
+
+
+def dotted(path: KeyPath) -> str:
+    """``('states', 'S1', 2, 'move')`` -> ``states.S1[2].move`` (the key path users see)."""
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out or "<top>"
+
+
+class _Loader(yaml.SafeLoader):
+    """SafeLoader whose constructor we only use for scalars with standard tags."""
+
+
+def load_text(text: str | bytes, path: str | Path = "<string>") -> Document:
+    """Parse YAML text into a :class:`Document`.
+
+    Raises:
+        SpecError: on anything but a single, well-formed YAML mapping of plain data.
+    """
+    path = str(path)
+    if isinstance(text, bytes):
+        if len(text) > MAX_BYTES:
+            raise SpecError(path, 1, 1, "too-large", f"file is {len(text)} bytes; the limit is {MAX_BYTES}")
+        try:
+            text = text.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            line = text[: exc.start].count(b"\n") + 1
+            raise SpecError(path, line, 1, "not-text", "file is not UTF-8 text (binary data?)") from None
+    if "\x00" in text:
+        line = text[: text.index("\x00")].count("\n") + 1
+        raise SpecError(path, line, 1, "not-text", "file contains NUL bytes: not a YAML text file")
+    if not text.strip() or all(not ln.strip() or ln.lstrip().startswith("#") for ln in text.splitlines()):
+        raise SpecError(path, 1, 1, "empty-file", "file holds no YAML document (only blanks or comments)")
+    loader = _Loader(text)
+    try:
+        node = loader.get_single_node()
+    except yaml.composer.ComposerError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+        if "single document" in str(exc.context) or "single document" in str(exc.problem):
+            raise SpecError(path, line, col, "multiple-documents",
+                            "file holds more than one YAML document ('---'); put one action per file") from None
+        raise SpecError(path, line, col, "yaml-syntax", str(exc.problem)) from None
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+        raise SpecError(path, line, col, "yaml-syntax", f"{exc.problem or exc.context}") from None
+    except yaml.YAMLError as exc:
+        raise SpecError(path, 1, 1, "yaml-syntax", str(exc)) from None
+    finally:
+        loader.dispose()
+    if node is None:
+        raise SpecError(path, 1, 1, "empty-file", "file holds no YAML document")
+    doc = Document(path, None)
+    builder = _Builder(doc, loader)
+    doc.data = builder.build(node, ())
+    if not isinstance(doc.data, dict):
+        mark = _mark(node)
+        kind = type(doc.data).__name__ if doc.data is not None else "null"
+        raise SpecError(path, mark.line, mark.col, "not-a-mapping",
+                        f"the document must be a mapping of keys (name:, roles:, ...), not a {kind}")
+    return doc
+
+
+def load_file(path: str | Path) -> Document:
+    """Read and parse a YAML file.
+
+    Raises:
+        SpecError: unreadable file, or any problem :func:`load_text` reports.
+    """
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except IsADirectoryError:
+        raise SpecError(p, 1, 1, "unreadable", "is a directory, not a file") from None
+    except OSError as exc:
+        raise SpecError(p, 1, 1, "unreadable", exc.strerror or str(exc)) from None
+    return load_text(raw, p)
+
+
+def _mark(node: Node) -> Mark:
+    return Mark(node.start_mark.line + 1, node.start_mark.column + 1)
+
+
+class _Builder:
+    """Turns composed nodes into plain data, recording positions and enforcing the safety rules."""
+
+    def __init__(self, doc: Document, loader: _Loader) -> None:
+        self.doc = doc
+        self.loader = loader
+        self.count = 0
+
+    def _fail(self, node: Node, code: str, message: str) -> SpecError:
+        mark = _mark(node)
+        return SpecError(self.doc.path, mark.line, mark.col, code, message)
+
+    def build(self, node: Node, path: KeyPath) -> Any:
+        self.count += 1
+        if self.count > MAX_NODES:
+            raise self._fail(node, "too-large",
+                             f"document expands to more than {MAX_NODES} nodes (an alias bomb?); refusing it")
+        self.doc.values.setdefault(path, _mark(node))
+        if node.tag not in _STANDARD_TAGS:
+            raise self._fail(node, "unsafe-tag",
+                             f"tag {node.tag!r} is not allowed; only plain strings, numbers, booleans, null, "
+                             "lists and mappings are (nothing in an action file is ever executed)")
+        if isinstance(node, ScalarNode):
+            return self.loader.construct_object(node, deep=False)
+        if isinstance(node, SequenceNode):
+            return [self.build(item, (*path, i)) for i, item in enumerate(node.value)]
+        assert isinstance(node, MappingNode)
+        return self._mapping(node, path)
+
+    def _mapping(self, node: MappingNode, path: KeyPath) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for key_node, value_node in node.value:
+            if not isinstance(key_node, ScalarNode) or key_node.tag not in _STANDARD_TAGS:
+                raise self._fail(key_node, "bad-key", "mapping keys must be plain scalars")
+            # Keys are taken as written: `on:` stays "on" rather than becoming YAML 1.1's True.
+            key = str(key_node.value)
+            if key in out:
+                first = self.doc.keys[(*path, key)]
+                raise self._fail(key_node, "duplicate-key",
+                                 f"key '{dotted((*path, key))}' appears twice (first at line {first.line})")
+            self.doc.keys[(*path, key)] = _mark(key_node)
+            out[key] = self.build(value_node, (*path, key))
+        return out
+
