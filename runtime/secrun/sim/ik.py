@@ -1,0 +1,240 @@
+"""Inverse kinematics of the LWR IV's TCP with mink (daqp), one-shot and differential.
+
+The QP runs on an arm-only MuJoCo model compiled from the same ``lwr4.xml`` with the finger joints removed
+(fingers, coupling, tendon and gripper actuator deleted), placed at the scene's base pose. So free objects in
+the scene and the fingers are never QP variables, and the QP stays 7-dimensional.
+Poses are in the world frame; rotations are 3×3 matrices whose columns are the TCP axes in world axes.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import mink
+import mujoco
+import numpy as np
+
+from secrun.exceptions import PrimitiveError
+from secrun.sim.robot import (
+    ARM_JOINTS,
+    BASE_BODY,
+    FINGER_JOINTS,
+    GRIPPER_ACTUATOR,
+    MODEL_XML,
+    TCP_SITE,
+    Robot,
+)
+
+#: Acceptance of a one-shot solve: position [m] and orientation [rad] residuals.
+POSITION_TOLERANCE = 1e-3
+ANGLE_TOLERANCE = np.radians(1.0)
+
+
+def tcp_down(yaw: float = 0.0) -> np.ndarray:
+    """The TCP rotation pointing straight down (tcp z = world −z), turned by ``yaw`` [rad] about world z.
+
+    At yaw 0 the finger stroke (tcp y) runs along world y, as in the ``home`` pose.
+    """
+    c, s = np.cos(yaw), np.sin(yaw)
+    rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    return rz @ np.diag([-1.0, 1.0, -1.0])
+
+
+def arm_model(robot: Robot, model_xml: str | Path = MODEL_XML) -> mujoco.MjModel:
+    """Compiles the 7-DoF arm-only model of ``robot`` (rigid fingers) at the robot's base pose."""
+    spec = mujoco.MjSpec.from_file(str(model_xml))
+    for key in list(spec.keys):
+        spec.delete(key)  # their qpos would have 9 entries
+    spec.delete(spec.actuator(GRIPPER_ACTUATOR))
+    for element in (*spec.equalities, *spec.tendons):
+        spec.delete(element)
+    for name in FINGER_JOINTS:
+        spec.delete(spec.joint(name))
+    base = mujoco.mj_name2id(robot.model, mujoco.mjtObj.mjOBJ_BODY, BASE_BODY)
+    spec.body(BASE_BODY).pos = robot.model.body_pos[base]
+    spec.body(BASE_BODY).quat = robot.model.body_quat[base]
+    return spec.compile()
+
+
+def _rotation_angle(r_a: np.ndarray, r_b: np.ndarray) -> float:
+    cos = (np.trace(r_a.T @ r_b) - 1.0) / 2.0
+    return float(np.arccos(np.clip(cos, -1.0, 1.0)))
+
+
+def describe_pose(pos: np.ndarray, rot: np.ndarray) -> str:
+    """``pos (x, y, z) m, tcp z axis (…)``: a pose in words for messages."""
+    p = ", ".join(f"{v:.3f}" for v in pos)
+    z = ", ".join(f"{v:.2f}" for v in np.asarray(rot)[:, 2])
+    return f"TCP ({p}) m with tool axis ({z})"
+
+
+class IK:
+    """mink IK of the TCP: a frame task, a posture task toward ``home``, joint (and velocity) limits.
+
+    Attributes:
+        robot: the robot. model: the arm-only MuJoCo model the QP uses. configuration: mink's state of it.
+    """
+
+    def __init__(
+        self, robot: Robot, posture_cost: float = 1e-3, damping: float = 1e-3, solver: str = "daqp"
+    ) -> None:
+        """Builds the arm-only model and the tasks.
+
+        Args:
+            robot: the robot, bound to the scene model.
+            posture_cost: weight of staying near ``home`` (resolves the 7th DoF) against the frame task's 1.
+            damping: Levenberg-Marquardt damping of the whole QP.
+            solver: a qpsolvers name; daqp was the fastest measured here.
+        """
+        self.robot = robot
+        self.model = arm_model(robot)
+        self.configuration = mink.Configuration(self.model, robot.home)
+        self.frame_task = mink.FrameTask(
+            TCP_SITE, "site", position_cost=1.0, orientation_cost=1.0, lm_damping=1.0
+        )
+        self.posture_task = mink.PostureTask(self.model, cost=posture_cost)
+        self.posture_task.set_target(robot.home)
+        self._tasks = [self.frame_task, self.posture_task]
+        self._position_limit = mink.ConfigurationLimit(self.model)
+        velocities = dict(zip(ARM_JOINTS, robot.limits.velocity, strict=True))
+        self._limits = [self._position_limit]
+        self._limits_with_velocity = [self._position_limit, mink.VelocityLimit(self.model, velocities)]
+        self.damping = damping
+        self.solver = solver
+        self._site = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, TCP_SITE)
+        body = {i: mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, f"link_{i}") for i in range(2, 7)}
+        # For the reasons of a miss: the shoulder (link_2 origin, on A2) to the wrist (link_6 origin, on A5)
+        # distance is set by the elbow joint_a3 alone, between a folded minimum and the stretched reach.
+        upper = float(sum(np.linalg.norm(self.model.body_pos[body[i]]) for i in (3, 4)))
+        fore = float(sum(np.linalg.norm(self.model.body_pos[body[i]]) for i in (5, 6)))
+        elbow_max = float(self.model.jnt_range[self.model.joint("joint_a3").id, 1])
+        self._reach = upper + fore
+        self._fold = float(np.sqrt(upper**2 + fore**2 + 2 * upper * fore * np.cos(elbow_max)))
+        data = self.configuration.data
+        self._shoulder = data.xpos[body[2]].copy()
+        self._wrist_to_tcp = float(np.linalg.norm(data.site_xpos[self._site] - data.xpos[body[6]]))
+
+    def why_unreachable(self, pos: np.ndarray, rot: np.ndarray) -> str | None:
+        """The geometric reason no arm angles reach the pose, or None when the wrist distance is feasible."""
+        wrist = np.asarray(pos) - self._wrist_to_tcp * np.asarray(rot)[:, 2]
+        distance = float(np.linalg.norm(wrist - self._shoulder))
+        if distance > self._reach:
+            return (
+                f"the wrist would be {distance:.3f} m from the shoulder; "
+                f"stretched, the arm reaches {self._reach:.3f} m"
+            )
+        if distance < self._fold:
+            return (
+                f"the wrist would be {distance:.3f} m from the shoulder; the elbow joint_a3 (limit 120 deg) "
+                f"folds it no closer than {self._fold:.3f} m"
+            )
+        return None
+
+    def tcp_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """TCP position [m] and rotation in the world at arm angles ``q`` [rad] (MuJoCo, arm-only model)."""
+        self.configuration.update(q)
+        data = self.configuration.data
+        return data.site_xpos[self._site].copy(), data.site_xmat[self._site].reshape(3, 3).copy()
+
+    def residual(self, q: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> tuple[float, float]:
+        """How far the TCP at ``q`` misses the pose: position [m] and rotation angle [rad]."""
+        p, r = self.tcp_pose(q)
+        return float(np.linalg.norm(p - pos)), _rotation_angle(r, rot)
+
+    def _set_target(self, pos: np.ndarray, rot: np.ndarray) -> None:
+        self.frame_task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
+
+    def step(self, q_ref: np.ndarray, pos: np.ndarray, rot: np.ndarray, dt: float) -> np.ndarray:
+        """One differential-IK step: the arm angles [rad] after moving from ``q_ref`` toward the pose for dt.
+
+        Joint position and velocity limits hold. Meant for following a moving Cartesian reference at the
+        control rate (e.g. ruckig at 100 Hz, dt = 0.01 s).
+
+        Raises:
+            PrimitiveError: the QP has no solution (e.g. ``q_ref`` outside the joint limits).
+        """
+        self.configuration.update(q_ref)
+        self._set_target(pos, rot)
+        try:
+            v = mink.solve_ik(
+                self.configuration,
+                self._tasks,
+                dt,
+                self.solver,
+                self.damping,
+                limits=self._limits_with_velocity,
+            )
+        except mink.NoSolutionFound as err:
+            raise PrimitiveError(
+                "ik", f"no IK step toward {describe_pose(pos, rot)}: {err}", target=describe_pose(pos, rot)
+            ) from err
+        return self.configuration.integrate(v, dt)
+
+    def solve(
+        self,
+        pos: np.ndarray,
+        rot: np.ndarray,
+        q_init: np.ndarray | None = None,
+        label: str = "ik",
+        max_iterations: int = 100,
+    ) -> np.ndarray:
+        """Arm angles [rad] within the joint limits that put the TCP at the pose (iterates to convergence).
+
+        Args:
+            pos: TCP position in the world [m].
+            rot: TCP rotation in the world (use :func:`tcp_down` for a top grasp).
+            q_init: where to start (default ``home``); the result stays near it on the redundant DoF.
+            label: the primitive asking, for the error message.
+            max_iterations: Gauss-Newton steps before giving up.
+
+        Raises:
+            PrimitiveError: the best configuration still misses by more than 1 mm or 1°; the message names the
+                target, the residual in mm and degrees, and the likely reason.
+        """
+        pos, rot = np.asarray(pos, dtype=float), np.asarray(rot, dtype=float)
+        q = (self.robot.home if q_init is None else np.asarray(q_init, dtype=float)).copy()
+        self.configuration.update(q)
+        self._set_target(pos, rot)
+        best = (np.inf, np.inf, q)
+        for _ in range(max_iterations):
+            try:
+                # dt = 1 makes each QP a full Gauss-Newton step; ConfigurationLimit keeps q inside the limits.
+                v = mink.solve_ik(
+                    self.configuration, self._tasks, 1.0, self.solver, self.damping, limits=self._limits
+                )
+            except mink.NoSolutionFound:
+                break
+            self.configuration.integrate_inplace(v, 1.0)
+            data = self.configuration.data
+            dp = float(np.linalg.norm(data.site_xpos[self._site] - pos))
+            da = _rotation_angle(data.site_xmat[self._site].reshape(3, 3), rot)
+            if dp + 0.1 * da < best[0] + 0.1 * best[1]:
+                best = (dp, da, self.configuration.q.copy())
+            if dp < 0.05 * POSITION_TOLERANCE and da < 0.05 * ANGLE_TOLERANCE:
+                break
+        dp, da, q_best = best
+        if dp <= POSITION_TOLERANCE and da <= ANGLE_TOLERANCE:
+            return q_best
+        target = describe_pose(pos, rot)
+        raise PrimitiveError(
+            label,
+            f"cannot reach {target}: the closest pose misses by {dp * 1e3:.1f} mm "
+            f"and {np.degrees(da):.1f} deg "
+            f"({self._why(q_best, pos, rot)})",
+            target=target,
+        )
+
+    def _why(self, q: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> str:
+        geometric = self.why_unreachable(pos, rot)
+        if geometric is not None:
+            return geometric
+        lim = self.robot.limits
+        margin = np.radians(0.5)
+        at_limit = [
+            f"{name} at {np.degrees(qi):.0f} deg"
+            for name, qi, lo, hi in zip(ARM_JOINTS, q, lim.lower, lim.upper, strict=True)
+            if qi < lo + margin or qi > hi - margin
+        ]
+        if at_limit:
+            return "joint limits: " + ", ".join(at_limit)
+        return "no convergence from the start configuration; try another q_init"

@@ -1,0 +1,121 @@
+"""Every robot scene on disk loads, holds home and agrees between MuJoCo and Pinocchio."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from secrun.exceptions import RobotModelError
+from secrun.paths import ROBOTS
+from secrun.sim import Controller, Robot, load_scene, scene_spec
+from secrun.sim.robot import CAMERA, MODEL_XML, Kinematics
+
+SCENES = sorted(ROBOTS.glob("*/scene*.xml"))
+
+
+def _ids(paths: list[Path]) -> list[str]:
+    return [str(p.relative_to(ROBOTS)) for p in paths]
+
+
+def test_there_are_scenes() -> None:
+    assert SCENES, f"no robots/*/scene*.xml under {ROBOTS}"
+
+
+@pytest.mark.parametrize("path", SCENES, ids=_ids(SCENES))
+def test_scene_holds_home_for_2s_without_warnings(path: Path) -> None:
+    model, data = load_scene(path)
+    robot = Robot(model)
+    assert model.opt.timestep == 0.001
+    assert model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
+    assert model.opt.impratio == pytest.approx(10)
+    controller = Controller(robot, data)
+    controller.run(2.0)
+    assert [w.number for w in data.warning] == [0] * len(data.warning)
+    assert np.abs(robot.q(data) - robot.home).max() < 1e-3
+    assert robot.touch(data) == (0.0, 0.0)
+    assert data.ncon == 0, "the robot touches something while holding home"
+
+
+@pytest.mark.parametrize("path", SCENES, ids=_ids(SCENES))
+def test_scene_has_the_named_elements(path: Path) -> None:
+    model, _ = load_scene(path)
+    obj = mujoco.mjtObj
+    named = {
+        obj.mjOBJ_BODY: ("base", "link_7", "gripper", "left_finger", "right_finger", "left_pad", "right_pad"),
+        obj.mjOBJ_GEOM: ("left_pad", "right_pad", "floor", "table_top"),
+        obj.mjOBJ_SITE: ("tcp", "wrist_ft", "left_touch", "right_touch", "attachment_site"),
+        obj.mjOBJ_SENSOR: ("left_touch", "right_touch", "wrist_force", "wrist_torque"),
+        obj.mjOBJ_ACTUATOR: ("gripper",),
+        obj.mjOBJ_CAMERA: (CAMERA,),
+        obj.mjOBJ_KEY: ("home",),
+    }
+    missing = [(k.name, n) for k, names in named.items() for n in names if mujoco.mj_name2id(model, k, n) < 0]
+    assert not missing
+
+
+def test_straight_up_flange_is_at_1_1785() -> None:
+    model, data = load_scene()
+    data.qpos[:] = 0
+    mujoco.mj_kinematics(model, data)
+    assert data.site("attachment_site").xpos == pytest.approx([0, 0, 1.1785], abs=1e-12)
+    kin = Kinematics()
+    flange = kin.model.getFrameId("attachment_site")
+    pin.framesForwardKinematics(kin.model, kin.data, np.zeros(kin.model.nq))
+    assert kin.data.oMf[flange].translation == pytest.approx([0, 0, 1.1785], abs=1e-12)
+
+
+def test_mujoco_and_pinocchio_agree_at_100_random_configurations() -> None:
+    model, data = load_scene()
+    robot = Robot(model)
+    kin = robot.kinematics
+    rng = np.random.default_rng(2024)
+    jacp, jacr = np.zeros((3, model.nv)), np.zeros((3, model.nv))
+    for _ in range(100):
+        data.qpos[robot.qpos_adr] = rng.uniform(robot.limits.lower, robot.limits.upper)
+        data.qpos[robot.finger_qpos_adr] = rng.uniform(0.0, 0.05)
+        data.qvel[:] = 0
+        mujoco.mj_forward(model, data)
+        q = robot.full_q(data)
+        pos, rot = kin.tcp_pose(q)
+        mj_pos, mj_rot = robot.tcp_pose(data)
+        np.testing.assert_allclose(pos, mj_pos, atol=1e-9)
+        np.testing.assert_allclose(rot, mj_rot, atol=1e-9)
+        mujoco.mj_jacSite(model, data, jacp, jacr, robot.tcp_site)
+        np.testing.assert_allclose(kin.tcp_jacobian(q), np.vstack((jacp, jacr))[:, robot.qvel_adr], atol=1e-9)
+        # At rest qfrc_bias is MuJoCo's gravity torque.
+        np.testing.assert_allclose(kin.gravity(q), data.qfrc_bias[robot.qvel_adr], atol=1e-9)
+
+
+def test_limits_come_from_the_fact_sheet() -> None:
+    model, _ = load_scene()
+    lim = Robot(model).limits
+    np.testing.assert_allclose(np.degrees(lim.upper), [170, 120, 170, 120, 170, 120, 170], atol=0.01)
+    np.testing.assert_allclose(lim.lower, -lim.upper)
+    np.testing.assert_allclose(np.degrees(lim.velocity), [110, 110, 128, 128, 204, 184, 184], atol=0.01)
+    np.testing.assert_allclose(lim.torque, [176, 176, 100, 100, 100, 38, 38])
+
+
+def test_a_scene_builder_can_add_a_free_body() -> None:
+    spec = scene_spec()
+    body = spec.worldbody.add_body(name="box", pos=[0.5, 0.0, 0.025])
+    body.add_freejoint()
+    body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.025] * 3, mass=0.3)
+    model = spec.compile()
+    robot = Robot(model)
+    assert model.nq == 16 and robot.qpos_adr.tolist() == list(range(7))
+
+
+def test_missing_scene_is_a_robot_model_error(tmp_path: Path) -> None:
+    with pytest.raises(RobotModelError, match="no such robot scene file"):
+        scene_spec(tmp_path / "scene.xml")
+
+
+def test_a_model_without_the_gripper_is_a_robot_model_error() -> None:
+    spec = mujoco.MjSpec.from_file(str(MODEL_XML))
+    spec.delete(spec.sensor("left_touch"))
+    with pytest.raises(RobotModelError, match="no sensor named 'left_touch'"):
+        Robot(spec.compile())
