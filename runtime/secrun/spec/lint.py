@@ -140,7 +140,7 @@ def _check_roles(action: Action, doc: Document) -> list[SpecError]:
                                      f"sec.{PAIR_NAMES[row]} involves the unused role {role.value}: an absent "
                                      "object's relations are A in every column"))
     for name, position in action.positions.items():
-        anchors = [position.anchor] + ([position.away_from] if position.away_from else [])
+        anchors = [position.anchor] + ([position.toward] if position.toward else [])
         for anchor in anchors:
             if anchor is not Anchor.GOAL and not action.roles.used(Role(anchor.value)):
                 out.append(doc.error(("positions", name), "unused-role",

@@ -25,32 +25,38 @@ class Anchor(str, Enum):
 
 
 #: The keys that say how a position relates to its anchor; a position has exactly one of them.
-RELATIONS = ("over", "at", "onto", "beside")
+RELATIONS = ("over", "at", "onto", "covering", "behind")
 
 #: Positions every action may use without defining them.
 BUILTIN_POSITIONS = ("home",)
 
 
 class Position(Model):
-    """A TCP target relative to one anchor.
+    """A target for the tool's working point (the TCP of the hand, the tip of a held tool).
 
-    Exactly one of ``over``, ``at``, ``onto``, ``beside`` is given:
+    Exactly one of ``over``, ``at``, ``onto``, ``covering``, ``behind`` is given; the gripper points down.
 
-    - ``over: R``: straight above the top of R's object by ``height`` [m], gripper pointing down.
-    - ``at: R``: at R's grasp / contact point (the object's centre at grasp height), plus ``height``.
-    - ``onto: R``: where the held object rests on top of R (for ``goal``: on the place at the goal).
-    - ``beside: R``: next to R's object on the side facing away from ``away_from``, ``gap`` [m] from
-      its surface, ``height`` [m] above the place: the start of a push toward ``away_from``'s opposite.
+    - ``over: R``: straight above the top of R's object by ``height`` [m].
+    - ``at: R``: at R's grasp / contact point (the hand: where the pads close on R's upper part; a held
+      tool: its tip on R's top), plus ``height``.
+    - ``onto: R``: where the held object rests on top of R, plus ``height`` (for ``goal``: on the place at
+      the goal point; with nothing held, the working point on R's top).
+    - ``covering: R``: where a held cover rests on the place centred over R, plus ``height``.
+    - ``behind: R, toward: X``: beside R on the far side from X, ``gap`` [m] from its surface, at half
+      R's height (+ ``height``): from there, moving toward X pushes R toward X. With ``arrived: true``,
+      the same point once R would stand at X (the end of the push).
     """
 
     over: Anchor | None = None
     at: Anchor | None = None
     onto: Anchor | None = None
-    beside: Anchor | None = None
+    covering: Anchor | None = None
+    behind: Anchor | None = None
     height: float = Field(0.0, ge=-0.5, le=1.0, description="offset along world +z [m]")
     offset: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="offset in world axes [m]")
-    away_from: Anchor | None = Field(None, description="beside only: the side of the object to stand on")
-    gap: float = Field(0.02, ge=0.0, le=0.3, description="beside only: hand-to-object clearance [m]")
+    toward: Anchor | None = Field(None, description="behind only: the direction a push from here goes")
+    gap: float = Field(0.02, ge=0.0, le=0.3, description="behind only: working point to object surface [m]")
+    arrived: bool = Field(False, description="behind only: the point once the object stands at `toward`")
 
     @model_validator(mode="after")
     def _one_relation(self) -> Position:
@@ -60,8 +66,12 @@ class Position(Model):
                 f"a position needs exactly one of {', '.join(RELATIONS)}; got "
                 + (", ".join(given) if given else "none")
             )
-        if self.away_from is not None and self.beside is None:
-            raise ValueError("'away_from' only applies to a 'beside' position")
+        if self.behind is None and (self.toward is not None or self.arrived):
+            raise ValueError("'toward' and 'arrived' only apply to a 'behind' position")
+        if self.behind is not None and self.toward is None:
+            raise ValueError("a 'behind' position needs 'toward': the direction of the push")
+        if self.behind is not None and self.toward == self.behind:
+            raise ValueError("'behind' and 'toward' must name different anchors")
         return self
 
     @property
