@@ -1,0 +1,59 @@
+"""The objects a scene binds to the roles, as the sim layer sees them (geometry + MuJoCo ids).
+
+The scene builder (sim/scene.py) creates one SceneObject per bound role; primitives resolve abstract
+positions from them, sensing maps contacts to roles through their geom ids.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from secrun.spec import Capability, Role
+
+
+@dataclass
+class SceneObject:
+    """A real object bound to a role.
+
+    Attributes:
+        role: the role it plays.
+        name: its name in the scene file and the MuJoCo body name.
+        body: MuJoCo body id (the place is a static body).
+        geoms: ids of its colliding geoms.
+        shape: "box" | "cylinder" | "sphere" (a container or cover is built from several geoms).
+        half_size: half extents of its bounding box in its body frame, x, y, z [m].
+        capabilities: what it offers (graspable, support, container, ...).
+        inner_radius: a container's inner radius [m] (stirring), else None.
+        held: True for a tool that starts in the hand.
+        visual_geoms: geoms the camera's ray casts count as seeing this object.
+    """
+
+    role: Role
+    name: str
+    body: int
+    geoms: tuple[int, ...]
+    shape: str
+    half_size: np.ndarray
+    capabilities: tuple[Capability, ...] = ()
+    inner_radius: float | None = None
+    held: bool = False
+    visual_geoms: tuple[int, ...] = field(default=())
+
+    def position(self, data: mujoco.MjData) -> np.ndarray:
+        """Centre of its body in world coordinates [m]."""
+        return data.xpos[self.body].copy()
+
+    def rotation(self, data: mujoco.MjData) -> np.ndarray:
+        """Orientation of its body, a 3x3 rotation matrix (body -> world)."""
+        return data.xmat[self.body].reshape(3, 3).copy()
+
+    def top_z(self, data: mujoco.MjData) -> float:
+        """World height of its top [m] (upright objects: centre + half height)."""
+        return float(data.xpos[self.body][2] + self.half_size[2])
+
+    def bottom_z(self, data: mujoco.MjData) -> float:
+        """World height of its bottom [m]."""
+        return float(data.xpos[self.body][2] - self.half_size[2])

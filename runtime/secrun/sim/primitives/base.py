@@ -1,0 +1,75 @@
+"""The lifecycle every simulated primitive shares (``start``, ``step``, ``done``, ``stop``).
+
+The MuJoCo world (sim/world.py) builds one :class:`SimPrimitive` per spec primitive of a state's output
+list, runs them in order, and on every control tick calls ``step`` on the running one before it steps
+the physics. A primitive never steps physics itself: it only sets references for the controller.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from secrun.sim.objects import SceneObject
+from secrun.spec import Role, Thresholds
+
+
+@dataclass
+class PrimitiveContext:
+    """What a primitive may use.
+
+    Attributes:
+        model, data: the MuJoCo model and data of the whole scene.
+        robot: the secrun.sim.robot.Robot bound to ``model``.
+        controller: the joint-impedance controller (its q_ref is what primitives set, via IK).
+        ik: the IK solver on the arm-only model.
+        objects: the scene objects by role (unbound roles absent).
+        goal: the scene's goal point on the place, world [m], or None.
+        home_tcp: the TCP pose at the robot's home keyframe (4x4, world).
+        thresholds: the action's sensing thresholds.
+        dt: the control period [s].
+        rng: the run's random generator (seeded; for noise and fault injection).
+    """
+
+    model: mujoco.MjModel
+    data: mujoco.MjData
+    robot: Any
+    controller: Any
+    ik: Any
+    objects: Mapping[Role, SceneObject]
+    goal: np.ndarray | None
+    home_tcp: np.ndarray
+    thresholds: Thresholds
+    dt: float
+    rng: np.random.Generator
+
+
+class SimPrimitive(ABC):
+    """One running primitive. Lifecycle: ``start()`` once, ``step()`` each control tick until ``done``,
+    ``stop()`` when it ends or is interrupted. Hooks are no-ops by default except ``step``."""
+
+    #: The spec primitive's label, e.g. ``move(above_obj1)``: what traces and failures name.
+    label: str = ""
+
+    def __init__(self, ctx: PrimitiveContext) -> None:
+        self.ctx = ctx
+
+    def start(self) -> None:
+        """Called once before the first step; resolve targets here and raise PrimitiveError early."""
+
+    @abstractmethod
+    def step(self) -> None:
+        """Advance the primitive by one control period (set controller references)."""
+
+    @property
+    @abstractmethod
+    def done(self) -> bool:
+        """True once the primitive has finished."""
+
+    def stop(self) -> None:
+        """Called once when the primitive ends or is interrupted."""
