@@ -1,0 +1,127 @@
+"""JSONL traces of a run (DESIGN.md §7): one JSON object per line, flushed per event.
+
+A trace cut off by a kill is valid up to its last line, because every line is written whole and flushed before
+the run goes on. Each event line carries the sim time, the state, the relation vector (six letters, R1..R6)
+and the tool's working-point pose; the last line is a ``summary`` record. Nothing wall-clock goes in, so the
+same seed gives a byte-identical trace.
+
+Line format::
+
+    {"event": "transition", "t": 1.23, "state": "S2", "relations": "TTNNNT",
+     "tool": {"pos": [x, y, z], "quat": [w, x, y, z]}, ...event data...}
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import IO, Any, Protocol
+
+import numpy as np
+
+#: Decimals kept for times and poses: enough for 1 µs / 1 µm, short enough to read.
+DECIMALS = 6
+
+
+class TraceEvent(Protocol):
+    """What the fsm layer's events offer (secrun.fsm.events.Event)."""
+
+    kind: Any
+    time: float
+    state: Any
+    relations: Any
+    data: Any
+
+
+#: Returns the tool's working-point pose now: position [m] and quaternion (w, x, y, z).
+PoseSource = Callable[[], tuple[np.ndarray, np.ndarray]]
+
+
+def _plain(value: Any) -> Any:
+    """JSON-ready copy of event data: enums by value, numpy as lists, floats rounded."""
+    if hasattr(value, "as_dict"):
+        return _plain(value.as_dict())
+    if isinstance(value, dict):
+        return {str(_plain(k)): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _plain(value.tolist())
+    if isinstance(value, (np.floating, float)):
+        return round(float(value), DECIMALS)
+    if isinstance(value, np.integer):
+        return int(value)
+    if hasattr(value, "value") and isinstance(value.value, (str, int)):
+        return value.value
+    return value
+
+
+def relations_text(relations: Any) -> str | None:
+    """``TTNNNT``: the six relation values as one string (None when there are none yet)."""
+    if relations is None:
+        return None
+    return "".join(getattr(r, "value", str(r)) for r in relations)
+
+
+class TraceWriter:
+    """A listener for the executor that appends each event to a JSONL file and flushes it.
+
+    Use as a context manager, or call :meth:`close`; :meth:`summary` writes the closing record.
+    """
+
+    def __init__(self, path: str | Path, pose: PoseSource | None = None) -> None:
+        """Opens (truncates) ``path``.
+
+        Args:
+            path: the trace file.
+            pose: where the tool is now, for each event line; None leaves poses out.
+        """
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._file: IO[str] = self.path.open("w", encoding="utf-8")
+        self._pose = pose
+        self.lines = 0
+
+    def write(self, record: dict[str, Any]) -> None:
+        """Writes one whole line and flushes it to the OS."""
+        self._file.write(json.dumps(_plain(record), separators=(",", ":")) + "\n")
+        self._file.flush()
+        self.lines += 1
+
+    def __call__(self, event: TraceEvent) -> None:
+        record: dict[str, Any] = {
+            "event": _plain(event.kind),
+            "t": event.time,
+            "state": _plain(event.state),
+            "relations": relations_text(event.relations),
+        }
+        if self._pose is not None:
+            pos, quat = self._pose()
+            record["tool"] = {"pos": pos, "quat": quat}
+        if event.data:
+            record.update(_plain(event.data))
+        self.write(record)
+
+    def summary(self, record: dict[str, Any]) -> None:
+        """Writes the closing ``summary`` record."""
+        self.write({"event": "summary", **record})
+
+    def close(self) -> None:
+        if not self._file.closed:
+            self._file.close()
+
+    def __enter__(self) -> TraceWriter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def read_trace(path: str | Path) -> Iterator[dict[str, Any]]:
+    """The records of a trace, in order; a last line cut off mid-write (a kill) is skipped."""
+    with Path(path).open(encoding="utf-8") as file:
+        for line in file:
+            if not line.endswith("\n"):
+                return
+            yield json.loads(line)
