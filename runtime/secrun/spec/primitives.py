@@ -10,7 +10,7 @@ from __future__ import annotations
 from enum import Enum
 from typing import Annotated, Any, ClassVar, Literal
 
-from pydantic import Discriminator, Field, Tag, model_validator
+from pydantic import BeforeValidator, Discriminator, Field, Tag, model_validator
 
 from secrun.spec.base import Model
 from secrun.spec.positions import RELATIONS, Position
@@ -158,8 +158,14 @@ Primitive = Move | Exert | Open | Close | Grasp | Ungrasp
 _BY_NAME: dict[str, type[Primitive]] = {m.kind: m for m in (Move, Exert, Open, Close, Grasp, Ungrasp)}
 
 
+def _as_is(value: Any) -> Any:
+    return value
+
+
 class MoveItem(Model):
-    move: Move
+    # Move's own validator expands the shorthands; the schema must accept them too, or editors and plain
+    # jsonschema would reject `{move: above_obj1}` and `{move: {over: obj1}}`, which secrun accepts.
+    move: Annotated[Move, BeforeValidator(_as_is, json_schema_input_type=str | Move | Position)]
 
 
 class ExertItem(Model):

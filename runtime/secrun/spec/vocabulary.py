@@ -62,6 +62,8 @@ class Capability(str, Enum):
     COVER = "cover"
     CUTTABLE = "cuttable"
     SURFACE = "surface"
+    OBJECT = "object"
+    """Any rigid object the scene holds; nothing more is asked of it (what a cover hides)."""
     UNUSED = "unused"
 
 
