@@ -16,7 +16,9 @@ _SUFFIXES = (".yaml", ".yml")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("paths", nargs="+", metavar="PATH", help="action files or folders (searched recursively)")
+    parser.add_argument(
+        "paths", nargs="+", metavar="PATH", help="action files or folders (searched recursively)"
+    )
     parser.add_argument("--format", choices=("text", "json"), default="text", help="output format")
 
 
@@ -27,8 +29,13 @@ def _files(paths: list[str]) -> tuple[list[Path], list[str]]:
         path = Path(raw)
         if path.is_dir():
             # Scenes and tasks have their own models; `secrun lint actions/` checks the actions themselves.
-            files += sorted(p for p in path.rglob("*") if p.suffix in _SUFFIXES and p.is_file()
-                            and not {"scenes", "tasks"} & set(p.relative_to(path).parts[:-1]))
+            files += sorted(
+                p
+                for p in path.rglob("*")
+                if p.suffix in _SUFFIXES
+                and p.is_file()
+                and not {"scenes", "tasks"} & set(p.relative_to(path).parts[:-1])
+            )
         elif path.is_file():
             files.append(path)
         else:
@@ -44,8 +51,10 @@ def run(args: argparse.Namespace) -> int:
         return 2
     findings = [f for path in files for f in lint_file(path)]
     if args.format == "json":
-        records = [{"path": f.path, "line": f.line, "col": f.col, "code": f.code, "message": f.message}
-                   for f in findings]
+        records = [
+            {"path": f.path, "line": f.line, "col": f.col, "code": f.code, "message": f.message}
+            for f in findings
+        ]
         print(json.dumps({"files": len(files), "findings": records}, indent=2))
     else:
         for finding in findings:

@@ -91,7 +91,8 @@ class Sec(Model):
     def rows(self) -> tuple[tuple[RelationValue, ...], ...]:
         """The six rows in order R1..R6, parsed."""
         return tuple(
-            tuple(RelationValue(v) for v in getattr(self, name.replace("-", "_")).split()) for name in PAIR_NAMES
+            tuple(RelationValue(v) for v in getattr(self, name.replace("-", "_")).split())
+            for name in PAIR_NAMES
         )
 
     def columns(self) -> tuple[tuple[RelationValue, ...], ...]:
@@ -105,14 +106,18 @@ class Thresholds(Model):
 
     debounce: int = Field(3, ge=1, le=1000, description="samples a new relation value must hold to count")
     contact_margin: float = Field(0.004, gt=0.0, le=0.05, description="vision: touching below this gap [m]")
-    touch_force: float = Field(0.5, gt=0.0, le=50.0, description="tactile: pad force that counts as touch [N]")
+    touch_force: float = Field(
+        0.5, gt=0.0, le=50.0, description="tactile: pad force that counts as touch [N]"
+    )
     force: float = Field(2.0, gt=0.0, le=100.0, description="force: wrist force that counts as contact [N]")
 
 
 class Timing(Model):
     """How long the machine waits."""
 
-    settle: float = Field(0.5, ge=0.0, le=10.0, description="after a state's outputs end, time to reach the next column [s]")
+    settle: float = Field(
+        0.5, ge=0.0, le=10.0, description="after a state's outputs end, time to reach the next column [s]"
+    )
     timeout: float = Field(60.0, gt=0.0, le=600.0, description="longest time in any one state [s]")
     timeouts: dict[str, float] = Field(default_factory=dict, description="per-state overrides, e.g. {S3: 90}")
 
@@ -122,7 +127,9 @@ class Action(Model):
 
     name: str = Field(pattern=_NAME, description="the action's name, also its file stem")
     description: str = Field("", description="what the action does, in plain words")
-    grammar: str | None = Field(None, description="the seed's sentence: 'the hand puts the cup on the bucket'")
+    grammar: str | None = Field(
+        None, description="the seed's sentence: 'the hand puts the cup on the bucket'"
+    )
     roles: Roles
     relations: Relations
     sec: Sec
@@ -130,7 +137,9 @@ class Action(Model):
     states: dict[str, list[OutputItem]] = Field(description="Moore outputs: the primitives run in each state")
     thresholds: Thresholds = Thresholds()
     timing: Timing = Timing()
-    retry: int = Field(0, ge=0, le=10, description="re-runs of a state's outputs after a postcondition failure")
+    retry: int = Field(
+        0, ge=0, le=10, description="re-runs of a state's outputs after a postcondition failure"
+    )
 
     @field_validator("positions")
     @classmethod

@@ -61,12 +61,22 @@ def _check_rows(action: Action, doc: Document) -> list[SpecError]:
     out = []
     for row, length in enumerate(lengths):
         if length != m:
-            out.append(doc.error(_row_path(row), "row-length",
-                                 f"sec.{PAIR_NAMES[row]} has {length} columns; the other rows have {m}: "
-                                 "every row needs one value per state"))
+            out.append(
+                doc.error(
+                    _row_path(row),
+                    "row-length",
+                    f"sec.{PAIR_NAMES[row]} has {length} columns; the other rows have {m}: "
+                    "every row needs one value per state",
+                )
+            )
     if m < 2:
-        out.append(doc.error(("sec",), "too-few-columns",
-                             f"the SEC has {m} column; an action needs at least 2 (a start and an end)"))
+        out.append(
+            doc.error(
+                ("sec",),
+                "too-few-columns",
+                f"the SEC has {m} column; an action needs at least 2 (a start and an end)",
+            )
+        )
     return out
 
 
@@ -77,22 +87,37 @@ def _check_columns(action: Action, doc: Document) -> list[SpecError]:
     for row, (values, kind) in enumerate(zip(rows, types, strict=True)):
         if kind is RelationType.CONSTANT and len(set(values)) > 1:
             col = next(c for c in range(1, len(values)) if values[c] != values[0])
-            out.append(doc.error(_row_path(row), "constant-changes",
-                                 f"sec.{PAIR_NAMES[row]} is constant but changes from {values[0].value} to "
-                                 f"{values[col].value} at S{col + 1}; make it variable or keep it "
-                                 f"{values[0].value}"))
+            out.append(
+                doc.error(
+                    _row_path(row),
+                    "constant-changes",
+                    f"sec.{PAIR_NAMES[row]} is constant but changes from {values[0].value} to "
+                    f"{values[col].value} at S{col + 1}; make it variable or keep it "
+                    f"{values[0].value}",
+                )
+            )
         if kind is RelationType.VARIABLE and len(set(values)) == 1:
-            out.append(doc.error(("relations", PAIR_NAMES[row]), "variable-never-changes",
-                                 f"relations.{PAIR_NAMES[row]} is variable but its row stays "
-                                 f"{values[0].value}; make it constant (or dont_care)"))
+            out.append(
+                doc.error(
+                    ("relations", PAIR_NAMES[row]),
+                    "variable-never-changes",
+                    f"relations.{PAIR_NAMES[row]} is variable but its row stays "
+                    f"{values[0].value}; make it constant (or dont_care)",
+                )
+            )
     watched = [r for r, kind in enumerate(types) if kind is not RelationType.DONT_CARE]
     columns = action.sec.columns()
     for c in range(1, len(columns)):
         if all(columns[c][r] == columns[c - 1][r] for r in watched):
-            out.append(doc.error(("sec",), "no-change",
-                                 f"column S{c + 1} equals S{c} on every watched (non-dont_care) row: the machine "
-                                 "could never tell the two states apart; merge them or add the relation "
-                                 "that changes"))
+            out.append(
+                doc.error(
+                    ("sec",),
+                    "no-change",
+                    f"column S{c + 1} equals S{c} on every watched (non-dont_care) row: the machine "
+                    "could never tell the two states apart; merge them or add the relation "
+                    "that changes",
+                )
+            )
     return out
 
 
@@ -102,18 +127,28 @@ def _check_start(action: Action, doc: Document) -> list[SpecError]:
     out = []
     for row in (0, 1, 2):
         if first[row] is T:
-            out.append(doc.error(_row_path(row), "cannot-start",
-                                 f"{pair_label(row)} is T in S1, but the hand starts free at home: the "
-                                 "first column must have the tool touching nothing"))
+            out.append(
+                doc.error(
+                    _row_path(row),
+                    "cannot-start",
+                    f"{pair_label(row)} is T in S1, but the hand starts free at home: the "
+                    "first column must have the tool touching nothing",
+                )
+            )
     for role in (Role.OBJ1, Role.OBJ2):
         if not action.roles.used(role):
             continue
         rows = [r for r, pair in enumerate(PAIRS) if role in pair and Role.TOOL not in pair]
         if all(first[r] is N for r in rows):
-            out.append(doc.error(("sec",), "cannot-start",
-                                 f"in S1 {role.value} touches neither the place nor the other object "
-                                 f"({', '.join(pair_label(r) for r in rows)} are N): it would float; "
-                                 "an object must rest on something (T) or be hidden (A)"))
+            out.append(
+                doc.error(
+                    ("sec",),
+                    "cannot-start",
+                    f"in S1 {role.value} touches neither the place nor the other object "
+                    f"({', '.join(pair_label(r) for r in rows)} are N): it would float; "
+                    "an object must rest on something (T) or be hidden (A)",
+                )
+            )
     return out
 
 
@@ -125,27 +160,46 @@ def _check_roles(action: Action, doc: Document) -> list[SpecError]:
         if action.roles.used(role):
             continue
         if role is Role.TOOL or role is Role.PLACE:
-            out.append(doc.error(("roles", role.value), "role-required",
-                                 f"roles.{role.value} cannot be unused: every action has a tool and a place"))
+            out.append(
+                doc.error(
+                    ("roles", role.value),
+                    "role-required",
+                    f"roles.{role.value} cannot be unused: every action has a tool and a place",
+                )
+            )
             continue
         for row, pair in enumerate(PAIRS):
             if role not in pair:
                 continue
             if relations[row].type is not RelationType.DONT_CARE:
-                out.append(doc.error(("relations", PAIR_NAMES[row]), "unused-role",
-                                     f"relations.{PAIR_NAMES[row]} involves the unused role {role.value}; "
-                                     "it must be dont_care"))
+                out.append(
+                    doc.error(
+                        ("relations", PAIR_NAMES[row]),
+                        "unused-role",
+                        f"relations.{PAIR_NAMES[row]} involves the unused role {role.value}; "
+                        "it must be dont_care",
+                    )
+                )
             if any(v is not A for v in rows[row]):
-                out.append(doc.error(_row_path(row), "unused-role",
-                                     f"sec.{PAIR_NAMES[row]} involves the unused role {role.value}: an absent "
-                                     "object's relations are A in every column"))
+                out.append(
+                    doc.error(
+                        _row_path(row),
+                        "unused-role",
+                        f"sec.{PAIR_NAMES[row]} involves the unused role {role.value}: an absent "
+                        "object's relations are A in every column",
+                    )
+                )
     for name, position in action.positions.items():
         anchors = [position.anchor] + ([position.toward] if position.toward else [])
         for anchor in anchors:
             if anchor is not Anchor.GOAL and not action.roles.used(Role(anchor.value)):
-                out.append(doc.error(("positions", name), "unused-role",
-                                     f"positions.{name} is relative to {anchor.value}, which this action "
-                                     "leaves unused"))
+                out.append(
+                    doc.error(
+                        ("positions", name),
+                        "unused-role",
+                        f"positions.{name} is relative to {anchor.value}, which this action leaves unused",
+                    )
+                )
     return out
 
 
@@ -155,9 +209,14 @@ def _check_sensors(action: Action, doc: Document) -> list[SpecError]:
         if spec.type is RelationType.DONT_CARE:
             continue
         if spec.sensor in (Sensor.TACTILE, Sensor.FORCE) and PAIRS[row][0] is not Role.TOOL:
-            out.append(doc.error(("relations", PAIR_NAMES[row], 1), "sensor-mismatch",
-                                 f"relations.{PAIR_NAMES[row]}: a {spec.sensor.value} sensor is on the robot "
-                                 "and can only sense relations of the tool; use vision (or position)"))
+            out.append(
+                doc.error(
+                    ("relations", PAIR_NAMES[row], 1),
+                    "sensor-mismatch",
+                    f"relations.{PAIR_NAMES[row]}: a {spec.sensor.value} sensor is on the robot "
+                    "and can only sense relations of the tool; use vision (or position)",
+                )
+            )
     return out
 
 
@@ -168,22 +227,44 @@ def _check_states(action: Action, doc: Document) -> list[SpecError]:
         index = state_index(key)
         if index is None or index > m:
             valid = ", ".join(f"S{i}" for i in range(1, m + 1))
-            out.append(doc.error(("states", key), "unknown-state",
-                                 f"states.{key}: no such state; the SEC has {m} columns: {valid}", key=True))
+            out.append(
+                doc.error(
+                    ("states", key),
+                    "unknown-state",
+                    f"states.{key}: no such state; the SEC has {m} columns: {valid}",
+                    key=True,
+                )
+            )
         elif index == m and action.states[key]:
-            out.append(doc.error(("states", key), "last-state-output",
-                                 f"states.{key} is the final state (the SEC's last column): its output must be "
-                                 "empty, since the action is done there"))
+            out.append(
+                doc.error(
+                    ("states", key),
+                    "last-state-output",
+                    f"states.{key} is the final state (the SEC's last column): its output must be "
+                    "empty, since the action is done there",
+                )
+            )
     for index in range(1, m):
         if not action.states.get(f"S{index}"):
-            out.append(doc.error(("states",), "missing-output",
-                                 f"states.S{index} is missing or empty: every state but the last needs "
-                                 f"primitives that bring the scene from column S{index} to S{index + 1}"))
+            out.append(
+                doc.error(
+                    ("states",),
+                    "missing-output",
+                    f"states.S{index} is missing or empty: every state but the last needs "
+                    f"primitives that bring the scene from column S{index} to S{index + 1}",
+                )
+            )
     for key in action.timing.timeouts:
         index = state_index(key)
         if index is None or index > m:
-            out.append(doc.error(("timing", "timeouts", key), "unknown-state",
-                                 f"timing.timeouts.{key}: no such state (S1..S{m})", key=True))
+            out.append(
+                doc.error(
+                    ("timing", "timeouts", key),
+                    "unknown-state",
+                    f"timing.timeouts.{key}: no such state (S1..S{m})",
+                    key=True,
+                )
+            )
     return out
 
 
@@ -199,15 +280,24 @@ def _check_primitives(action: Action, doc: Document) -> list[SpecError]:
             if isinstance(primitive, Exert) and primitive.motion is not None:
                 motion = primitive.motion
                 if motion.repetitions > 1 and motion.shape not in CLOSED_SHAPES:
-                    out.append(doc.error(path, "repeat-open-shape",
-                                         f"{_where(path)}: exert motion repeats a {motion.shape.value}, whose "
-                                         "start and end differ; only closed shapes repeat"))
+                    out.append(
+                        doc.error(
+                            path,
+                            "repeat-open-shape",
+                            f"{_where(path)}: exert motion repeats a {motion.shape.value}, whose "
+                            "start and end differ; only closed shapes repeat",
+                        )
+                    )
                 if motion.shape is Shape.DMP and motion.weights is None:
-                    out.append(doc.error(path, "missing-weights",
-                                         f"{_where(path)}: shape dmp needs weights"))
+                    out.append(doc.error(path, "missing-weights", f"{_where(path)}: shape dmp needs weights"))
             if isinstance(primitive, Exert) and primitive.direction.value == "toward_goal":
-                out.append(doc.error(path, "bad-value",
-                                     f"{_where(path)}: exert needs a fixed direction (down, up, +x, -x, +y, -y)"))
+                out.append(
+                    doc.error(
+                        path,
+                        "bad-value",
+                        f"{_where(path)}: exert needs a fixed direction (down, up, +x, -x, +y, -y)",
+                    )
+                )
     return out
 
 
@@ -215,16 +305,34 @@ def _check_move(move: Move, path: tuple, defined: set[str], doc: Document, actio
     out = []
     if isinstance(move.to, str) and move.to not in defined:
         valid = ", ".join(sorted(defined))
-        out.append(doc.error(path, "unknown-position",
-                             f"{_where(path)}: position '{move.to}' is not defined; defined: {valid}"))
-    if isinstance(move.to, Position) and move.to.anchor is not Anchor.GOAL \
-            and not action.roles.used(Role(move.to.anchor.value)):
-        out.append(doc.error(path, "unused-role",
-                             f"{_where(path)}: moves relative to {move.to.anchor.value}, which is unused"))
+        out.append(
+            doc.error(
+                path,
+                "unknown-position",
+                f"{_where(path)}: position '{move.to}' is not defined; defined: {valid}",
+            )
+        )
+    if (
+        isinstance(move.to, Position)
+        and move.to.anchor is not Anchor.GOAL
+        and not action.roles.used(Role(move.to.anchor.value))
+    ):
+        out.append(
+            doc.error(
+                path,
+                "unused-role",
+                f"{_where(path)}: moves relative to {move.to.anchor.value}, which is unused",
+            )
+        )
     if move.repetitions > 1 and move.shape not in CLOSED_SHAPES:
-        out.append(doc.error(path, "repeat-open-shape",
-                             f"{_where(path)}: repetitions {move.repetitions} need a closed shape (circle, saw, "
-                             "chop, dmp): a line's start and end differ (seed 002: N > 1 only if they coincide)"))
+        out.append(
+            doc.error(
+                path,
+                "repeat-open-shape",
+                f"{_where(path)}: repetitions {move.repetitions} need a closed shape (circle, saw, "
+                "chop, dmp): a line's start and end differ (seed 002: N > 1 only if they coincide)",
+            )
+        )
     if move.shape is Shape.DMP and move.weights is None:
         out.append(doc.error(path, "missing-weights", f"{_where(path)}: shape dmp needs weights (3 rows)"))
     if move.weights is not None and move.shape is not Shape.DMP:
@@ -237,9 +345,14 @@ def _check_move(move: Move, path: tuple, defined: set[str], doc: Document, actio
 def _check_name(action: Action, doc: Document) -> list[SpecError]:
     stem = Path(doc.path).stem
     if doc.path.endswith((".yaml", ".yml")) and stem != action.name:
-        return [doc.error(("name",), "name-mismatch",
-                          f"name {action.name!r} differs from the file name {stem!r}; they must agree so "
-                          "`secrun run NAME` and the default scene find it")]
+        return [
+            doc.error(
+                ("name",),
+                "name-mismatch",
+                f"name {action.name!r} differs from the file name {stem!r}; they must agree so "
+                "`secrun run NAME` and the default scene find it",
+            )
+        ]
     return []
 
 

@@ -54,13 +54,18 @@ class Move(Model):
     """``move(p_des, P)``: the TCP to a position along a trajectory with parameters P = (W, T, N)."""
 
     kind: ClassVar[str] = "move"
-    to: str | Position = Field(description="a position name (from `positions:` or `home`) or an inline position")
+    to: str | Position = Field(
+        description="a position name (from `positions:` or `home`) or an inline position"
+    )
     shape: Shape = Field(Shape.LINE, description="trajectory shape W")
     duration: float | None = Field(None, gt=0.0, le=120.0, description="T: duration of one repetition [s]")
     repetitions: int = Field(1, ge=1, le=50, description="N: how often the shape is repeated")
     amplitude: float | None = Field(
-        None, gt=0.0, le=0.3, description="size of the shape [m] (circle radius, stroke length); "
-        "a circle defaults to the container's inner radius minus a margin"
+        None,
+        gt=0.0,
+        le=0.3,
+        description="size of the shape [m] (circle radius, stroke length); "
+        "a circle defaults to the container's inner radius minus a margin",
     )
     weights: tuple[tuple[float, ...], tuple[float, ...], tuple[float, ...]] | None = Field(
         None, description="shape dmp only: kernel weights, one row per world axis x, y, z"
@@ -115,7 +120,9 @@ class Open(Model):
     """Open the hand (no object involved)."""
 
     kind: ClassVar[str] = "open"
-    width: float | None = Field(None, gt=0.0, le=0.2, description="opening between the pads [m]; default: full")
+    width: float | None = Field(
+        None, gt=0.0, le=0.2, description="opening between the pads [m]; default: full"
+    )
 
     @property
     def label(self) -> str:

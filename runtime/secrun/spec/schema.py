@@ -50,6 +50,7 @@ def write_all(folder: Path) -> list[Path]:
 def stale(folder: Path) -> list[str]:
     """The schema files in ``folder`` that differ from what the models generate now."""
     return [
-        name for name, model in SCHEMAS.items()
+        name
+        for name, model in SCHEMAS.items()
         if not (folder / name).is_file() or (folder / name).read_text() != render(model, name)
     ]

@@ -115,8 +115,13 @@ def load_text(text: str | bytes, path: str | Path = "<string>") -> Document:
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
         if "single document" in str(exc.context) or "single document" in str(exc.problem):
-            raise SpecError(path, line, col, "multiple-documents",
-                            "file holds more than one YAML document ('---'); put one action per file") from None
+            raise SpecError(
+                path,
+                line,
+                col,
+                "multiple-documents",
+                "file holds more than one YAML document ('---'); put one action per file",
+            ) from None
         raise SpecError(path, line, col, "yaml-syntax", str(exc.problem)) from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
@@ -134,8 +139,13 @@ def load_text(text: str | bytes, path: str | Path = "<string>") -> Document:
     if not isinstance(doc.data, dict):
         mark = _mark(node)
         kind = type(doc.data).__name__ if doc.data is not None else "null"
-        raise SpecError(path, mark.line, mark.col, "not-a-mapping",
-                        f"the document must be a mapping of keys (name:, roles:, ...), not a {kind}")
+        raise SpecError(
+            path,
+            mark.line,
+            mark.col,
+            "not-a-mapping",
+            f"the document must be a mapping of keys (name:, roles:, ...), not a {kind}",
+        )
     return doc
 
 
@@ -174,13 +184,19 @@ class _Builder:
     def build(self, node: Node, path: KeyPath) -> Any:
         self.count += 1
         if self.count > MAX_NODES:
-            raise self._fail(node, "too-large",
-                             f"document expands to more than {MAX_NODES} nodes (an alias bomb?); refusing it")
+            raise self._fail(
+                node,
+                "too-large",
+                f"document expands to more than {MAX_NODES} nodes (an alias bomb?); refusing it",
+            )
         self.doc.values.setdefault(path, _mark(node))
         if node.tag not in _STANDARD_TAGS:
-            raise self._fail(node, "unsafe-tag",
-                             f"tag {node.tag!r} is not allowed; only plain strings, numbers, booleans, null, "
-                             "lists and mappings are (nothing in an action file is ever executed)")
+            raise self._fail(
+                node,
+                "unsafe-tag",
+                f"tag {node.tag!r} is not allowed; only plain strings, numbers, booleans, null, "
+                "lists and mappings are (nothing in an action file is ever executed)",
+            )
         if isinstance(node, ScalarNode):
             return self.loader.construct_object(node, deep=False)
         if isinstance(node, SequenceNode):
@@ -197,9 +213,11 @@ class _Builder:
             key = str(key_node.value)
             if key in out:
                 first = self.doc.keys[(*path, key)]
-                raise self._fail(key_node, "duplicate-key",
-                                 f"key '{dotted((*path, key))}' appears twice (first at line {first.line})")
+                raise self._fail(
+                    key_node,
+                    "duplicate-key",
+                    f"key '{dotted((*path, key))}' appears twice (first at line {first.line})",
+                )
             self.doc.keys[(*path, key)] = _mark(key_node)
             out[key] = self.build(value_node, (*path, key))
         return out
-

@@ -58,10 +58,9 @@ def _real_path(data: Any, loc: tuple[str | int, ...], missing: bool) -> KeyPath:
     node = data
     for i, seg in enumerate(loc):
         last = i == len(loc) - 1
-        if isinstance(node, dict) and isinstance(seg, str) and seg in node:
-            path.append(seg)
-            node = node[seg]
-        elif isinstance(node, list) and isinstance(seg, int) and 0 <= seg < len(node):
+        in_dict = isinstance(node, dict) and isinstance(seg, str) and seg in node
+        in_list = isinstance(node, list) and isinstance(seg, int) and 0 <= seg < len(node)
+        if in_dict or in_list:
             path.append(seg)
             node = node[seg]
         elif last and missing and isinstance(node, dict):
@@ -86,14 +85,20 @@ def _locate(doc: Document, model: type[BaseModel], err: ErrorDetails) -> SpecErr
         choices = ctx.get("expected", "")
         return doc.error(path, "bad-value", f"{where}: {value!r} is not one of {choices}")
     if kind == "unknown_primitive":
-        return doc.error(path, "unknown-primitive",
-                         f"{where}: {_short(value)} is not a primitive; valid: move, exert, open, close, grasp, "
-                         "ungrasp (written as a bare name, or a one-key mapping such as {move: above_obj1})")
+        return doc.error(
+            path,
+            "unknown-primitive",
+            f"{where}: {_short(value)} is not a primitive; valid: move, exert, open, close, grasp, "
+            "ungrasp (written as a bare name, or a one-key mapping such as {move: above_obj1})",
+        )
     if kind == "string_pattern_mismatch":
         pattern = str(ctx.get("pattern", ""))
         if "NTA" in pattern:
-            return doc.error(path, "bad-row", f"{where}: {value!r} is not a SEC row: write N, T or A separated "
-                             "by spaces, e.g. 'N T T T N'")
+            return doc.error(
+                path,
+                "bad-row",
+                f"{where}: {value!r} is not a SEC row: write N, T or A separated by spaces, e.g. 'N T T T N'",
+            )
         return doc.error(path, "bad-name", f"{where}: {value!r} must be lower_snake_case (a-z, 0-9, _)")
     if kind == "value_error":
         message = str(ctx.get("error", err["msg"]))
@@ -163,12 +168,24 @@ def _unwrap(tp: Any, seg: str | int | None, data: Any) -> Any:
         if origin is typing.Union or isinstance(tp, types.UnionType):
             members = [_unwrap(a, seg, data) for a in typing.get_args(tp)]
             models = [m for m in members if isinstance(m, type) and issubclass(m, BaseModel)]
-            keyed = [m for m in models if isinstance(data, dict) and set(data) & {
-                f.alias or n for n, f in m.model_fields.items()}]
+            keyed = [
+                m
+                for m in models
+                if isinstance(data, dict) and set(data) & {f.alias or n for n, f in m.model_fields.items()}
+            ]
             if isinstance(seg, str):
-                keyed = [m for m in models if seg in {f.alias or n for n, f in m.model_fields.items()}] or keyed
-            pick = keyed[0] if keyed else (models[0] if models else next(
-                (m for m in members if m is not type(None) and not _is_scalar(m)), None))
+                keyed = [
+                    m for m in models if seg in {f.alias or n for n, f in m.model_fields.items()}
+                ] or keyed
+            pick = (
+                keyed[0]
+                if keyed
+                else (
+                    models[0]
+                    if models
+                    else next((m for m in members if m is not type(None) and not _is_scalar(m)), None)
+                )
+            )
             return pick
         return tp
 
