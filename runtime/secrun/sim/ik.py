@@ -62,10 +62,13 @@ def _rotation_angle(r_a: np.ndarray, r_b: np.ndarray) -> float:
 
 
 def describe_pose(pos: np.ndarray, rot: np.ndarray) -> str:
-    """``pos (x, y, z) m, tcp z axis (…)``: a pose in words for messages."""
+    """``TCP (x, y, z) m with tool axis (…) and stroke axis (…)``: a pose in words for messages.
+
+    The tool axis (tcp z) says where the gripper points, the stroke axis (tcp y) how it is turned about it.
+    """
     p = ", ".join(f"{v:.3f}" for v in pos)
-    z = ", ".join(f"{v:.2f}" for v in np.asarray(rot)[:, 2])
-    return f"TCP ({p}) m with tool axis ({z})"
+    z, y = (", ".join(f"{v:.2f}" for v in np.asarray(rot)[:, i]) for i in (2, 1))
+    return f"TCP ({p}) m with tool axis ({z}) and stroke axis ({y})"
 
 
 class IK:
@@ -112,6 +115,7 @@ class IK:
         self._fold = float(np.sqrt(upper**2 + fore**2 + 2 * upper * fore * np.cos(elbow_max)))
         data = self.configuration.data
         self._shoulder = data.xpos[body[2]].copy()
+        self._base_rot = data.xmat[self.model.body(BASE_BODY).id].reshape(3, 3).copy()
         self._wrist_to_tcp = float(np.linalg.norm(data.site_xpos[self._site] - data.xpos[body[6]]))
 
     def why_unreachable(self, pos: np.ndarray, rot: np.ndarray) -> str | None:
@@ -192,10 +196,35 @@ class IK:
                 target, the residual in mm and degrees, and the likely reason.
         """
         pos, rot = np.asarray(pos, dtype=float), np.asarray(rot, dtype=float)
-        q = (self.robot.home if q_init is None else np.asarray(q_init, dtype=float)).copy()
-        self.configuration.update(q)
+        q_start = self.robot.home if q_init is None else np.asarray(q_init, dtype=float)
         self._set_target(pos, rot)
-        best = (np.inf, np.inf, q)
+        dp, da, q_best = self._descend(q_start, pos, rot, max_iterations)
+        if (dp > POSITION_TOLERANCE or da > ANGLE_TOLERANCE) and self.why_unreachable(pos, rot) is None:
+            # The QP is local: from a start facing away (a target behind the base) it stalls at a joint
+            # limit although the pose is reachable. Restart from home turned toward the target.
+            for seed in self._seeds_toward(pos):
+                tried = self._descend(seed, pos, rot, max_iterations)
+                if tried[0] + 0.1 * tried[1] < dp + 0.1 * da:
+                    dp, da, q_best = tried
+                if dp <= POSITION_TOLERANCE and da <= ANGLE_TOLERANCE:
+                    break
+        if dp <= POSITION_TOLERANCE and da <= ANGLE_TOLERANCE:
+            return q_best
+        target = describe_pose(pos, rot)
+        raise PrimitiveError(
+            label,
+            f"cannot reach {target}: the closest pose misses by {dp * 1e3:.1f} mm "
+            f"and {np.degrees(da):.1f} deg "
+            f"({self._why(q_best, pos, rot)})",
+            target=target,
+        )
+
+    def _descend(
+        self, q_start: np.ndarray, pos: np.ndarray, rot: np.ndarray, max_iterations: int
+    ) -> tuple[float, float, np.ndarray]:
+        """Gauss-Newton from ``q_start`` toward the current target: best (position, angle residual, q)."""
+        self.configuration.update(q_start)
+        best = (np.inf, np.inf, np.array(q_start, dtype=float))
         for _ in range(max_iterations):
             try:
                 # dt = 1 makes each QP a full Gauss-Newton step; ConfigurationLimit keeps q inside the limits.
@@ -212,17 +241,20 @@ class IK:
                 best = (dp, da, self.configuration.q.copy())
             if dp < 0.05 * POSITION_TOLERANCE and da < 0.05 * ANGLE_TOLERANCE:
                 break
-        dp, da, q_best = best
-        if dp <= POSITION_TOLERANCE and da <= ANGLE_TOLERANCE:
-            return q_best
-        target = describe_pose(pos, rot)
-        raise PrimitiveError(
-            label,
-            f"cannot reach {target}: the closest pose misses by {dp * 1e3:.1f} mm "
-            f"and {np.degrees(da):.1f} deg "
-            f"({self._why(q_best, pos, rot)})",
-            target=target,
-        )
+        return best
+
+    def _seeds_toward(self, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``home`` with joint_a1 turned toward ``pos``, and its mirror image reaching over the shoulder."""
+        d = self._base_rot.T @ (np.asarray(pos) - self._shoulder)
+        azimuth = float(np.arctan2(d[1], d[0]))
+        lower, upper = self.robot.limits.lower, self.robot.limits.upper
+        turned = self.robot.home.copy()
+        turned[0] = azimuth
+        # Negating the three pitch joints (A2, A3, A5) mirrors the arm through the A1 axis.
+        mirrored = turned.copy()
+        mirrored[[1, 3, 5]] *= -1
+        mirrored[0] = np.angle(np.exp(1j * (azimuth + np.pi)))
+        return np.clip(turned, lower, upper), np.clip(mirrored, lower, upper)
 
     def _why(self, q: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> str:
         geometric = self.why_unreachable(pos, rot)

@@ -31,7 +31,10 @@ SCENE_XML: Path = ROBOT_DIR / "scene.xml"
 #: Height of the table top in the world frame [m]; the robot's base plate stands on it.
 TABLE_TOP_Z: float = 0.0
 #: Where objects may stand on the table, relative to the base [m]: x range, y range, maximum height.
-WORKSPACE_X: tuple[float, float] = (0.35, 0.70)
+#: x starts at 0.40 because a top grasp nearer the base folds the elbow (joint_a3, 120 deg) past its limit:
+#: the wrist must stay 0.395 m from the shoulder. Above the far corners the stretched arm (0.79 m) ends the
+#: reach at about 0.2 m height; tests/test_ik.py measures the coverage.
+WORKSPACE_X: tuple[float, float] = (0.40, 0.70)
 WORKSPACE_Y: tuple[float, float] = (-0.35, 0.35)
 WORKSPACE_MAX_HEIGHT: float = 0.25
 
