@@ -119,7 +119,9 @@ class Timing(Model):
         0.5, ge=0.0, le=10.0, description="after a state's outputs end, time to reach the next column [s]"
     )
     timeout: float = Field(60.0, gt=0.0, le=600.0, description="longest time in any one state [s]")
-    timeouts: dict[str, float] = Field(default_factory=dict, description="per-state overrides, e.g. {S3: 90}")
+    timeouts: dict[str, Annotated[float, Field(gt=0.0, le=600.0)]] = Field(
+        default_factory=dict, description="per-state overrides, e.g. {S3: 90}"
+    )
 
 
 class Action(Model):

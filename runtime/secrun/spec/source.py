@@ -24,6 +24,9 @@ KeyPath = tuple[str | int, ...]
 #: reaches it after a few thousand steps and is stopped there, long before it could expand.
 MAX_NODES = 20_000
 MAX_BYTES = 2_000_000
+#: Deepest nesting of lists and mappings; action files need about 6. PyYAML composes recursively, so
+#: without a bound `[[[[...` thousands deep would exhaust Python's stack instead of failing cleanly.
+MAX_DEPTH = 50
 
 _STANDARD_TAGS = {
     "tag:yaml.org,2002:str",
@@ -84,8 +87,29 @@ def dotted(path: KeyPath) -> str:
     return out or "<top>"
 
 
+class _TooDeep(yaml.MarkedYAMLError):
+    """Raised by the composer when nesting exceeds MAX_DEPTH."""
+
+
 class _Loader(yaml.SafeLoader):
-    """SafeLoader whose constructor we only use for scalars with standard tags."""
+    """SafeLoader whose constructor we only use for scalars with standard tags, and whose composer
+    refuses nesting deeper than MAX_DEPTH."""
+
+    def __init__(self, stream: str) -> None:
+        super().__init__(stream)
+        self.depth = 0
+
+    def compose_node(self, parent: Node | None, index: Any) -> Node | None:
+        self.depth += 1
+        try:
+            if self.depth > MAX_DEPTH:
+                raise _TooDeep(
+                    problem=f"nesting deeper than {MAX_DEPTH} levels",
+                    problem_mark=self.peek_event().start_mark,
+                )
+            return super().compose_node(parent, index)
+        finally:
+            self.depth -= 1
 
 
 def load_text(text: str | bytes, path: str | Path = "<string>") -> Document:
@@ -111,6 +135,10 @@ def load_text(text: str | bytes, path: str | Path = "<string>") -> Document:
     loader = _Loader(text)
     try:
         node = loader.get_single_node()
+    except _TooDeep as exc:
+        mark = exc.problem_mark
+        line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+        raise SpecError(path, line, col, "too-deep", f"{exc.problem}; action files need a handful") from None
     except yaml.composer.ComposerError as exc:
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
@@ -176,6 +204,8 @@ class _Builder:
         self.doc = doc
         self.loader = loader
         self.count = 0
+        # The collections being built right now: meeting one again means an alias loops back into itself.
+        self.open: set[int] = set()
 
     def _fail(self, node: Node, code: str, message: str) -> SpecError:
         mark = _mark(node)
@@ -183,6 +213,9 @@ class _Builder:
 
     def build(self, node: Node, path: KeyPath) -> Any:
         self.count += 1
+        if len(path) > MAX_DEPTH:
+            # Aliases can nest already-nested nodes, so the expanded tree can be deeper than the text.
+            raise self._fail(node, "too-deep", f"aliases expand to nesting deeper than {MAX_DEPTH} levels")
         if self.count > MAX_NODES:
             raise self._fail(
                 node,
@@ -199,10 +232,20 @@ class _Builder:
             )
         if isinstance(node, ScalarNode):
             return self.loader.construct_object(node, deep=False)
-        if isinstance(node, SequenceNode):
-            return [self.build(item, (*path, i)) for i, item in enumerate(node.value)]
-        assert isinstance(node, MappingNode)
-        return self._mapping(node, path)
+        if id(node) in self.open:
+            raise self._fail(
+                node,
+                "recursive-alias",
+                "an alias refers to a node that contains it: the value would be infinite",
+            )
+        self.open.add(id(node))
+        try:
+            if isinstance(node, SequenceNode):
+                return [self.build(item, (*path, i)) for i, item in enumerate(node.value)]
+            assert isinstance(node, MappingNode)
+            return self._mapping(node, path)
+        finally:
+            self.open.discard(id(node))
 
     def _mapping(self, node: MappingNode, path: KeyPath) -> dict[str, Any]:
         out: dict[str, Any] = {}
