@@ -13,6 +13,7 @@ from pathlib import Path
 from secrun.spec import lint_file
 
 _SUFFIXES = (".yaml", ".yml")
+UNREADABLE = "unreadable"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -62,4 +63,7 @@ def run(args: argparse.Namespace) -> int:
         bad = len({f.path for f in findings})
         summary = f"{len(files)} file(s) checked, {len(findings)} finding(s) in {bad} file(s)"
         print(summary, file=sys.stderr)
+    # A file that cannot be read was never checked: that is bad input (2), not a finding (1).
+    if any(f.code == UNREADABLE for f in findings):
+        return 2
     return 1 if findings else 0
