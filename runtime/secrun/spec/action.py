@@ -9,10 +9,10 @@ from __future__ import annotations
 import re
 from typing import Annotated, NamedTuple
 
-from pydantic import AfterValidator, Field, field_validator
+from pydantic import AfterValidator, Field
 
 from secrun.spec.base import Model
-from secrun.spec.positions import BUILTIN_POSITIONS, Position
+from secrun.spec.positions import Position
 from secrun.spec.primitives import OutputItem, Primitive, primitive_of
 from secrun.spec.vocabulary import PAIR_NAMES, Capability, RelationType, RelationValue, Role, Sensor
 
@@ -142,14 +142,6 @@ class Action(Model):
     retry: int = Field(
         0, ge=0, le=10, description="re-runs of a state's outputs after a postcondition failure"
     )
-
-    @field_validator("positions")
-    @classmethod
-    def _no_builtin_names(cls, value: dict[str, Position]) -> dict[str, Position]:
-        for name in value:
-            if name in BUILTIN_POSITIONS:
-                raise ValueError(f"'{name}' is built in and cannot be redefined")
-        return value
 
     @property
     def n_states(self) -> int:

@@ -44,6 +44,7 @@ def lint_action(action: Action, doc: Document) -> list[SpecError]:
         findings += _check_start(action, doc)
         findings += _check_states(action, doc)
     findings += _check_roles(action, doc)
+    findings += _check_positions(action, doc)
     findings += _check_sensors(action, doc)
     findings += _check_primitives(action, doc)
     findings += _check_name(action, doc)
@@ -75,6 +76,7 @@ def _check_rows(action: Action, doc: Document) -> list[SpecError]:
                 ("sec",),
                 "too-few-columns",
                 f"the SEC has {m} column; an action needs at least 2 (a start and an end)",
+                key=True,
             )
         )
     return out
@@ -116,6 +118,7 @@ def _check_columns(action: Action, doc: Document) -> list[SpecError]:
                     f"column S{c + 1} equals S{c} on every watched (non-dont_care) row: the machine "
                     "could never tell the two states apart; merge them or add the relation "
                     "that changes",
+                    key=True,
                 )
             )
     return out
@@ -142,7 +145,7 @@ def _check_start(action: Action, doc: Document) -> list[SpecError]:
         if all(first[r] is N for r in rows):
             out.append(
                 doc.error(
-                    ("sec",),
+                    _row_path(rows[-1]),
                     "cannot-start",
                     f"in S1 {role.value} touches neither the place nor the other object "
                     f"({', '.join(pair_label(r) for r in rows)} are N): it would float; "
@@ -203,6 +206,20 @@ def _check_roles(action: Action, doc: Document) -> list[SpecError]:
     return out
 
 
+def _check_positions(action: Action, doc: Document) -> list[SpecError]:
+    return [
+        doc.error(
+            ("positions", name),
+            "builtin-position",
+            f"positions.{name}: '{name}' is built in (the robot's home pose) and cannot be redefined; "
+            "choose another name",
+            key=True,
+        )
+        for name in action.positions
+        if name in BUILTIN_POSITIONS
+    ]
+
+
 def _check_sensors(action: Action, doc: Document) -> list[SpecError]:
     out = []
     for row, spec in enumerate(action.relations.rows()):
@@ -252,6 +269,7 @@ def _check_states(action: Action, doc: Document) -> list[SpecError]:
                     "missing-output",
                     f"states.S{index} is missing or empty: every state but the last needs "
                     f"primitives that bring the scene from column S{index} to S{index + 1}",
+                    key=True,
                 )
             )
     for key in action.timing.timeouts:

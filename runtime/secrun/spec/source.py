@@ -39,6 +39,10 @@ _STANDARD_TAGS = {
 }
 
 
+#: YAML 1.1 turns an unquoted 2026-12-14 into a date; no action field is a date, so say so plainly.
+_TIMESTAMP = "tag:yaml.org,2002:timestamp"
+
+
 @dataclass(frozen=True)
 class Mark:
     """A 1-based position in a source file."""
@@ -223,6 +227,10 @@ class _Builder:
                 f"document expands to more than {MAX_NODES} nodes (an alias bomb?); refusing it",
             )
         self.doc.values.setdefault(path, _mark(node))
+        if node.tag == _TIMESTAMP:
+            raise self._fail(
+                node, "bad-type", f"{node.value!r} reads as a date or time; quote it if it is text"
+            )
         if node.tag not in _STANDARD_TAGS:
             raise self._fail(
                 node,

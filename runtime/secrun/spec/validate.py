@@ -49,7 +49,10 @@ def problems_or_model(doc: Document, model: type[M]) -> M | list[SpecError]:
         for err in exc.errors(include_url=False):
             located = _locate(doc, model, err)
             found.setdefault((located.line, located.col, located.code, located.message), located)
-        return [found[k] for k in sorted(found)]
+        # A value that fails a union fails each member; "expected a list" from the member it never meant to
+        # be says less than the member's own complaint ("'grabbable' is not one of ..."), so drop it.
+        nodes = {(line, col) for line, col, code, _ in found if code != "bad-type"}
+        return [found[k] for k in sorted(found) if k[2] != "bad-type" or k[:2] not in nodes]
 
 
 def _real_path(data: Any, loc: tuple[str | int, ...], missing: bool) -> KeyPath:
@@ -74,9 +77,18 @@ def _locate(doc: Document, model: type[BaseModel], err: ErrorDetails) -> SpecErr
     value = _value_at(doc.data, path)
     where = dotted(path)
     ctx = err.get("ctx") or {}
+    if kind == "missing" and isinstance(err["loc"][-1], int) and isinstance(value, list):
+        # A fixed-length list ([type, sensor], an [x, y, z] offset) that is too short.
+        return doc.error(
+            path,
+            "bad-length",
+            f"{where}: {_short(value)} has {len(value)} item(s); item {err['loc'][-1] + 1} is missing",
+        )
     if kind == "missing":
         parent = path[:-1]
-        return doc.error(parent, "missing-key", f"{dotted(parent)}: required key '{path[-1]}' is missing")
+        return doc.error(
+            parent, "missing-key", f"{dotted(parent)}: required key '{path[-1]}' is missing", key=bool(parent)
+        )
     if kind == "extra_forbidden":
         known = _known_keys(model, path[:-1], doc.data)
         hint = f"; valid keys: {', '.join(known)}" if known else ""
@@ -109,7 +121,8 @@ def _locate(doc: Document, model: type[BaseModel], err: ErrorDetails) -> SpecErr
         if kind in (f"{word}_type", f"{word}_parsing", f"{word}_from_float"):
             return doc.error(path, "bad-type", f"{where}: expected {phrase}, got {_short(value)}")
     if kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal", "finite_number"):
-        return doc.error(path, "out-of-range", f"{where}: {_short(value)} {err['msg'].lower()}")
+        bound = err["msg"].replace("Input should be", "must be")
+        return doc.error(path, "out-of-range", f"{where}: {_short(value)} is out of range: {bound}")
     return doc.error(path, "bad-value", f"{where}: {err['msg']} (got {_short(value)})")
 
 
