@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import mujoco
@@ -119,3 +120,69 @@ def test_a_model_without_the_gripper_is_a_robot_model_error() -> None:
     spec.delete(spec.sensor("left_touch"))
     with pytest.raises(RobotModelError, match="no sensor named 'left_touch'"):
         Robot(spec.compile())
+
+
+READMES = sorted(ROBOTS.glob("*/README.md"))
+_NUMBER = r"[+−-]?[\d.]+(?:e-?\d+)?"
+
+
+def _float(text: str) -> float:
+    return float(text.strip().replace("−", "-").replace("+", ""))
+
+
+@pytest.mark.parametrize("readme", READMES, ids=_ids(READMES))
+def test_readme_example_runs(readme: Path) -> None:
+    blocks = re.findall(r"```python\n(.*?)```", readme.read_text(), flags=re.S)
+    assert blocks, f"{readme}: no python example"
+    for block in blocks:
+        exec(compile(block, str(readme), "exec"), {})
+
+
+def test_readme_kinematics_table_is_the_model() -> None:
+    readme = (MODEL_XML.parent / "README.md").read_text()
+    rows = re.findall(
+        rf"^\| `(joint_\w+)` \| \w+ \| \S+ → (\S+) \| ({_NUMBER}) \| ([+−][xyz]) "
+        r"\| ±(\d+) \| (\d+) \| (\d+) \|$",
+        readme,
+        flags=re.M,
+    )
+    model, _ = load_scene()
+    robot = Robot(model)
+    assert [r[0] for r in rows] == list(robot.joint_names)
+    for i, (joint, child, offset, axis, limit, velocity, torque) in enumerate(rows):
+        j = model.joint(joint)
+        assert model.body(j.bodyid[0]).name == child
+        assert model.body_pos[j.bodyid[0]] == pytest.approx([0, 0, float(offset)])
+        expected_axis = np.zeros(3)
+        expected_axis["xyz".index(axis[1])] = 1.0 if axis[0] == "+" else -1.0
+        np.testing.assert_array_equal(j.axis, expected_axis)
+        assert np.degrees(robot.limits.upper[i]) == pytest.approx(float(limit), abs=0.01)
+        assert np.degrees(robot.limits.velocity[i]) == pytest.approx(float(velocity), abs=0.01)
+        assert robot.limits.torque[i] == float(torque)
+
+
+def test_readme_mass_table_is_the_model() -> None:
+    readme = (MODEL_XML.parent / "README.md").read_text()
+    rows = re.findall(
+        r"^\| ([\w/]+) \| ([\d.]+)(?: each)? \| \(([^)]+)\) \| ([^|]+) \| ([^|]+) \| [^|]+ \|$",
+        readme,
+        flags=re.M,
+    )
+    model = mujoco.MjModel.from_xml_path(str(MODEL_XML))  # the robot alone: the scene's table has mass too
+    checked = []
+    for names, mass, com, diagonal, iyz in rows:
+        bodies = ["left_finger", "right_finger"] if names == "left/right_finger" else [names]
+        for side, body in zip((1.0, -1.0), bodies, strict=False):
+            b = model.body(body)
+            r = np.zeros(9)
+            mujoco.mju_quat2Mat(r, b.iquat)
+            r = r.reshape(3, 3)
+            inertia = r @ np.diag(b.inertia) @ r.T  # back from MuJoCo's principal axes to the link frame
+            expected = np.diag([_float(v) for v in diagonal.split(",")])
+            expected[1, 2] = expected[2, 1] = _float(iyz)
+            position = [_float(v.replace("±", "+" if side > 0 else "-")) for v in com.split(",")]
+            assert b.mass[0] == pytest.approx(float(mass)), body
+            assert b.ipos == pytest.approx(position), body
+            np.testing.assert_allclose(inertia, expected, atol=1e-9, err_msg=body)
+            checked.append(body)
+    assert sorted(checked) == sorted(model.body(i).name for i in range(model.nbody) if model.body_mass[i] > 0)
