@@ -153,3 +153,12 @@ def test_ik_step_from_outside_the_limits_is_a_primitive_error(robot: Robot, ik: 
     q[1] = np.radians(130)
     with pytest.raises(PrimitiveError, match=r"no IK step toward TCP \("):
         ik.step(q, np.array([0.5, 0.0, 0.1]), tcp_down(), 0.01)
+
+
+def test_solving_from_outside_the_limits_is_a_primitive_error(robot: Robot, ik: IK) -> None:
+    q = robot.home.copy()
+    q[3] = np.radians(125)
+    with pytest.raises(
+        PrimitiveError, match=r"^ik: cannot solve for TCP .* outside the joint limits: joint_a3 = 125"
+    ):
+        ik.solve(np.array([0.5, 0.0, 0.1]), tcp_down(), q_init=q)

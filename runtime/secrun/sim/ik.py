@@ -142,8 +142,8 @@ class IK:
 
     def residual(self, q: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> tuple[float, float]:
         """How far the TCP at ``q`` misses the pose: position [m] and rotation angle [rad]."""
-        p, r = self.tcp_pose(q)
-        return float(np.linalg.norm(p - pos)), _rotation_angle(r, rot)
+        self.configuration.update(q)
+        return self._residual_now(np.asarray(pos), np.asarray(rot))
 
     def _set_target(self, pos: np.ndarray, rot: np.ndarray) -> None:
         self.frame_task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
@@ -187,21 +187,32 @@ class IK:
         Args:
             pos: TCP position in the world [m].
             rot: TCP rotation in the world (use :func:`tcp_down` for a top grasp).
-            q_init: where to start (default ``home``); the result stays near it on the redundant DoF.
+            q_init: where to start (default ``home``); the result stays near it on the redundant DoF. When
+                the descent from there stalls short of a geometrically feasible pose, it restarts from
+                ``home`` turned toward the target and from its mirror image.
             label: the primitive asking, for the error message.
-            max_iterations: Gauss-Newton steps before giving up.
+            max_iterations: Gauss-Newton steps per descent before giving up.
 
         Raises:
-            PrimitiveError: the best configuration still misses by more than 1 mm or 1°; the message names the
-                target, the residual in mm and degrees, and the likely reason.
+            PrimitiveError: ``q_init`` lies outside the joint limits, or the best configuration still misses
+                by more than 1 mm or 1°; the message names the target, the residual in mm and degrees, and
+                the likely reason.
         """
         pos, rot = np.asarray(pos, dtype=float), np.asarray(rot, dtype=float)
         q_start = self.robot.home if q_init is None else np.asarray(q_init, dtype=float)
+        outside = self.robot.limits.violations(q_start)
+        if outside:
+            target = describe_pose(pos, rot)
+            raise PrimitiveError(
+                label,
+                f"cannot solve for {target} from outside the joint limits: " + "; ".join(outside),
+                target,
+            )
         self._set_target(pos, rot)
         dp, da, q_best = self._descend(q_start, pos, rot, max_iterations)
         if (dp > POSITION_TOLERANCE or da > ANGLE_TOLERANCE) and self.why_unreachable(pos, rot) is None:
             # The QP is local: from a start facing away (a target behind the base) it stalls at a joint
-            # limit although the pose is reachable. Restart from home turned toward the target.
+            # limit although the pose is reachable. Restart from home turned toward the target, and mirrored.
             for seed in self._seeds_toward(pos):
                 tried = self._descend(seed, pos, rot, max_iterations)
                 if tried[0] + 0.1 * tried[1] < dp + 0.1 * da:
@@ -224,7 +235,7 @@ class IK:
     ) -> tuple[float, float, np.ndarray]:
         """Gauss-Newton from ``q_start`` toward the current target: best (position, angle residual, q)."""
         self.configuration.update(q_start)
-        best = (np.inf, np.inf, np.array(q_start, dtype=float))
+        best = (*self._residual_now(pos, rot), np.array(q_start, dtype=float))
         for _ in range(max_iterations):
             try:
                 # dt = 1 makes each QP a full Gauss-Newton step; ConfigurationLimit keeps q inside the limits.
@@ -234,14 +245,18 @@ class IK:
             except mink.NoSolutionFound:
                 break
             self.configuration.integrate_inplace(v, 1.0)
-            data = self.configuration.data
-            dp = float(np.linalg.norm(data.site_xpos[self._site] - pos))
-            da = _rotation_angle(data.site_xmat[self._site].reshape(3, 3), rot)
+            dp, da = self._residual_now(pos, rot)
             if dp + 0.1 * da < best[0] + 0.1 * best[1]:
                 best = (dp, da, self.configuration.q.copy())
             if dp < 0.05 * POSITION_TOLERANCE and da < 0.05 * ANGLE_TOLERANCE:
                 break
         return best
+
+    def _residual_now(self, pos: np.ndarray, rot: np.ndarray) -> tuple[float, float]:
+        """Position [m] and angle [rad] by which mink's current configuration misses the pose."""
+        data = self.configuration.data
+        position = float(np.linalg.norm(data.site_xpos[self._site] - pos))
+        return position, _rotation_angle(data.site_xmat[self._site].reshape(3, 3), rot)
 
     def _seeds_toward(self, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``home`` with joint_a1 turned toward ``pos``, and its mirror image reaching over the shoulder."""
