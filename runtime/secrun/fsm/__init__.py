@@ -1,0 +1,31 @@
+"""The fsm layer: an action compiled to a Moore machine, a monitor that names failures, and the executor.
+
+Runs against the :class:`World` protocol, so the same machine drives MuJoCo (``secrun.sim``) or a script
+(``secrun.testing``). Imports only the spec layer.
+"""
+
+from secrun.fsm.events import Event, EventKind, Listener
+from secrun.fsm.executor import Outcome, execute
+from secrun.fsm.failure import Failure, FailureKind, Mismatch
+from secrun.fsm.machine import Machine, check_machine, compile_action, compile_file
+from secrun.fsm.monitor import Monitor
+from secrun.fsm.world import Progress, Relations, World
+
+__all__ = (
+    "Event",
+    "EventKind",
+    "Failure",
+    "FailureKind",
+    "Listener",
+    "Machine",
+    "Mismatch",
+    "Monitor",
+    "Outcome",
+    "Progress",
+    "Relations",
+    "World",
+    "check_machine",
+    "compile_action",
+    "compile_file",
+    "execute",
+)

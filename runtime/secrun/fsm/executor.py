@@ -1,0 +1,253 @@
+"""The executor: runs a machine in a world, one control tick at a time (DESIGN.md §2, §4).
+
+Each tick: ``world.sense()`` → the monitor debounces and checks the relations → f1 decides the state →
+on entering a state, ``world.start(f2(state))`` → ``world.step()``. The lifecycle of one execution:
+
+1. **Start.** The world holds still (``start(())``) until every watched relation has settled; the action
+   starts only if they match S1, else it fails with a precondition failure once the settle window passes.
+2. **Run.** In state i the world runs Y(i). A transition fires as soon as the debounced relations equal
+   column i+1 on every watched row, cutting short whatever of Y(i) still runs (seed 002 eq. (1)).
+   Constant violations and unexpected changes end the run at once. When Y(i) has finished and the settle
+   window passes without reaching column i+1, Y(i) runs again up to ``retry`` times (seed 002 §III's
+   correction), then the run fails with a postcondition failure. A state that lasts longer than its
+   timeout fails with a timeout.
+3. **Finish.** Reaching the final state is success. With ``finish=True`` (the default) the outputs still
+   running when it is reached (``move(home)`` after the ``ungrasp`` that made the transition) play to
+   their end while the monitor keeps watching: undoing the final column then is still a failure.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from secrun.exceptions import PrimitiveError
+from secrun.fsm.events import Event, EventKind, Listener
+from secrun.fsm.failure import Failure
+from secrun.fsm.machine import Machine
+from secrun.fsm.monitor import Monitor
+from secrun.fsm.world import World
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """How an execution ended.
+
+    Attributes:
+        success: True when the final state was reached (and, with ``finish``, its outputs ended cleanly).
+        state: the name of the last state the machine was in.
+        index: its 0-based index.
+        failure: why it failed, or None on success.
+        time: world time at the end [s].
+        events: how many events were emitted.
+        visited: the states entered, in order (a retried state appears once).
+        retries: how many times a state's outputs were re-run.
+    """
+
+    success: bool
+    state: str
+    index: int
+    failure: Failure | None
+    time: float
+    events: int
+    visited: tuple[str, ...]
+    retries: int = 0
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "success": self.success,
+            "state": self.state,
+            "index": self.index,
+            "failure": self.failure.as_dict() if self.failure else None,
+            "time": self.time,
+            "events": self.events,
+            "visited": list(self.visited),
+            "retries": self.retries,
+        }
+
+
+class _Run:
+    """The state of one execution; :func:`execute` is its only user."""
+
+    def __init__(
+        self,
+        machine: Machine,
+        world: World,
+        listener: Listener | None,
+        retry: int,
+        max_time: float | None,
+        names: Mapping[str, str] | None,
+        finish: bool,
+    ) -> None:
+        self.machine, self.world, self.listener = machine, world, listener
+        self.retry, self.finish = retry, finish
+        self.monitor = Monitor(machine, names)
+        self.t0 = world.time
+        self.deadline = self.t0 + max_time if max_time is not None else math.inf
+        self.state = 0
+        self.visited = [machine.states[0]]
+        self.events = 0
+        self.retries = 0
+        self.primitive: str | None = None  # running now
+        self.last_primitive: str | None = None  # the last one that ran in this state
+
+    def emit(self, kind: EventKind, data: dict[str, Any]) -> None:
+        self.events += 1
+        if self.listener is not None:
+            self.listener(
+                Event(kind, self.world.time, self.machine.states[self.state], self.monitor.values, data)
+            )
+
+    def sense(self) -> tuple[int, ...]:
+        changed = self.monitor.observe(self.world.sense())
+        if changed:
+            self.emit(EventKind.RELATIONS, {"rows": list(changed)})
+        return changed
+
+    def start(self, outputs: tuple) -> None:
+        self.end_primitive()
+        self.last_primitive = None
+        self.world.start(outputs)
+
+    def step(self) -> bool:
+        """One world tick; True when the outputs of the last ``start`` have all finished."""
+        progress = self.world.step()
+        if progress.primitive != self.primitive:
+            self.end_primitive()
+            if progress.primitive is not None:
+                self.primitive = self.last_primitive = progress.primitive
+                self.emit(EventKind.PRIMITIVE_START, {"primitive": progress.primitive})
+        return progress.primitive is None
+
+    def end_primitive(self) -> None:
+        if self.primitive is not None:
+            self.emit(EventKind.PRIMITIVE_END, {"primitive": self.primitive})
+            self.primitive = None
+
+    def outcome(self, failure: Failure | None) -> Outcome:
+        self.end_primitive()
+        if failure is not None:
+            self.emit(EventKind.FAILURE, failure.as_dict())
+        success = failure is None and self.state == self.machine.last
+        result = Outcome(
+            success,
+            self.machine.states[self.state],
+            self.state,
+            failure,
+            self.world.time,
+            self.events + 1,
+            tuple(self.visited),
+            self.retries,
+        )
+        self.emit(EventKind.END, result.as_dict())
+        return result
+
+    def precondition(self) -> Failure | None:
+        """Hold still until the watched relations settle; None when they match S1."""
+        machine, monitor, world = self.machine, self.monitor, self.world
+        # Long enough for the debounce to settle, and for objects to come to rest (the settle window).
+        window = max(machine.settle, (machine.debounce + 1) * world.dt)
+        world.start(())
+        while True:
+            self.sense()
+            if monitor.ready and machine.matches(0, monitor.values):
+                return None
+            if world.time - self.t0 >= window:
+                return monitor.precondition(world.time)
+            world.step()
+
+    def run(self) -> Outcome:
+        machine, monitor, world = self.machine, self.monitor, self.world
+        self.emit(EventKind.START, {"action": machine.name, "states": list(machine.states)})
+        try:
+            failure = self.precondition()
+            if failure is None:
+                failure = self.chain()
+        except PrimitiveError as exc:
+            failure = monitor.primitive_error(self.state, world.time, exc)
+        return self.outcome(failure)
+
+    def chain(self) -> Failure | None:
+        machine, monitor, world = self.machine, self.monitor, self.world
+        last, settle, timeouts = machine.last, machine.settle, machine.timeouts
+        self.start(machine.f2(0))
+        entered = world.time
+        finished_at: float | None = None
+        attempts = 0
+        finishing = False
+        while True:
+            if self.sense():
+                state = self.state
+                failure = monitor.violation(state, world.time, self.primitive)
+                if failure is not None:
+                    return failure
+                nxt = machine.f1(state, monitor.values)
+                if nxt != state:
+                    self.emit(
+                        EventKind.TRANSITION,
+                        {
+                            "from": machine.states[state],
+                            "to": machine.states[nxt],
+                            "rows": list(machine.changes(state)),
+                        },
+                    )
+                    self.state = nxt
+                    self.visited.append(machine.states[nxt])
+                    entered, finished_at, attempts = world.time, None, 0
+                    if nxt == last:
+                        if not self.finish or self.primitive is None:
+                            self.start(machine.f2(nxt))
+                            return None
+                        finishing = True
+                    else:
+                        self.start(machine.f2(nxt))
+            now = world.time
+            state = self.state
+            if finished_at is not None and now - finished_at > settle:
+                if attempts >= self.retry:
+                    return monitor.postcondition(state, now, self.last_primitive)
+                attempts += 1
+                self.retries += 1
+                self.emit(EventKind.RETRY, {"attempt": attempts, "primitive": self.last_primitive})
+                self.start(machine.f2(state))
+                finished_at = None
+            if now - entered > timeouts[state]:
+                return monitor.timeout(state, now, self.primitive, timeouts[state])
+            if now >= self.deadline:
+                return monitor.timeout(state, now, self.primitive, self.deadline - self.t0, " (max_time)")
+            if self.step():
+                if finishing:
+                    return None
+                if finished_at is None:
+                    finished_at = world.time
+
+
+def execute(
+    machine: Machine,
+    world: World,
+    *,
+    listener: Listener | None = None,
+    retry: int | None = None,
+    max_time: float | None = None,
+    names: Mapping[str, str] | None = None,
+    finish: bool = True,
+) -> Outcome:
+    """Run ``machine`` in ``world`` until it reaches its final state or fails.
+
+    Args:
+        machine: the compiled action (:func:`secrun.fsm.compile_action`).
+        world: anything with the :class:`secrun.fsm.World` protocol.
+        listener: called with every :class:`Event`, in order (traces, live views).
+        retry: re-runs of a state's outputs after a postcondition failure; default the action's ``retry``.
+        max_time: stop with a timeout after this much world time [s]; default no limit beyond the
+            per-state timeouts.
+        names: noun phrases for the roles in failure sentences, e.g. ``{"obj1": "the cup"}``.
+        finish: let the outputs still running when the final state is reached play to their end.
+
+    Returns:
+        The outcome; a failure is a value, not an exception (only a world's own bugs raise).
+    """
+    run = _Run(machine, world, listener, machine.retry if retry is None else retry, max_time, names, finish)
+    return run.run()

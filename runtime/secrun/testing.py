@@ -1,0 +1,279 @@
+"""A scripted world, to test an action's logic (its machine, monitor and failures) without physics.
+
+:class:`ScriptedWorld` implements the :class:`secrun.fsm.World` protocol from a script instead of MuJoCo:
+the relations it senses come from the script, and each primitive "runs" for a set duration. Two kinds
+of script:
+
+- a **timeline**: segments ``(duration_s, relations)`` played one after the other against the clock,
+  whatever the machine does (the last segment holds forever);
+- **per-state scripts**: what the world shows after the machine starts a state's outputs, so the world
+  *reacts* to the machine as physics would: ``{state_index: [attempt_1_segments, attempt_2_segments, ...]}``
+  (the last attempt's script serves any later retry; a state with no script holds what was shown).
+
+Relations are written as six values, ``"N T T T N N"``, ``"NTTTNN"`` or a tuple of ``RelationValue``.
+
+Typical use, in a user's own test::
+
+    from secrun.fsm import compile_file, execute
+    from secrun.testing import ScriptedWorld
+
+    machine = compile_file("actions/put_on.yaml")
+    assert execute(machine, ScriptedWorld.nominal(machine)).success
+    # The grasp in S1 closes on nothing: R1 never becomes T.
+    stalled = ScriptedWorld.nominal(machine, scripts={0: [[(math.inf, machine.columns[0])]]})
+    outcome = execute(machine, stalled)
+    assert outcome.failure.kind is FailureKind.POSTCONDITION
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+from secrun.exceptions import PrimitiveError, SecrunError
+from secrun.fsm.machine import Machine
+from secrun.fsm.world import Progress, Relations
+from secrun.spec import Primitive, RelationValue
+
+#: Six relation values, in any of the accepted spellings.
+RelationsLike = str | Sequence[RelationValue | str]
+#: ``(duration_s, relations)``: show ``relations`` for ``duration_s`` seconds.
+Segment = tuple[float, RelationsLike]
+
+#: Seconds each primitive runs when no duration is given.
+DEFAULT_DURATION = 0.1
+#: The scripted control period [s]; coarser than MuJoCo's, since nothing here needs physics.
+DEFAULT_DT = 0.01
+
+
+def relations(value: RelationsLike) -> Relations:
+    """Six relation values from ``"N T T T N N"``, ``"NTTTNN"`` or a sequence of values."""
+    items = value.split() if isinstance(value, str) and " " in value.strip() else list(value)
+    try:
+        parsed = tuple(v if isinstance(v, RelationValue) else RelationValue(str(v).strip()) for v in items)
+    except ValueError:
+        raise SecrunError(f"relations {value!r}: each value must be N, T or A") from None
+    if len(parsed) != 6:
+        raise SecrunError(f"relations {value!r}: need six values (R1..R6), got {len(parsed)}")
+    return parsed  # type: ignore[return-value]
+
+
+def column_with(column: RelationsLike, changes: Mapping[int, RelationValue | str]) -> Relations:
+    """``column`` with some rows (0-based) set to other values: a quick way to script a fault."""
+    values = list(relations(column))
+    for row, value in changes.items():
+        values[row] = RelationValue(value)
+    return relations(values)
+
+
+def other_value(*values: RelationValue) -> RelationValue:
+    """A relation value that is none of ``values`` (N, T, A are tried in that order)."""
+    return next(v for v in RelationValue if v not in values)
+
+
+class _Clip:
+    """Segments laid out on a clock: which relations show at a time since the clip began."""
+
+    def __init__(self, segments: Sequence[Segment]) -> None:
+        if not segments:
+            raise SecrunError("a script needs at least one segment")
+        self.ends: list[float] = []
+        self.values: list[Relations] = []
+        end = 0.0
+        for duration, value in segments:
+            if duration < 0 or math.isnan(duration):
+                raise SecrunError(f"segment duration {duration!r}: must be a number of seconds >= 0")
+            end += duration
+            self.ends.append(end)
+            self.values.append(relations(value))
+
+    def at(self, t: float) -> Relations:
+        # A segment covers [start, end); a tiny tolerance keeps tick-aligned boundaries exact.
+        for end, value in zip(self.ends, self.values, strict=True):
+            if t < end - 1e-9:
+                return value
+        return self.values[-1]
+
+
+class ScriptedWorld:
+    """A :class:`secrun.fsm.World` played from a script (see the module docstring).
+
+    Args:
+        timeline: segments played against the clock from time 0; or None to use per-state ``scripts``.
+        scripts: per-state scripts, ``{state_index: [segments of attempt 1, of attempt 2, ...]}``; the
+            segments' clock starts when the state's outputs are started.
+        initial: the relations before any script plays (per-state mode; default: the first column).
+        chain: the outputs of each state, to tell which state a ``start`` is for (per-state mode).
+        durations: seconds per primitive: one number, or a mapping by label (``"move(lifted)"``) or by
+            kind (``"move"``); unlisted primitives take :data:`DEFAULT_DURATION`.
+        failing: primitive labels that raise :class:`PrimitiveError` when they begin, with the message.
+        dt: the control period [s].
+    """
+
+    def __init__(
+        self,
+        timeline: Sequence[Segment] | None = None,
+        *,
+        scripts: Mapping[int, Sequence[Sequence[Segment]]] | None = None,
+        initial: RelationsLike | None = None,
+        chain: Sequence[Sequence[Primitive]] = (),
+        durations: float | Mapping[str, float] = DEFAULT_DURATION,
+        failing: Mapping[str, str] | None = None,
+        dt: float = DEFAULT_DT,
+    ) -> None:
+        if (timeline is None) == (scripts is None):
+            raise SecrunError("give a ScriptedWorld either a timeline or per-state scripts, not both")
+        if not dt > 0:
+            raise SecrunError(f"dt {dt!r}: must be a positive number of seconds")
+        self._dt = dt
+        self._ticks = 0
+        self._timeline = _Clip(timeline) if timeline is not None else None
+        self._scripts = {i: [_Clip(a) for a in attempts] for i, attempts in (scripts or {}).items()}
+        self._chain = [tuple(c) for c in chain]
+        self._durations = durations
+        self._failing = dict(failing or {})
+        self._shown: Relations | None = relations(initial) if initial is not None else None
+        self._clip: _Clip | None = None
+        self._clip_t0 = 0.0
+        self._state = -1
+        self._attempts: dict[int, int] = {}
+        self._queue: list[tuple[str, int]] = []  # (label, ticks) of the outputs being run
+        self._index = 0
+        self._elapsed = 0
+        #: Every ``start`` received, as (time, state index or None, labels): what a test can assert on.
+        self.starts: list[tuple[float, int | None, tuple[str, ...]]] = []
+
+    # -- building -----------------------------------------------------------------------------------------
+
+    @classmethod
+    def nominal(
+        cls,
+        machine: Machine,
+        *,
+        scripts: Mapping[int, Sequence[Sequence[Segment]]] | None = None,
+        initial: RelationsLike | None = None,
+        durations: float | Mapping[str, float] = DEFAULT_DURATION,
+        failing: Mapping[str, str] | None = None,
+        dt: float = DEFAULT_DT,
+    ) -> ScriptedWorld:
+        """A world that follows the SEC: when Y(i) finishes, the relations become column i+1.
+
+        ``scripts`` replaces the nominal script of the states it names (a fault, a stall, a retry).
+        """
+        world = cls(
+            scripts={},
+            initial=initial if initial is not None else machine.columns[0],
+            chain=machine.outputs,
+            durations=durations,
+            failing=failing,
+            dt=dt,
+        )
+        nominal = {
+            i: [[(world.duration_of(machine.outputs[i]), machine.columns[i]), (0.0, machine.columns[i + 1])]]
+            for i in range(machine.last)
+        }
+        world._scripts = {
+            i: [_Clip(a) for a in attempts] for i, attempts in {**nominal, **(scripts or {})}.items()
+        }
+        return world
+
+    @classmethod
+    def replay(
+        cls,
+        machine: Machine,
+        order: Sequence[int] | None = None,
+        *,
+        durations: float | Mapping[str, float] = DEFAULT_DURATION,
+        dt: float = DEFAULT_DT,
+    ) -> ScriptedWorld:
+        """A timeline that shows the SEC's columns one after the other (in ``order``, default as written).
+
+        Each column stays for as long as its state's outputs take plus a margin for the debounce, so
+        replaying the columns in their own order runs the machine to its final state.
+        """
+        order = range(machine.n_states) if order is None else order
+        world = cls(timeline=[(0.0, machine.columns[0])], durations=durations, dt=dt)
+        margin = (machine.debounce + 2) * dt
+        world._timeline = _Clip(
+            [
+                (world.duration_of(machine.outputs[i]) + margin, machine.columns[c])
+                for i, c in enumerate(order)
+            ]
+        )
+        return world
+
+    def duration_of(self, outputs: Sequence[Primitive]) -> float:
+        """How long these outputs take to run here [s] (whole ticks)."""
+        return sum(self._ticks_of(p) for p in outputs) * self._dt
+
+    def _ticks_of(self, primitive: Primitive) -> int:
+        d = self._durations
+        if isinstance(d, Mapping):
+            seconds = d.get(primitive.label, d.get(primitive.kind, DEFAULT_DURATION))
+        else:
+            seconds = d
+        return max(1, math.ceil(seconds / self._dt - 1e-9))
+
+    # -- the World protocol ---------------------------------------------------------------------------------
+
+    @property
+    def time(self) -> float:
+        return self._ticks * self._dt
+
+    @property
+    def dt(self) -> float:
+        return self._dt
+
+    @property
+    def done(self) -> bool:
+        return self._index >= len(self._queue)
+
+    def sense(self) -> Relations:
+        t = self.time
+        if self._timeline is not None:
+            return self._timeline.at(t)
+        if self._clip is not None:
+            self._shown = self._clip.at(t - self._clip_t0)
+        if self._shown is None:
+            raise SecrunError(
+                "a per-state ScriptedWorld needs `initial` relations (or use ScriptedWorld.nominal)"
+            )
+        return self._shown
+
+    def start(self, outputs: Sequence[Primitive]) -> None:
+        outputs = tuple(outputs)
+        self._queue = [(p.label, self._ticks_of(p)) for p in outputs]
+        self._index = 0
+        self._elapsed = 0
+        state = self._state_of(outputs) if outputs else None
+        self.starts.append((self.time, state, tuple(label for label, _ in self._queue)))
+        if state is None or self._timeline is not None:
+            return
+        self.sense()  # freeze what the previous script showed, for states without a script
+        attempt = self._attempts.get(state, 0)
+        self._attempts[state] = attempt + 1
+        self._state = state
+        clips = self._scripts.get(state)
+        self._clip = clips[min(attempt, len(clips) - 1)] if clips else None
+        self._clip_t0 = self.time
+
+    def step(self) -> Progress:
+        self._ticks += 1
+        if self._index < len(self._queue):
+            label, ticks = self._queue[self._index]
+            if self._elapsed == 0 and label in self._failing:
+                raise PrimitiveError(label, self._failing[label])
+            self._elapsed += 1
+            if self._elapsed >= ticks:
+                self._index += 1
+                self._elapsed = 0
+        running = self._queue[self._index][0] if self._index < len(self._queue) else None
+        return Progress(running, self._index)
+
+    def _state_of(self, outputs: tuple[Primitive, ...]) -> int | None:
+        """Which state these outputs belong to: the same object first, else equal outputs nearest ahead."""
+        for i, chain in enumerate(self._chain):
+            if chain is outputs:
+                return i
+        ahead = [self._state + 1, self._state] + list(range(len(self._chain)))
+        return next((i for i in ahead if 0 <= i < len(self._chain) and self._chain[i] == outputs), None)

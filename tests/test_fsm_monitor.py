@@ -1,0 +1,68 @@
+"""The monitor on its own: debouncing raw samples, and which values are failures in which state."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from secrun.fsm import FailureKind, Monitor, compile_file
+from secrun.spec import RelationValue
+from secrun.testing import column_with, relations
+
+N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
+PUT_ON = compile_file(Path(__file__).parents[1] / "actions" / "put_on.yaml")
+
+
+def test_a_value_counts_after_k_consecutive_samples() -> None:
+    monitor = Monitor(PUT_ON)
+    k = PUT_ON.debounce
+    start = PUT_ON.columns[0]
+    for _ in range(k - 1):
+        assert monitor.observe(start) == ()
+        assert not monitor.ready
+    assert monitor.observe(start) == (0, 1, 2, 3, 4, 5)
+    assert monitor.ready and monitor.values == start
+    grasped = column_with(start, {0: T})
+    for _ in range(k - 1):
+        assert monitor.observe(grasped) == ()
+    assert monitor.observe(grasped) == (0,)
+    assert monitor.values[0] is T
+
+
+def test_an_interrupted_run_of_samples_starts_counting_again() -> None:
+    monitor = Monitor(PUT_ON)
+    k = PUT_ON.debounce
+    start = PUT_ON.columns[0]
+    for _ in range(k):
+        monitor.observe(start)
+    grasped = column_with(start, {0: T})
+    for _ in range(k - 1):
+        monitor.observe(grasped)
+    monitor.observe(start)  # one sample back: the count of T starts over
+    for _ in range(k - 1):
+        assert monitor.observe(grasped) == ()
+    assert monitor.observe(grasped) == (0,)
+
+
+@pytest.mark.parametrize("spelling", ["N N N N T T", "NNNNTT", ["N", "N", "N", "N", "T", "T"]])
+def test_relations_accept_every_spelling(spelling: object) -> None:
+    assert relations(spelling) == (N, N, N, N, T, T)
+
+
+def test_violations_depend_on_the_state() -> None:
+    monitor = Monitor(PUT_ON, names={"obj1": "the cup"})
+    # In S2 the cup is held and on the table; its leaving the table (column S3) is allowed.
+    lifted = PUT_ON.columns[2]
+    for _ in range(PUT_ON.debounce):
+        monitor.observe(lifted)
+    assert monitor.violation(1, 0.0, None) is None
+    # The same values in S1 are an unexpected change: R5 may not leave the table before the grasp.
+    failure = monitor.violation(0, 1.5, "grasp")
+    assert failure.kind is FailureKind.UNEXPECTED_CHANGE and failure.mismatches[0].row == 4
+    assert failure.time == 1.5 and failure.primitive == "grasp" and failure.state == "S1"
+    # The bucket off the table is a constant violation anywhere.
+    for _ in range(PUT_ON.debounce):
+        monitor.observe(column_with(lifted, {5: N}))
+    for state in range(PUT_ON.n_states):
+        assert monitor.violation(state, 0.0, None).kind is FailureKind.CONSTANT_VIOLATION
