@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import textwrap
 from pathlib import Path
 
 import pytest
 
+import secrun.testing
 from secrun.fsm import EventKind, FailureKind, Machine, compile_file, execute
 from secrun.spec import RelationValue
 from secrun.testing import ScriptedWorld, column_with, other_value
@@ -297,3 +299,12 @@ def test_failure_sentence_names_the_slip() -> None:
         "observed": "N",
         "sensor": "tactile",
     }
+
+
+def test_the_documented_example_of_secrun_testing_runs(monkeypatch: pytest.MonkeyPatch) -> None:
+    doc = secrun.testing.__doc__
+    example = doc[doc.index("::\n") + 3 :]
+    monkeypatch.chdir(Path(__file__).parents[1])
+    exec(compile(textwrap.dedent(example), "secrun.testing example", "exec"), {})
+    for name in secrun.testing.__all__:
+        assert getattr(secrun.testing, name) is not None

@@ -14,15 +14,18 @@ Relations are written as six values, ``"N T T T N N"``, ``"NTTTNN"`` or a tuple 
 
 Typical use, in a user's own test::
 
-    from secrun.fsm import compile_file, execute
+    import math
+
+    from secrun.fsm import FailureKind, compile_file, execute
     from secrun.testing import ScriptedWorld
 
     machine = compile_file("actions/put_on.yaml")
     assert execute(machine, ScriptedWorld.nominal(machine)).success
-    # The grasp in S1 closes on nothing: R1 never becomes T.
+    # The grasp in S1 closes on nothing: R1 never becomes T, and the failure says so.
     stalled = ScriptedWorld.nominal(machine, scripts={0: [[(math.inf, machine.columns[0])]]})
     outcome = execute(machine, stalled)
     assert outcome.failure.kind is FailureKind.POSTCONDITION
+    assert outcome.failure.mismatches[0].label == "R1 r(tool,obj1)"
 """
 
 from __future__ import annotations
@@ -34,6 +37,18 @@ from secrun.exceptions import PrimitiveError, SecrunError
 from secrun.fsm.machine import Machine
 from secrun.fsm.world import Progress, Relations
 from secrun.spec import Primitive, RelationValue
+
+__all__ = (
+    "DEFAULT_DT",
+    "DEFAULT_DURATION",
+    "RelationsLike",
+    "ScriptedWorld",
+    "Segment",
+    "column_with",
+    "duration_of",
+    "other_value",
+    "relations",
+)
 
 #: Six relation values, in any of the accepted spellings.
 RelationsLike = str | Sequence[RelationValue | str]
@@ -69,6 +84,24 @@ def column_with(column: RelationsLike, changes: Mapping[int, RelationValue | str
 def other_value(*values: RelationValue) -> RelationValue:
     """A relation value that is none of ``values`` (N, T, A are tried in that order)."""
     return next(v for v in RelationValue if v not in values)
+
+
+def _ticks(primitive: Primitive, durations: float | Mapping[str, float], dt: float) -> int:
+    """Whole control ticks a primitive runs (at least one)."""
+    if isinstance(durations, Mapping):
+        seconds = durations.get(primitive.label, durations.get(primitive.kind, DEFAULT_DURATION))
+    else:
+        seconds = durations
+    return max(1, math.ceil(seconds / dt - 1e-9))
+
+
+def duration_of(
+    outputs: Sequence[Primitive],
+    durations: float | Mapping[str, float] = DEFAULT_DURATION,
+    dt: float = DEFAULT_DT,
+) -> float:
+    """How long a scripted world takes to run ``outputs`` [s] (whole ticks)."""
+    return sum(_ticks(p, durations, dt) for p in outputs) * dt
 
 
 class _Clip:
@@ -160,22 +193,19 @@ class ScriptedWorld:
 
         ``scripts`` replaces the nominal script of the states it names (a fault, a stall, a retry).
         """
-        world = cls(
-            scripts={},
-            initial=initial if initial is not None else machine.columns[0],
+        cols = machine.columns
+        nominal = {
+            i: [[(duration_of(machine.outputs[i], durations, dt), cols[i]), (0.0, cols[i + 1])]]
+            for i in range(machine.last)
+        }
+        return cls(
+            scripts={**nominal, **(scripts or {})},
+            initial=initial if initial is not None else cols[0],
             chain=machine.outputs,
             durations=durations,
             failing=failing,
             dt=dt,
         )
-        nominal = {
-            i: [[(world.duration_of(machine.outputs[i]), machine.columns[i]), (0.0, machine.columns[i + 1])]]
-            for i in range(machine.last)
-        }
-        world._scripts = {
-            i: [_Clip(a) for a in attempts] for i, attempts in {**nominal, **(scripts or {})}.items()
-        }
-        return world
 
     @classmethod
     def replay(
@@ -192,27 +222,12 @@ class ScriptedWorld:
         replaying the columns in their own order runs the machine to its final state.
         """
         order = range(machine.n_states) if order is None else order
-        world = cls(timeline=[(0.0, machine.columns[0])], durations=durations, dt=dt)
         margin = (machine.debounce + 2) * dt
-        world._timeline = _Clip(
-            [
-                (world.duration_of(machine.outputs[i]) + margin, machine.columns[c])
-                for i, c in enumerate(order)
-            ]
-        )
-        return world
-
-    def duration_of(self, outputs: Sequence[Primitive]) -> float:
-        """How long these outputs take to run here [s] (whole ticks)."""
-        return sum(self._ticks_of(p) for p in outputs) * self._dt
-
-    def _ticks_of(self, primitive: Primitive) -> int:
-        d = self._durations
-        if isinstance(d, Mapping):
-            seconds = d.get(primitive.label, d.get(primitive.kind, DEFAULT_DURATION))
-        else:
-            seconds = d
-        return max(1, math.ceil(seconds / self._dt - 1e-9))
+        timeline = [
+            (duration_of(machine.outputs[i], durations, dt) + margin, machine.columns[c])
+            for i, c in enumerate(order)
+        ]
+        return cls(timeline=timeline, durations=durations, dt=dt)
 
     # -- the World protocol ---------------------------------------------------------------------------------
 
@@ -242,7 +257,7 @@ class ScriptedWorld:
 
     def start(self, outputs: Sequence[Primitive]) -> None:
         outputs = tuple(outputs)
-        self._queue = [(p.label, self._ticks_of(p)) for p in outputs]
+        self._queue = [(p.label, _ticks(p, self._durations, self._dt)) for p in outputs]
         self._index = 0
         self._elapsed = 0
         state = self._state_of(outputs) if outputs else None
