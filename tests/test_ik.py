@@ -155,10 +155,8 @@ def test_ik_step_from_outside_the_limits_is_a_primitive_error(robot: Robot, ik: 
         ik.step(q, np.array([0.5, 0.0, 0.1]), tcp_down(), 0.01)
 
 
-def test_solving_from_outside_the_limits_is_a_primitive_error(robot: Robot, ik: IK) -> None:
+def test_a_start_outside_the_limits_still_gives_a_solution_inside(robot: Robot, ik: IK) -> None:
     q = robot.home.copy()
-    q[3] = np.radians(125)
-    with pytest.raises(
-        PrimitiveError, match=r"^ik: cannot solve for TCP .* outside the joint limits: joint_a3 = 125"
-    ):
-        ik.solve(np.array([0.5, 0.0, 0.1]), tcp_down(), q_init=q)
+    q[3] = np.radians(125)  # joint_a3 limit 120 deg: q_init is only a seed
+    solution = ik.solve(np.array([0.5, 0.0, 0.1]), tcp_down(), q_init=q)
+    assert not robot.limits.violations(solution)

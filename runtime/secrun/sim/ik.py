@@ -187,27 +187,21 @@ class IK:
         Args:
             pos: TCP position in the world [m].
             rot: TCP rotation in the world (use :func:`tcp_down` for a top grasp).
-            q_init: where to start (default ``home``); the result stays near it on the redundant DoF. When
-                the descent from there stalls short of a geometrically feasible pose, it restarts from
-                ``home`` turned toward the target and from its mirror image.
+            q_init: where to start (default ``home``, clipped into the joint limits); the result stays near it
+                on the redundant DoF. When the descent from there stalls short of a geometrically feasible
+                pose, it restarts from ``home`` turned toward the target and from its mirror image.
             label: the primitive asking, for the error message.
             max_iterations: Gauss-Newton steps per descent before giving up.
 
         Raises:
-            PrimitiveError: ``q_init`` lies outside the joint limits, or the best configuration still misses
-                by more than 1 mm or 1°; the message names the target, the residual in mm and degrees, and
-                the likely reason.
+            PrimitiveError: the best configuration still misses by more than 1 mm or 1°; the message names the
+                target, the residual in mm and degrees, and the likely reason.
         """
         pos, rot = np.asarray(pos, dtype=float), np.asarray(rot, dtype=float)
         q_start = self.robot.home if q_init is None else np.asarray(q_init, dtype=float)
-        outside = self.robot.limits.violations(q_start)
-        if outside:
-            target = describe_pose(pos, rot)
-            raise PrimitiveError(
-                label,
-                f"cannot solve for {target} from outside the joint limits: " + "; ".join(outside),
-                target,
-            )
+        # Only a seed: clip it, since ConfigurationLimit has no solution from outside the limits (a measured
+        # q may sit a hair past one).
+        q_start = np.clip(q_start, self.robot.limits.lower, self.robot.limits.upper)
         self._set_target(pos, rot)
         dp, da, q_best = self._descend(q_start, pos, rot, max_iterations)
         if (dp > POSITION_TOLERANCE or da > ANGLE_TOLERANCE) and self.why_unreachable(pos, rot) is None:
