@@ -1,0 +1,22 @@
+# expect: missing-key 3:1 required key 'sec' is missing
+# fault: no sec: at all
+name: error_missing_key
+description: A valid action with one fault.
+roles: {tool: hand, obj1: graspable, obj2: support, place: surface}
+relations:
+  tool-obj1:  [variable,  tactile]
+  tool-obj2:  [dont_care, vision]
+  tool-place: [dont_care, force]
+  obj1-obj2:  [variable,  vision]
+  obj1-place: [variable,  vision]
+  obj2-place: [constant,  vision]
+positions:
+  above_obj1: {over: obj1, height: 0.10}
+  grasp_obj1: {at: obj1}
+  lifted:     {at: obj1, height: 0.15}
+  onto_obj2:  {onto: obj2}
+states:
+  S1: [open, {move: above_obj1}, {move: grasp_obj1}, grasp]
+  S2: [{move: lifted}]
+  S3: [{move: onto_obj2}]
+  S4: [ungrasp, {move: home}]

@@ -1,0 +1,89 @@
+"""Every fixture in tests/data/invalid/ fails with exactly the located finding its first line expects.
+
+A fixture opens with ``# expect: CODE LINE:COL MESSAGE-FRAGMENT`` and ``# fault: what is wrong``; adding a
+file adds its tests. The fixture's ``name`` is its stem, so the fault is the only finding.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+from secrun.exceptions import SpecError
+from secrun.paths import ACTIONS
+from secrun.spec import lint_file, load_action
+
+INVALID = Path(__file__).parent / "data" / "invalid"
+FIXTURES = sorted(INVALID.glob("*.y*ml"))
+_EXPECT = re.compile(rb"^# expect: (?P<code>[a-z-]+) (?P<line>\d+):(?P<col>\d+) (?P<fragment>.+?)\r?$")
+
+
+@dataclass(frozen=True)
+class Expectation:
+    code: str
+    line: int
+    col: int
+    fragment: str
+
+
+def expectation(path: Path) -> Expectation | None:
+    """The expectation in the fixture's first line, or None when it has none."""
+    first = path.read_bytes().split(b"\n", 1)[0]
+    match = _EXPECT.match(first)
+    if match is None:
+        return None
+    return Expectation(
+        match["code"].decode(), int(match["line"]), int(match["col"]), match["fragment"].decode()
+    )
+
+
+def test_at_least_30_distinct_faults() -> None:
+    assert len(FIXTURES) >= 30, f"only {len(FIXTURES)} fixtures in {INVALID}"
+
+
+@pytest.mark.parametrize("path", FIXTURES, ids=[p.stem for p in FIXTURES])
+def test_fixture_has_an_expectation(path: Path) -> None:
+    assert re.fullmatch(r"error_[a-z0-9_]+", path.stem), f"{path.name}: name it error_<reason>.yaml"
+    assert expectation(path) is not None, (
+        f"{path.name}: the first line must be '# expect: CODE LINE:COL MESSAGE-FRAGMENT'"
+    )
+
+
+@pytest.mark.parametrize("path", FIXTURES, ids=[p.stem for p in FIXTURES])
+def test_fixture_fails_with_its_located_finding(path: Path) -> None:
+    expected = expectation(path)
+    assert expected is not None
+    findings = lint_file(path)
+    assert [f.code for f in findings] == [expected.code], "\n".join(map(str, findings))
+    (finding,) = findings
+    assert (finding.line, finding.col) == (expected.line, expected.col), str(finding)
+    assert expected.fragment in finding.message, str(finding)
+    assert str(finding).startswith(f"{path}:{expected.line}:{expected.col}: {expected.code}: ")
+
+
+@pytest.mark.parametrize("path", FIXTURES, ids=[p.stem for p in FIXTURES])
+def test_load_action_raises_the_same_located_error(path: Path) -> None:
+    expected = expectation(path)
+    assert expected is not None
+    with pytest.raises(SpecError, match=re.escape(expected.fragment)) as info:
+        load_action(path)
+    assert (info.value.code, info.value.line, info.value.col) == (expected.code, expected.line, expected.col)
+
+
+def _documented_codes() -> set[str]:
+    """The codes listed in section 10 of the authoring guide (table rows that start with a code)."""
+    guide = (ACTIONS / "README.md").read_text()
+    section = guide.split("## 10.", 1)[1].split("\n## ", 1)[0]
+    return set(re.findall(r"^\| `([a-z-]+)` \|", section, flags=re.MULTILINE))
+
+
+def test_every_documented_code_has_a_fixture() -> None:
+    documented = _documented_codes()
+    assert len(documented) > 30
+    covered = {e.code for p in FIXTURES if (e := expectation(p))}
+    # An unreadable file cannot be committed; tests/test_cli_lint.py checks that code.
+    assert documented - covered - {"unreadable"} == set()
+    assert covered - documented == set(), "a code the fixtures produce is missing from actions/README.md"
