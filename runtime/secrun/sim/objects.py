@@ -29,6 +29,8 @@ class SceneObject:
         inner_radius: a container's inner radius [m] (stirring), else None.
         held: True for a tool that starts in the hand.
         visual_geoms: geoms the camera's ray casts count as seeing this object.
+        kind: what the scene file calls it: box | cylinder | sphere | cover | container | content | hand |
+            table (``shape`` is its outer form: a cover or container is a "cylinder", content too).
     """
 
     role: Role
@@ -41,6 +43,7 @@ class SceneObject:
     inner_radius: float | None = None
     held: bool = False
     visual_geoms: tuple[int, ...] = field(default=())
+    kind: str = ""
 
     def position(self, data: mujoco.MjData) -> np.ndarray:
         """Centre of its body in world coordinates [m]."""

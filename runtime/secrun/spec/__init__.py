@@ -24,6 +24,19 @@ from secrun.spec.primitives import (
     Ungrasp,
     primitive_of,
 )
+from secrun.spec.scene import (
+    Camera,
+    Objects,
+    ObjectShape,
+    ObjectSpec,
+    Pose,
+    Randomize,
+    RobotBase,
+    Scene,
+    Variation,
+    check_scene,
+    load_scene_file,
+)
 from secrun.spec.source import Document, load_file, load_text
 from secrun.spec.validate import validate
 from secrun.spec.vocabulary import (
@@ -54,6 +67,17 @@ def load_action(path: str | Path, *, lint: bool = True) -> Action:
 
 
 __all__ = (
+    "Camera",
+    "ObjectShape",
+    "ObjectSpec",
+    "Objects",
+    "Pose",
+    "Randomize",
+    "RobotBase",
+    "Scene",
+    "Variation",
+    "check_scene",
+    "load_scene_file",
     "BUILTIN_POSITIONS",
     "PAIRS",
     "PAIR_NAMES",

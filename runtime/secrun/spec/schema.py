@@ -9,9 +9,10 @@ from typing import Any
 from pydantic import BaseModel
 
 from secrun.spec.action import Action
+from secrun.spec.scene import Scene
 
 #: Each schema file and the model it is generated from.
-SCHEMAS: dict[str, type[BaseModel]] = {"action.schema.json": Action}
+SCHEMAS: dict[str, type[BaseModel]] = {"action.schema.json": Action, "scene.schema.json": Scene}
 
 
 def register(filename: str, model: type[BaseModel]) -> None:
