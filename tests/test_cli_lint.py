@@ -1,0 +1,124 @@
+"""`secrun lint` end to end, through the installed console script: exit codes, output, safety."""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from secrun.paths import ACTIONS, ROOT
+from secrun.spec import lint_file
+
+INVALID = Path(__file__).parent / "data" / "invalid"
+FIXTURES = sorted(INVALID.glob("*.y*ml"))
+LOCATED = re.compile(r"^(?P<path>.+?):(?P<line>\d+):(?P<col>\d+): (?P<code>[a-z-]+): (?P<message>.+)$")
+
+
+def _secrun() -> str:
+    """The console script installed beside this interpreter (the venv's), else the one on PATH."""
+    beside = Path(sys.executable).parent / "secrun"
+    found = str(beside) if beside.is_file() else shutil.which("secrun")
+    assert found, "the secrun console script is not installed"
+    return found
+
+
+def lint(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [_secrun(), "lint", *args], cwd=cwd, capture_output=True, text=True, timeout=120, check=False
+    )
+
+
+def test_the_library_lints_clean() -> None:
+    result = lint(str(ACTIONS))
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert result.stdout == ""
+    assert "0 finding(s)" in result.stderr
+
+
+def test_invalid_fixtures_give_one_located_line_per_fault() -> None:
+    result = lint(str(INVALID))
+    assert result.returncode == 1, result.stderr
+    lines = result.stdout.splitlines()
+    assert len(lines) == len(FIXTURES), result.stdout
+    located = [LOCATED.match(line) for line in lines]
+    assert all(located), [line for line, m in zip(lines, located, strict=True) if not m]
+    assert sorted(Path(m["path"]).name for m in located if m) == sorted(p.name for p in FIXTURES)
+    assert "Traceback" not in result.stderr
+
+
+def test_json_format() -> None:
+    result = lint("--format", "json", str(INVALID))
+    assert result.returncode == 1
+    report = json.loads(result.stdout)
+    assert report["files"] == len(FIXTURES)
+    assert len(report["findings"]) == len(FIXTURES)
+    first = report["findings"][0]
+    assert set(first) == {"path", "line", "col", "code", "message"}
+    assert isinstance(first["line"], int) and first["line"] >= 1
+    clean = json.loads(lint("--format", "json", str(ACTIONS)).stdout)
+    assert clean["findings"] == [] and clean["files"] >= 10
+
+
+def test_missing_path_exits_2_with_one_line() -> None:
+    result = lint(str(ACTIONS / "no_such_action.yaml"))
+    assert result.returncode == 2
+    assert result.stdout == ""
+    assert result.stderr.strip().count("\n") == 0
+    assert "no_such_action.yaml: no such file or directory" in result.stderr
+
+
+def test_no_path_is_a_usage_error() -> None:
+    result = lint()
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+
+
+def test_bad_format_is_a_usage_error() -> None:
+    result = lint("--format", "xml", str(ACTIONS))
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+
+
+@pytest.mark.skipif(not Path("/proc/self/mem").is_file(), reason="needs a file that cannot be read")
+def test_unreadable_file_exits_2() -> None:
+    # /proc/self/mem is a regular file whose plain read fails (EIO), even for root.
+    result = lint("/proc/self/mem")
+    assert result.returncode == 2
+    assert "unreadable" in result.stdout
+
+
+def test_python_tag_runs_nothing(tmp_path: Path) -> None:
+    shutil.copy(INVALID / "error_python_tag.yaml", tmp_path)
+    result = lint("error_python_tag.yaml", cwd=tmp_path)
+    assert result.returncode == 1
+    assert "unsafe-tag" in result.stdout
+    assert not (tmp_path / "pwned").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["error_python_tag.yaml"]
+
+
+def test_billion_laughs_is_rejected_fast() -> None:
+    start = time.perf_counter()
+    (finding,) = lint_file(INVALID / "error_billion_laughs.yaml")
+    elapsed = time.perf_counter() - start
+    assert finding.code == "too-large"
+    # Expanded, the bomb is 10^10 strings; refusing it must not even begin to expand it.
+    assert elapsed < 0.5, f"took {elapsed:.3f} s"
+
+
+def test_folders_skip_scenes_and_tasks(tmp_path: Path) -> None:
+    shutil.copy(ACTIONS / "put_on.yaml", tmp_path)
+    for sub in ("scenes", "tasks"):
+        (tmp_path / sub).mkdir()
+        (tmp_path / sub / "put_on.yaml").write_text("not: an action\n")
+    (tmp_path / "more").mkdir()
+    shutil.copy(INVALID / "error_bad_row.yaml", tmp_path / "more")
+    result = lint(str(tmp_path))
+    assert result.returncode == 1
+    assert [LOCATED.match(line)["code"] for line in result.stdout.splitlines()] == ["bad-row"]
+    assert "2 file(s) checked" in result.stderr
