@@ -9,14 +9,14 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import mujoco
 import numpy as np
 
 from secrun.sim.objects import SceneObject
-from secrun.spec import Role, Thresholds
+from secrun.spec import Position, Role, Thresholds
 
 
 @dataclass
@@ -34,6 +34,7 @@ class PrimitiveContext:
         thresholds: the action's sensing thresholds.
         dt: the control period [s].
         rng: the run's random generator (seeded; for noise and fault injection).
+        positions: the action's named positions (``move: above_obj1`` looks its name up here).
     """
 
     model: mujoco.MjModel
@@ -47,6 +48,7 @@ class PrimitiveContext:
     thresholds: Thresholds
     dt: float
     rng: np.random.Generator
+    positions: Mapping[str, Position] = field(default_factory=dict)
 
 
 class SimPrimitive(ABC):
@@ -59,7 +61,7 @@ class SimPrimitive(ABC):
     def __init__(self, ctx: PrimitiveContext) -> None:
         self.ctx = ctx
 
-    def start(self) -> None:
+    def start(self) -> None:  # noqa: B027 (a hook, a no-op by default)
         """Called once before the first step; resolve targets here and raise PrimitiveError early."""
 
     @abstractmethod
@@ -71,5 +73,5 @@ class SimPrimitive(ABC):
     def done(self) -> bool:
         """True once the primitive has finished."""
 
-    def stop(self) -> None:
+    def stop(self) -> None:  # noqa: B027 (a hook, a no-op by default)
         """Called once when the primitive ends or is interrupted."""

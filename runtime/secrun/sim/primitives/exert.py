@@ -1,0 +1,164 @@
+"""``exert(f, P)``: parallel force/position control with a guarded approach (seed 002 §II-B.3).
+
+Phases:
+
+1. *Guarded approach*: the Cartesian reference moves along the force direction at ``approach_speed`` until
+   the wrist force along it exceeds the action's force threshold (or, with an empty hand, a pad touches).
+2. *Press*: latched at that contact, an integrator on the reference's position along the direction drives
+   the measured force to the commanded one (an admittance on the joint-impedance arm); the free directions
+   stay position-controlled and may follow a motion (e.g. a saw stroke). It lasts ``duration``.
+
+Retracting is left to the next move. Why an integrator on the reference rather than a force term in the
+torque: the 1 kHz feedback then stays in C inside ``mj_step`` (see controller.py), and the integrator,
+latched on contact and clamped, cannot wind up before contact (mujoco_stack_facts.md §6, pitfall 2).
+
+The contact force is estimated from the wrist F/T sensor: ``f_env = -R_site f_sensor - m g``, where m is the
+gripper's mass plus whatever it holds (the sensor carries their weight).
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from secrun.exceptions import PrimitiveError
+from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
+from secrun.sim.primitives.positions import held_object
+from secrun.sim.primitives.shapes import motion_offsets
+from secrun.sim.primitives.tracking import JointReference
+from secrun.spec import Direction, Exert
+
+#: Unit vectors of the world directions.
+DIRECTIONS = {
+    Direction.DOWN: (0.0, 0.0, -1.0),
+    Direction.UP: (0.0, 0.0, 1.0),
+    Direction.PLUS_X: (1.0, 0.0, 0.0),
+    Direction.MINUS_X: (-1.0, 0.0, 0.0),
+    Direction.PLUS_Y: (0.0, 1.0, 0.0),
+    Direction.MINUS_Y: (0.0, -1.0, 0.0),
+}
+#: The guarded approach gives up after this travel without contact [m].
+MAX_APPROACH = 0.3
+#: Time constant of the force loop [s]: the integrator gain is 1 / (stiffness · this).
+FORCE_TIME_CONSTANT = 0.15
+#: The reference may go at most this far past the contact point into the surface, or back from it [m].
+MAX_PRESS_DEPTH = 0.04
+#: Low-pass weight of each new wrist force sample (once per control tick).
+FORCE_FILTER = 0.3
+GRIPPER_BODY = "gripper"
+WRIST_SITE = "wrist_ft"
+
+
+class ExertPrimitive(SimPrimitive):
+    """A running ``exert``.
+
+    Attributes:
+        spec: the spec primitive. direction: the force direction, world unit vector.
+        force: the filtered contact force along the direction [N] (what the tool applies).
+        contact_point: the reference position latched at contact [m], None before.
+        pressing_time: time since contact [s].
+        reference: the current Cartesian reference (position [m], rotation).
+    """
+
+    def __init__(self, spec: Exert, ctx: PrimitiveContext) -> None:
+        super().__init__(ctx)
+        self.spec = spec
+        self.label = spec.label
+        self.direction = np.zeros(3)
+        self.force = 0.0
+        self.contact_point: np.ndarray | None = None
+        self.pressing_time = 0.0
+        self.reference: tuple[np.ndarray, np.ndarray] | None = None
+        self._reference: JointReference | None = None
+        self._depth = 0.0
+        self._gain = 0.0
+        self._travel = 0.0
+        self._motion = np.zeros((1, 3))
+        self._tick = 0
+        self._mass = 0.0
+        self._empty_hand = True
+        self._site = mujoco.mj_name2id(ctx.model, mujoco.mjtObj.mjOBJ_SITE, WRIST_SITE)
+
+    def start(self) -> None:
+        """Fixes the direction, the carried mass and the free-direction motion.
+
+        Raises:
+            PrimitiveError: ``toward_goal`` in a scene with no goal.
+        """
+        ctx = self.ctx
+        self._reference = JointReference(ctx, self.label)
+        pos, rot = self._reference.tcp_pose()
+        self.reference = (pos, rot)
+        if self.spec.direction is Direction.TOWARD_GOAL:
+            if ctx.goal is None:
+                raise PrimitiveError(self.label, "direction toward_goal: the scene defines no goal point")
+            push = np.asarray(ctx.goal, dtype=float)[:2] - pos[:2]
+            self.direction = np.append(push / max(float(np.linalg.norm(push)), 1e-9), 0.0)
+        else:
+            self.direction = np.array(DIRECTIONS[self.spec.direction])
+        held = held_object(ctx)
+        self._empty_hand = held is None
+        gripper = mujoco.mj_name2id(ctx.model, mujoco.mjtObj.mjOBJ_BODY, GRIPPER_BODY)
+        self._mass = float(ctx.model.body_subtreemass[gripper])
+        if held is not None:
+            self._mass += float(ctx.model.body_subtreemass[held.body])
+        if self.spec.motion is not None:
+            offsets = motion_offsets(self.spec.motion, self.spec.duration, ctx.dt)
+            # Only the free directions move: the force direction is the integrator's.
+            self._motion = offsets - np.outer(offsets @ self.direction, self.direction)
+        self.force = self._measure(alpha=1.0)
+
+    def _measure(self, alpha: float = FORCE_FILTER) -> float:
+        f_sensor, _ = self.ctx.robot.wrist_wrench(self.ctx.data)
+        r_site = self.ctx.data.site_xmat[self._site].reshape(3, 3)
+        f_env = -r_site @ f_sensor - self._mass * self.ctx.model.opt.gravity
+        # The surface pushes back against the direction: the tool applies -f_env along it.
+        self.force += alpha * (float(-f_env @ self.direction) - self.force)
+        return self.force
+
+    def _stiffness(self) -> float:
+        """The arm's Cartesian stiffness along the direction at the reference [N/m] (joint stiffness)."""
+        assert self._reference is not None
+        jac = self.ctx.robot.kinematics.tcp_jacobian(self._reference.q)[:3]
+        compliance = jac @ np.diag(1.0 / self.ctx.robot.stiffness) @ jac.T
+        return 1.0 / float(self.direction @ compliance @ self.direction)
+
+    def step(self) -> None:
+        """One control tick of the approach or the press."""
+        ctx = self.ctx
+        self._measure()
+        pos, rot = self.reference  # type: ignore[misc]
+        if self.contact_point is None:
+            limit = ctx.thresholds.touch_force
+            touched = self._empty_hand and max(ctx.robot.touch(ctx.data)) > limit
+            if self.force > ctx.thresholds.force or touched:
+                self.contact_point = pos.copy()
+                self._gain = 1.0 / (self._stiffness() * FORCE_TIME_CONSTANT)
+            else:
+                if self._travel >= MAX_APPROACH:
+                    raise PrimitiveError(
+                        self.label,
+                        f"no contact within {MAX_APPROACH:.2f} m {self.spec.direction.value} "
+                        f"(wrist force {self.force:.1f} N, threshold {ctx.thresholds.force:g} N)",
+                    )
+                step = self.spec.approach_speed * ctx.dt
+                self._travel += step
+                self._follow(pos + step * self.direction, rot)
+                return
+        self.pressing_time += ctx.dt
+        error = self.spec.force - self.force
+        self._depth = float(
+            np.clip(self._depth + self._gain * error * ctx.dt, -MAX_PRESS_DEPTH, MAX_PRESS_DEPTH)
+        )
+        motion = self._motion[min(self._tick, len(self._motion) - 1)]
+        self._tick += 1
+        self._follow(self.contact_point + self._depth * self.direction + motion, rot)
+
+    def _follow(self, pos: np.ndarray, rot: np.ndarray) -> None:
+        assert self._reference is not None
+        self._reference.track(pos, rot)
+        self.reference = (pos, rot)
+
+    @property
+    def done(self) -> bool:
+        return self.contact_point is not None and self.pressing_time >= self.spec.duration

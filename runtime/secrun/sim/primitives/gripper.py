@@ -1,0 +1,174 @@
+"""The hand primitives: ``open``, ``close``, ``grasp`` and ``ungrasp``, on the tactile parallel gripper.
+
+The gripper's actuator is a position servo on the pad opening (stiffness ``kp`` [N/m]) whose force limit
+is the grip force on each pad. A grip force F is held by commanding the opening at contact minus F/kp, so
+the servo presses with F (at most the actuator's force limit). Contact is judged by the pad touch sensors
+only, as the real hand would: nothing is welded and nothing is read from the simulator's ground truth.
+"""
+
+from __future__ import annotations
+
+from secrun.exceptions import PrimitiveError
+from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
+from secrun.sim.robot import GRIPPER_MAX_OPENING
+from secrun.spec import Close, Grasp, Open, Ungrasp
+
+#: Speed at which grasp closes the commanded opening [m/s] (slow enough not to knock the object away).
+CLOSING_SPEED = 0.1
+#: The opening counts as reached within this [m].
+OPENING_TOLERANCE = 0.001
+#: Fingers count as stalled (blocked) when the opening changes less than this per tick [m].
+STALL_STEP = 5e-5
+#: Ticks a condition must hold before a hand primitive counts it (pad forces ring for a few ms at contact).
+HOLD_TICKS = 5
+#: The longest a hand primitive runs [s] (fully open to closed takes about 1 s at CLOSING_SPEED).
+HAND_TIMEOUT = 2.0
+#: Opening left when a grasp has closed on nothing [m]: the pads have met.
+CLOSED_ON_NOTHING = 0.002
+#: How far ungrasp opens beyond the opening where the pads let go [m].
+RELEASE_MARGIN = 0.02
+
+
+class HandPrimitive(SimPrimitive):
+    """A hand primitive: commands the opening each tick, counts the ticks a finishing condition holds."""
+
+    def __init__(self, ctx: PrimitiveContext, label: str) -> None:
+        super().__init__(ctx)
+        self.label = label
+        self.command = 0.0
+        self._elapsed = 0.0
+        self._held = 0
+        self._last_opening = 0.0
+        self._done = False
+
+    @property
+    def opening(self) -> float:
+        """The measured opening between the pads [m]."""
+        return self.ctx.robot.opening(self.ctx.data)
+
+    @property
+    def touch(self) -> tuple[float, float]:
+        """The left and right pad forces [N]."""
+        return self.ctx.robot.touch(self.ctx.data)
+
+    def _touching(self) -> tuple[bool, bool]:
+        limit = self.ctx.thresholds.touch_force
+        left, right = self.touch
+        return left > limit, right > limit
+
+    def start(self) -> None:
+        self._last_opening = self.opening
+        self.command = self._last_opening
+
+    def _command(self, opening: float) -> None:
+        self.command = min(max(opening, 0.0), GRIPPER_MAX_OPENING)
+        self.ctx.controller.set_gripper(self.command)
+
+    def _count(self, condition: bool) -> bool:
+        """Counts consecutive ticks of ``condition``; True once it has held for HOLD_TICKS."""
+        self._held = self._held + 1 if condition else 0
+        return self._held >= HOLD_TICKS
+
+    def _stalled(self) -> bool:
+        opening = self.opening
+        stalled = abs(opening - self._last_opening) < STALL_STEP
+        self._last_opening = opening
+        return stalled
+
+    def _tick(self) -> None:
+        self._elapsed += self.ctx.dt
+
+    @property
+    def timed_out(self) -> bool:
+        return self._elapsed >= HAND_TIMEOUT
+
+    @property
+    def done(self) -> bool:
+        return self._done
+
+
+class OpenPrimitive(HandPrimitive):
+    """``open``: to ``width`` (default fully); done when reached or when the fingers are blocked."""
+
+    def __init__(self, spec: Open, ctx: PrimitiveContext) -> None:
+        super().__init__(ctx, spec.label)
+        self.width = GRIPPER_MAX_OPENING if spec.width is None else min(spec.width, GRIPPER_MAX_OPENING)
+
+    def step(self) -> None:
+        self._tick()
+        self._command(self.width)
+        reached = abs(self.opening - self.width) < OPENING_TOLERANCE
+        self._done = self._count(reached or self._stalled()) or self.timed_out
+
+
+class ClosePrimitive(HandPrimitive):
+    """``close``: the pads together on nothing (a pushing or poking hand); done when closed or blocked."""
+
+    def __init__(self, spec: Close, ctx: PrimitiveContext) -> None:
+        super().__init__(ctx, spec.label)
+
+    def step(self) -> None:
+        self._tick()
+        self._command(0.0)
+        self._done = self._count(self.opening < OPENING_TOLERANCE or self._stalled()) or self.timed_out
+
+
+class GraspPrimitive(HandPrimitive):
+    """``grasp``: close until both pads touch, then hold the grip force; done once both pads feel it.
+
+    Raises (from :meth:`step`):
+        PrimitiveError: the pads closed on nothing, or only one pad touches when the fingers stop.
+    """
+
+    def __init__(self, spec: Grasp, ctx: PrimitiveContext) -> None:
+        super().__init__(ctx, spec.label)
+        model = ctx.model
+        actuator = ctx.robot.gripper_ctrl
+        self.stiffness = float(model.actuator_gainprm[actuator, 0])
+        #: The grip force actually held [N]: the file's, within the actuator's force limit.
+        self.force = min(spec.force, float(model.actuator_forcerange[actuator, 1]))
+        self.contact_opening: float | None = None
+
+    def step(self) -> None:
+        self._tick()
+        left, right = self._touching()
+        if self.contact_opening is None:
+            if left and right:
+                self.contact_opening = self.opening
+                self._command(self.contact_opening - self.force / self.stiffness)
+            else:
+                self._command(self.command - CLOSING_SPEED * self.ctx.dt)
+                if self.opening < CLOSED_ON_NOTHING or (self.command == 0.0 and self._stalled()):
+                    self._fail(left, right)
+            return
+        felt = min(self.touch) >= 0.5 * self.force
+        self._done = self._count(felt) or self._elapsed >= HAND_TIMEOUT
+        if self._done and not (left and right):
+            self._fail(left, right)
+
+    def _fail(self, left: bool, right: bool) -> None:
+        forces = ", ".join(
+            f"{side} pad {f:.1f} N" for side, f in zip(("left", "right"), self.touch, strict=True)
+        )
+        which = "no pad touches" if not (left or right) else "only one pad touches"
+        raise PrimitiveError(
+            self.label,
+            f"closed on nothing: the fingers stopped at {self.opening * 1e3:.1f} mm and {which} ({forces})",
+        )
+
+
+class UngraspPrimitive(HandPrimitive):
+    """``ungrasp``: open until neither pad touches, then a margin more; done once released and open."""
+
+    def __init__(self, spec: Ungrasp, ctx: PrimitiveContext) -> None:
+        super().__init__(ctx, spec.label)
+
+    def start(self) -> None:
+        super().start()
+        self._command(self.opening + RELEASE_MARGIN)
+
+    def step(self) -> None:
+        self._tick()
+        released = not any(self._touching())
+        opened = self.opening > self.command - OPENING_TOLERANCE or self._stalled()
+        self._done = self._count(released and opened) or self.timed_out
