@@ -136,6 +136,17 @@ def load_text(text: str | bytes, path: str | Path = "<string>") -> Document:
         raise SpecError(path, line, 1, "not-text", "file contains NUL bytes: not a YAML text file")
     if not text.strip() or all(not ln.strip() or ln.lstrip().startswith("#") for ln in text.splitlines()):
         raise SpecError(path, 1, 1, "empty-file", "file holds no YAML document (only blanks or comments)")
+    control = yaml.reader.Reader.NON_PRINTABLE.search(text)
+    if control:
+        line = text.count("\n", 0, control.start()) + 1
+        col = control.start() - (text.rfind("\n", 0, control.start()) + 1) + 1
+        raise SpecError(
+            path,
+            line,
+            col,
+            "not-text",
+            f"control character {ord(control.group()):#06x} is not allowed in YAML text",
+        )
     loader = _Loader(text)
     try:
         node = loader.get_single_node()
