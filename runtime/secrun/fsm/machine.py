@@ -49,6 +49,7 @@ class Machine:
         debounce: samples a new relation value must hold before it counts.
         retry: re-runs of Y(i) after a postcondition failure.
         roles: the capability words of each role (``{"tool": "hand", ...}``), for failure sentences.
+        description: the action's grammar sentence (or description), for titles.
     """
 
     name: str
@@ -64,6 +65,7 @@ class Machine:
     debounce: int
     retry: int
     roles: dict[str, str] = field(default_factory=dict)
+    description: str = ""
 
     # Derived in __post_init__ from the fields above.
     watched: tuple[int, ...] = field(init=False, repr=False)
@@ -156,6 +158,7 @@ def compile_action(action: Action, source: str | Path = "<action>") -> Machine:
         debounce=action.thresholds.debounce,
         retry=action.retry,
         roles={role.value: " ".join(c.value for c in action.roles.of(role)) for role in Role},
+        description=action.grammar or action.description,
     )
     check_machine(machine, extra_states=[k for k in action.states if k not in machine.states])
     return machine

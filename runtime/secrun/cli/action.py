@@ -1,0 +1,93 @@
+"""Show an action's machine, or run it in MuJoCo.
+
+    secrun ACTION.yaml                   validate, compile and print the machine
+    secrun ACTION.yaml --scene [SCENE]   run it headless; no value: the action's default scene,
+                                         scenes/<stem>.yaml beside the action file
+
+Exit 0 success, 1 the action failed (when run), 2 bad input or usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from pathlib import Path
+
+from secrun.fsm import compile_file
+from secrun.report.terminal import print_machine
+
+#: ``--scene`` given without a value: use the action's default scene.
+DEFAULT_SCENE = "<default>"
+#: Options that only mean something when the action runs.
+_RUN_OPTIONS = ("trace", "viewer", "record", "inject", "retry")
+_RECORD_SUFFIXES = (".mp4", ".gif")
+
+
+def _non_negative(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{value} is negative; give 0 or more")
+    return value
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("action", metavar="ACTION.yaml", help="the action file")
+    parser.add_argument(
+        "--scene",
+        nargs="?",
+        const=DEFAULT_SCENE,
+        default=None,
+        metavar="SCENE",
+        help="run in MuJoCo in this scene (no value: scenes/<action stem>.yaml beside the action)",
+    )
+    parser.add_argument("--trace", metavar="OUT.jsonl", help="write the run's events as JSON lines")
+    parser.add_argument("--seed", type=_non_negative, default=0, help="random seed of the run (default 0)")
+    parser.add_argument(
+        "--retry", type=_non_negative, default=None, help="re-runs of a state after a postcondition failure"
+    )
+    parser.add_argument("--viewer", action="store_true", help="show the run in the MuJoCo viewer")
+    parser.add_argument("--record", metavar="OUT.mp4|gif", help="record a video of the run")
+    parser.add_argument(
+        "--inject",
+        action="append",
+        default=[],
+        metavar="FAULT[@STATE]",
+        help="inject a fault, optionally in one state (repeatable)",
+    )
+
+
+def _usage_error(message: str) -> int:
+    print(f"secrun: error: {message}", file=sys.stderr)
+    return 2
+
+
+def run(args: argparse.Namespace) -> int:
+    path = Path(args.action)
+    if not path.is_file():
+        return _usage_error(f"{path}: no such action file")
+    machine = compile_file(path)
+    if args.scene is None:
+        given = [f"--{name}" for name in _RUN_OPTIONS if getattr(args, name) not in (None, False, [])]
+        if given:
+            verb = "applies" if len(given) == 1 else "apply"
+            return _usage_error(f"{', '.join(given)} {verb} only to a run: add --scene [SCENE]")
+        print_machine(machine)
+        return 0
+    if args.record and Path(args.record).suffix.lower() not in _RECORD_SUFFIXES:
+        return _usage_error(f"--record {args.record}: the video must end in .mp4 or .gif")
+    if args.scene == DEFAULT_SCENE:
+        args.scene = str(path.parent / "scenes" / f"{path.stem}.yaml")
+    if not Path(args.scene).is_file():
+        return _usage_error(f"--scene {args.scene}: no such scene file")
+    args.machine = machine
+    try:
+        runner = importlib.import_module("secrun.cli.run")
+    except ModuleNotFoundError as exc:
+        if exc.name != "secrun.cli.run":
+            return _usage_error(f"running in MuJoCo needs the module {exc.name}, which is not installed")
+        return _usage_error("running in MuJoCo is not available in this build (secrun.cli.run is missing)")
+    return int(runner.run(args))

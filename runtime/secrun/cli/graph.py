@@ -1,0 +1,44 @@
+"""Draw an action's machine: the chain of states above its SEC matrix.
+
+    secrun graph ACTION.yaml -o fsm.svg|fsm.png|fsm.dot
+
+SVG and PNG are drawn with matplotlib (no Graphviz needed); .dot is Graphviz text.
+Exit 0 when the file is written, 2 on bad input or an unknown extension.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from secrun.fsm import compile_file
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("action", metavar="ACTION.yaml", help="the action file")
+    parser.add_argument(
+        "-o", "--output", required=True, metavar="FILE", help="FILE.svg, FILE.png or FILE.dot"
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    # Imported here so that the other commands never load matplotlib.
+    from secrun.report.graph import FORMATS, draw
+
+    out = Path(args.output)
+    if out.suffix.lower() not in FORMATS:
+        print(
+            f"secrun graph: error: -o {out}: unknown extension; choose {', '.join(FORMATS)}", file=sys.stderr
+        )
+        return 2
+    if not out.parent.is_dir():
+        print(f"secrun graph: error: -o {out}: the folder {out.parent} does not exist", file=sys.stderr)
+        return 2
+    path = Path(args.action)
+    if not path.is_file():
+        print(f"secrun graph: error: {path}: no such action file", file=sys.stderr)
+        return 2
+    draw(compile_file(path), out)
+    print(f"wrote {out}")
+    return 0
