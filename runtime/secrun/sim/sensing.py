@@ -1,0 +1,368 @@
+"""Sensors to relations: the six SEC relations R1..R6 as the robot's sensors see them (DESIGN.md §5).
+
+Each relation is decided by the sensor its action file names:
+
+- **tactile**: a pad's touch sensor reads more than ``touch_force`` *and* that pad is in contact with the
+  role's object. A held tool has no touch sensor of its own (the pads always touch it), so for a held tool
+  tactile means its own geoms are in contact.
+- **vision**: the two objects are in contact or closer than ``contact_margin``; **A** when either is hidden
+  from the scene camera (ray casts, see below).
+- **force**: the wrist force, with the gripper's own weight removed, pushes back along the pair's axis (up
+  for the place, from the object toward the tool otherwise) by more than ``force``, while the tool touches
+  that object. The gate is needed because the wrist cannot tell *which* object pushes.
+- **position**: proprioception: the tool's working point (TCP, or a held tool's tip) lies inside the
+  object's bounding box grown by ``contact_margin``.
+
+Content (a liquid, which never collides) is T with its container while it lies inside it, and T with the
+tool while the working point is inside the volume. Roles the action leaves unused or the scene leaves
+unbound read A.
+
+Cost: one pass per tick over ``data.contact`` as numpy arrays (geom → role lookup tables, no Python loop
+over contacts); exact distances (``mj_geomDistance``) only for pairs whose bounding boxes come within the
+margin without touching; the ray casts that decide hiddenness run every ``hidden_every`` ticks.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from secrun.exceptions import SecrunError
+from secrun.sim.objects import SceneObject
+from secrun.sim.robot import LEFT_TOUCH, RIGHT_TOUCH
+from secrun.sim.scene import CONTENT_GROUP, OBJECT_GROUP, BuiltScene
+from secrun.spec import PAIRS, RelationType, RelationValue, Role, Sensor, Thresholds, pair_label
+
+N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
+ROLES: tuple[Role, ...] = (Role.TOOL, Role.OBJ1, Role.OBJ2, Role.PLACE)
+_INDEX = {role: i for i, role in enumerate(ROLES)}
+#: Role indices of the six pairs, row order R1..R6.
+PAIR_INDEX = np.array([(_INDEX[a], _INDEX[b]) for a, b in PAIRS])
+#: What rays see: objects and content (groups 0, 1); not the robot (groups 2, 3), whose own pose the
+#: robot knows, so its arm passing in front of an object does not make the object absent.
+RAY_GROUPS = np.array([int(g in (OBJECT_GROUP, CONTENT_GROUP)) for g in range(6)], dtype=np.uint8)
+#: Fraction of the half extents at which an object's sample points sit (inside, so rays meet its surface).
+SAMPLE_SCALE = 0.7
+
+
+class Sensing:
+    """Decides the six relations of one built scene, tick after tick.
+
+    Attributes:
+        built: the scene. thresholds: the action's thresholds. sensors: the sensor of each row R1..R6.
+        hidden: per role, True when the last ray check found it hidden from the camera.
+        hidden_every: ticks between ray checks.
+    """
+
+    def __init__(
+        self,
+        built: BuiltScene,
+        thresholds: Thresholds | None = None,
+        sensors: tuple[Sensor, ...] | None = None,
+        hidden_every: int = 10,
+    ) -> None:
+        """Precomputes the lookup tables.
+
+        Args:
+            built: the scene, from :func:`secrun.sim.scene.build_scene`.
+            thresholds: default: the scene's action's, else the defaults.
+            sensors: the sensor of each relation R1..R6; default: the scene's action's (vision without one).
+            hidden_every: ray-cast period in ticks (1: every call).
+        """
+        action = built.action
+        self.built = built
+        self.model, self.robot = built.model, built.robot
+        self.thresholds = thresholds or (action.thresholds if action is not None else Thresholds())
+        if sensors is None:
+            sensors = tuple(s.sensor for s in action.relations.rows()) if action else (Sensor.VISION,) * 6
+        self.sensors = sensors
+        self.hidden_every = max(1, hidden_every)
+        model = self.model
+        used = [role in built.objects and (action is None or action.roles.used(role)) for role in ROLES]
+        self.present = np.array(used)
+        self.objects: list[SceneObject | None] = [
+            built.objects.get(r) if u else None for r, u in zip(ROLES, used, strict=True)
+        ]
+        self.geom_role = np.full(model.ngeom, -1, dtype=np.int64)
+        for i, obj in enumerate(self.objects):
+            if obj is not None:
+                self.geom_role[list(obj.geoms)] = i
+        tool = self.objects[0]
+        self.hand = tool is not None and tool.kind == "hand"
+        self.held = tool is not None and tool.held
+        # Contact keys: the role of each geom, except the hand's two pads, which are 4 (left) and 5 (right).
+        self._key = self.geom_role.copy()
+        if self.hand:
+            for side, name in enumerate(("left_pad", "right_pad")):
+                self._key[model.geom(name).id] = 4 + side
+        self.touch_adr = np.array([model.sensor_adr[model.sensor(n).id] for n in (LEFT_TOUCH, RIGHT_TOUCH)])
+        self.content = [i for i, obj in enumerate(self.objects) if obj is not None and obj.kind == "content"]
+        # Per role: its colliding geoms, and a sphere around its body origin that holds them all (the hand's
+        # grows by the fingers' stroke), for the cheap first test of nearness.
+        self._members = {
+            i: np.array(o.geoms, dtype=np.int64) for i, o in enumerate(self.objects) if o and o.geoms
+        }
+        self._body = np.array([o.body if o is not None else 0 for o in self.objects])
+        self._radius = np.zeros(4)
+        data = built.data
+        for i, geoms in self._members.items():
+            offset = np.linalg.norm(data.geom_xpos[geoms] - data.xpos[self._body[i]], axis=1)
+            stroke = 0.1 if i == 0 and self.hand else 0.0
+            self._radius[i] = float((offset + model.geom_rbound[geoms]).max()) + stroke
+        self._pair_a, self._pair_b = PAIR_INDEX[:, 0].copy(), PAIR_INDEX[:, 1].copy()
+        self._pair_radius = self._radius[self._pair_a] + self._radius[self._pair_b]
+        # A static place (the table) is a box, far better bounded by its own world box than by a sphere.
+        place = self.objects[3]
+        self._place_box = None
+        if place is not None and place.geoms and model.body_dofnum[place.body] == 0 and place.shape == "box":
+            lo, hi = self._boxes(data, 3)
+            self._place_box = (lo.min(0), hi.max(0))
+        self._place_rows = np.flatnonzero(self._pair_b == 3)
+        self._place_other = self._pair_a[self._place_rows]
+        self._gripper = model.body("gripper").id
+        self._gripper_mass = float(model.body_subtreemass[self._gripper])
+        self._ft_site = model.site("wrist_ft").id
+        self._samples = [self._sample_points(o) if o is not None else None for o in self.objects]
+        self._camera = built.camera
+        aspect = model.vis.global_.offwidth / max(1, model.vis.global_.offheight)
+        half_fovy = np.radians(model.cam_fovy[self._camera]) / 2
+        self._tan_fov = np.array([np.tan(half_fovy) * aspect, np.tan(half_fovy)])
+        self._ticks = 0
+        self.hidden = np.zeros(4, dtype=bool)
+        self._pairs = [tuple(p) for p in PAIR_INDEX]
+
+    # --- one tick -------------------------------------------------------------------------------------
+
+    def sense(self, data: mujoco.MjData | None = None) -> tuple[RelationValue, ...]:
+        """The six relations R1..R6 now, undebounced (the monitor debounces)."""
+        data = self.built.data if data is None else data
+        if self._ticks % self.hidden_every == 0:
+            self.hidden = self._hidden(data)
+        self._ticks += 1
+        contact, pad_contact = self._contacts(data)
+        far = self._far(data)
+        touch = data.sensordata[self.touch_adr] > self.thresholds.touch_force
+        out = []
+        for row, (a, b) in enumerate(self._pairs):
+            if not (self.present[a] and self.present[b]) or self.hidden[a] or self.hidden[b]:
+                out.append(A)
+                continue
+            if a in self.content or b in self.content:
+                out.append(T if self._content_relation(data, a, b) else N)
+                continue
+            sensor = self.sensors[row]
+            if sensor is Sensor.TACTILE and a == 0 and self.hand:
+                value = bool((touch & pad_contact[:, b]).any())
+            elif sensor is Sensor.TACTILE and a == 0:
+                value = bool(contact[a, b])
+            elif sensor is Sensor.POSITION and a == 0:
+                value = self._inside(
+                    data, self.objects[b], self._working_point(data), self.thresholds.contact_margin
+                )
+            else:
+                value = bool(contact[a, b]) or (
+                    not far[row] and a in self._members and b in self._members and self._near(data, a, b)
+                )
+                if sensor is Sensor.FORCE and a == 0:
+                    value = value and self._pushes(data, b)
+            out.append(T if value else N)
+        return tuple(out)
+
+    def _contacts(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """Role × role contact matrix, and pad (left, right) × role contact, from ``data.contact``."""
+        flat = np.zeros(36, dtype=bool)
+        if data.ncon:
+            key = self._key[data.contact.geom]  # (ncon, 2): role 0..3, or 4 / 5 for the left / right pad
+            a, b = key[:, 0], key[:, 1]
+            valid = (a >= 0) & (b >= 0)
+            flat[a[valid] * 6 + b[valid]] = True
+        six = flat.reshape(6, 6)
+        six = six | six.T
+        contact = six[:4, :4].copy()
+        pad_contact = six[4:, :4]
+        contact[0] |= pad_contact.any(0)  # a pad is part of the hand
+        contact[:, 0] = contact[0]
+        np.fill_diagonal(contact, False)
+        return contact, pad_contact
+
+    def _far(self, data: mujoco.MjData) -> np.ndarray:
+        """Per pair row: surely farther apart than the margin (bounding spheres; the place's static box).
+
+        One vectorised test for all six pairs; only pairs it cannot rule out go to :meth:`_near`.
+        """
+        centre = data.xpos[self._body]
+        gap = np.linalg.norm(centre[self._pair_a] - centre[self._pair_b], axis=1) - self._pair_radius
+        if self._place_box is not None:
+            lo, hi = self._place_box
+            outside = np.maximum(np.maximum(lo - centre, centre - hi), 0.0)
+            to_place = np.linalg.norm(outside, axis=1) - self._radius
+            gap[self._place_rows] = to_place[self._place_other]
+        return gap >= self.thresholds.contact_margin
+
+    def _near(self, data: mujoco.MjData, a: int, b: int) -> bool:
+        """Roles ``a`` and ``b`` (not in contact, not ruled out by :meth:`_far`) are closer than the margin.
+
+        The geoms' world AABBs first, ``mj_geomDistance`` only for geom pairs whose boxes come that close.
+        """
+        margin = self.thresholds.contact_margin
+        lo_a, hi_a = self._boxes(data, a)
+        lo_b, hi_b = self._boxes(data, b)
+        gap = np.maximum(lo_b[None] - hi_a[:, None], lo_a[:, None] - hi_b[None]).max(2)
+        ga, gb = self._members[a], self._members[b]
+        for i, j in zip(*np.nonzero(gap < margin), strict=True):
+            if mujoco.mj_geomDistance(self.model, data, int(ga[i]), int(gb[j]), margin, None) < margin:
+                return True
+        return False
+
+    def _boxes(self, data: mujoco.MjData, role: int) -> tuple[np.ndarray, np.ndarray]:
+        """World AABBs (low, high corners) of a role's geoms."""
+        geoms = self._members[role]
+        rot = data.geom_xmat[geoms].reshape(-1, 3, 3)
+        aabb = self.model.geom_aabb[geoms]
+        centre = data.geom_xpos[geoms] + np.einsum("gij,gj->gi", rot, aabb[:, :3])
+        half = np.einsum("gij,gj->gi", np.abs(rot), aabb[:, 3:])
+        return centre - half, centre + half
+
+    def _pushes(self, data: mujoco.MjData, role: int) -> bool:
+        """The wrist feels the object (or place) pushing back along the pair axis by more than ``force``."""
+        force, _ = self.robot.wrist_wrench(data)
+        rot = data.site_xmat[self._ft_site].reshape(3, 3)
+        # The flange holds the gripper's weight: what is left is what the environment applies (a held
+        # object's weight pulls down, so it never counts as the place pushing up).
+        f_env = -rot @ force - self._gripper_mass * self.model.opt.gravity
+        if role == _INDEX[Role.PLACE]:
+            axis = np.array([0.0, 0.0, 1.0])
+        else:
+            obj = self.objects[role]
+            assert obj is not None
+            axis = self._working_point(data) - obj.position(data)
+            norm = np.linalg.norm(axis)
+            axis = axis / norm if norm > 1e-9 else np.array([0.0, 0.0, 1.0])
+        return float(f_env @ axis) > self.thresholds.force
+
+    def _working_point(self, data: mujoco.MjData) -> np.ndarray:
+        """The TCP, or a held tool's tip (the bottom centre of the tool upright in the hand)."""
+        tool = self.objects[0]
+        if tool is not None and self.held:
+            return data.xpos[tool.body] + data.xmat[tool.body].reshape(3, 3) @ np.array(
+                [0, 0, -tool.half_size[2]]
+            )
+        return data.site_xpos[self.robot.tcp_site].copy()
+
+    @staticmethod
+    def _inside(data: mujoco.MjData, obj: SceneObject | None, point: np.ndarray, grow: float = 0.0) -> bool:
+        if obj is None:
+            return False
+        local = data.xmat[obj.body].reshape(3, 3).T @ (point - data.xpos[obj.body])
+        if obj.shape == "box":
+            return bool((np.abs(local) <= obj.half_size + grow).all())
+        return bool(
+            np.hypot(local[0], local[1]) <= obj.half_size[0] + grow
+            and abs(local[2]) <= obj.half_size[2] + grow
+        )
+
+    def _content_relation(self, data: mujoco.MjData, a: int, b: int) -> bool:
+        content, other = (a, b) if a in self.content else (b, a)
+        volume, obj = self.objects[content], self.objects[other]
+        assert volume is not None and obj is not None
+        if other == 0:
+            return self._inside(data, volume, self._working_point(data))
+        if obj.kind == "container" and obj.inner_radius is not None:
+            local = data.xmat[obj.body].reshape(3, 3).T @ (data.xpos[volume.body] - data.xpos[obj.body])
+            return bool(np.hypot(local[0], local[1]) < obj.inner_radius and abs(local[2]) < obj.half_size[2])
+        return False
+
+    # --- hiddenness -----------------------------------------------------------------------------------
+
+    @staticmethod
+    def _sample_points(obj: SceneObject) -> np.ndarray:
+        """Points inside the object, body frame: its centre and 8 points toward its corners / rim."""
+        h = obj.half_size * SAMPLE_SCALE
+        signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)
+        if obj.shape != "box":
+            signs[:, :2] /= np.sqrt(2.0)  # on a circle of the radius, not the bounding box's corners
+        return np.vstack([np.zeros(3), signs * h])
+
+    def _hidden(self, data: mujoco.MjData) -> np.ndarray:
+        """Per role: every sample point is out of view or behind another object's geom."""
+        hidden = np.zeros(4, dtype=bool)
+        cam_pos = data.cam_xpos[self._camera]
+        cam_rot = data.cam_xmat[self._camera].reshape(3, 3)
+        for role in (1, 2):  # the hand, a held tool and the place are never out of the robot's knowledge
+            obj, samples = self.objects[role], self._samples[role]
+            if obj is None or samples is None:
+                continue
+            points = data.xpos[obj.body] + samples @ data.xmat[obj.body].reshape(3, 3).T
+            rays = points - cam_pos
+            length = np.linalg.norm(rays, axis=1)
+            local = rays @ cam_rot
+            depth = -local[:, 2]
+            in_view = (depth > 0) & (
+                np.abs(local[:, :2]) <= self._tan_fov * np.maximum(depth, 1e-9)[:, None]
+            ).all(1)
+            geom_id = np.zeros(len(points), dtype=np.int32)
+            dist = np.zeros(len(points))
+            mujoco.mj_multiRay(
+                self.model,
+                data,
+                cam_pos,
+                (rays / length[:, None]).flatten(),
+                RAY_GROUPS,
+                1,
+                -1,
+                geom_id,
+                dist,
+                None,
+                len(points),
+                float(length.max() + 1.0),
+            )
+            own = np.isin(geom_id, obj.visual_geoms)
+            blocked = (geom_id >= 0) & ~own & (dist < length - 1e-6)
+            hidden[role] = bool((~in_view | blocked).all())
+        return hidden
+
+
+def check_first_column(built: BuiltScene, sensing: Sensing | None = None) -> tuple[RelationValue, ...]:
+    """Sense once (after :func:`secrun.sim.scene.settle`) and check the action's first column holds.
+
+    Returns:
+        The sensed relations.
+
+    Raises:
+        SpecError: located at the scene file's object entry, naming each watched relation that differs.
+        SecrunError: the scene was built without an action.
+    """
+    action = built.action
+    if action is None:
+        raise SecrunError("check_first_column needs a scene built for an action")
+    sensing = sensing or Sensing(built)
+    sensing._ticks = 0  # a fresh ray check: the start must be judged on the scene as it is now
+    sensed = sensing.sense(built.data)
+    expected = action.sec.columns()[0]
+    wrong = [
+        row
+        for row, spec in enumerate(action.relations.rows())
+        if spec.type is not RelationType.DONT_CARE and sensed[row] is not expected[row]
+    ]
+    if wrong:
+        row = wrong[0]
+        roles = [r for r in PAIRS[row] if r is not Role.TOOL and r is not Role.PLACE] or [PAIRS[row][0]]
+        words = "; ".join(
+            f"{pair_label(r)} reads {sensed[r].value}, S1 expects {expected[r].value} ({_names(built, r)})"
+            for r in wrong
+        )
+        raise built.scene.error(
+            ("objects", roles[0].value),
+            "precondition",
+            f"the scene does not match the first column of {action.name}: {words}",
+        )
+    return sensed
+
+
+def _names(built: BuiltScene, row: int) -> str:
+    a, b = PAIRS[row]
+    name = {role: obj.name for role, obj in built.objects.items()}
+    return f"{name.get(a, 'unbound')} and {name.get(b, 'unbound')}"
+
+
+__all__ = ("PAIR_INDEX", "ROLES", "Sensing", "check_first_column")
