@@ -1,0 +1,93 @@
+"""secrun's public names resolve, and the spec layer stands alone (DESIGN.md §2)."""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+import subprocess
+import sys
+
+import pytest
+
+import secrun
+
+#: secrun itself and every module or package directly under it (cli is wiring, not API).
+MODULES = ["secrun"] + sorted(
+    f"secrun.{m.name}" for m in pkgutil.iter_modules(secrun.__path__) if m.name not in ("cli", "__main__")
+)
+#: What the spec layer must never pull in: the other layers and the physics stack.
+FORBIDDEN_FOR_SPEC = (
+    "secrun.sec",
+    "secrun.fsm",
+    "secrun.sim",
+    "secrun.report",
+    "secrun.cli",
+    "mujoco",
+    "pinocchio",
+    "mink",
+)
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_public_names_resolve(name: str) -> None:
+    module = importlib.import_module(name)
+    public = getattr(module, "__all__", None)
+    if public is None:
+        pytest.skip(f"{name} declares no __all__")
+    missing = [n for n in public if not hasattr(module, n)]
+    assert missing == [], f"{name}.__all__ names that do not exist: {missing}"
+    assert len(set(public)) == len(public), f"{name}.__all__ lists a name twice"
+
+
+def test_the_spec_api() -> None:
+    from secrun import spec
+
+    expected = {
+        "Action",
+        "Position",
+        "Move",
+        "Exert",
+        "Open",
+        "Close",
+        "Grasp",
+        "Ungrasp",
+        "RelationValue",
+        "RelationType",
+        "Role",
+        "Sensor",
+        "PAIRS",
+        "PAIR_NAMES",
+        "pair_label",
+        "load_action",
+        "load_file",
+        "load_text",
+        "lint_file",
+        "lint_document",
+        "lint_action",
+        "validate",
+    }
+    assert expected <= set(spec.__all__)
+
+
+def test_errors_are_secrun_errors() -> None:
+    assert issubclass(secrun.SpecError, secrun.SecrunError)
+    assert issubclass(secrun.SpecError, ValueError)
+
+
+@pytest.mark.parametrize(
+    ("module", "forbidden"),
+    [
+        ("secrun.spec", FORBIDDEN_FOR_SPEC),
+        # `secrun lint` runs in pre-commit hooks: it must not pay for loading the physics stack.
+        ("secrun.cli.lint", tuple(m for m in FORBIDDEN_FOR_SPEC if m != "secrun.cli")),
+    ],
+)
+def test_layers_import_only_what_they_may(module: str, forbidden: tuple[str, ...]) -> None:
+    code = (
+        f"import sys, {module}\n"
+        f"bad = sorted(m for m in sys.modules if any("
+        f"m == f or m.startswith(f + '.') for f in {forbidden!r}))\n"
+        "print(' '.join(bad))\n"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert result.stdout.strip() == "", f"importing {module} loads {result.stdout.strip()}"
