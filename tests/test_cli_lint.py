@@ -122,3 +122,28 @@ def test_folders_skip_scenes_and_tasks(tmp_path: Path) -> None:
     assert result.returncode == 1
     assert [LOCATED.match(line)["code"] for line in result.stdout.splitlines()] == ["bad-row"]
     assert "2 file(s) checked" in result.stderr
+
+
+def test_pre_commit_hook_lints_the_actions_and_skips_scenes_and_tasks() -> None:
+    import yaml
+
+    (hook,) = [
+        h for h in yaml.safe_load((ROOT / ".pre-commit-hooks.yaml").read_text()) if h["id"] == "secrun-lint"
+    ]
+    assert hook["entry"] == "secrun lint"
+
+    def selected(path: str) -> bool:
+        return bool(re.search(hook["files"], path)) and not re.search(hook.get("exclude", "^$"), path)
+
+    assert selected("actions/put_on.yaml") and selected("actions/more/x.yml")
+    assert not selected("actions/scenes/put_on.yaml") and not selected("actions/tasks/breakfast.yaml")
+    assert not selected("tests/data/invalid/error_bad_row.yaml")
+    # pre-commit passes the selected files as arguments to the entry.
+    files = [
+        str(p.relative_to(ROOT))
+        for p in sorted(ACTIONS.rglob("*.yaml"))
+        if selected(str(p.relative_to(ROOT)))
+    ]
+    assert len(files) >= 10
+    result = lint(*files)
+    assert result.returncode == 0, result.stdout + result.stderr
