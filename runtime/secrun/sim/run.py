@@ -1,0 +1,107 @@
+"""Run one action in one scene: build (randomised by a seed), settle, execute, time it.
+
+This is the whole of ``secrun ACTION.yaml --scene`` below the command line, so tests, benchmarks and batch
+runs call exactly what the CLI calls.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from secrun.fsm import Listener, Machine, Outcome, compile_action, execute
+from secrun.sim.scene import BuiltScene, build_scene
+from secrun.sim.world import MujocoWorld
+from secrun.spec import Action, load_action
+from secrun.spec.scene import Scene, load_scene_file
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """One finished run.
+
+    Attributes:
+        outcome: the executor's outcome (success, or the failure with its diagnosis).
+        world: the world it ran in (scene, controller, sensing), for inspection after the run.
+        wall_time: wall-clock seconds of the execution (settling and building excluded) [s].
+        setup_time: wall-clock seconds of building and settling the scene [s].
+        seed: the seed that drew the scene's variant, or None for the nominal scene.
+    """
+
+    outcome: Outcome
+    world: MujocoWorld
+    wall_time: float
+    setup_time: float
+    seed: int | None
+
+    @property
+    def sim_time(self) -> float:
+        """Simulated time of the execution [s]."""
+        return self.outcome.time
+
+    @property
+    def real_time_factor(self) -> float:
+        """Simulated seconds per wall-clock second of the execution."""
+        return self.sim_time / self.wall_time if self.wall_time > 0 else float("inf")
+
+
+def default_scene_path(action_path: str | Path) -> Path:
+    """``scenes/<stem>.yaml`` beside the action file: the scene ``--scene`` without a value runs."""
+    path = Path(action_path)
+    return path.parent / "scenes" / f"{path.stem}.yaml"
+
+
+def prepare(action: Action, scene: Scene, seed: int | None = None) -> MujocoWorld:
+    """Build the scene for ``action`` (the variant ``seed`` draws, or the nominal one) and settle it.
+
+    Raises:
+        SpecError: the scene cannot serve the action (located in the scene file).
+        SceneError: the scene does not compile or does not come to rest.
+    """
+    rng = np.random.default_rng(seed) if seed is not None else None
+    built: BuiltScene = build_scene(scene, action, rng)
+    return MujocoWorld(built, seed=0 if seed is None else seed)
+
+
+def run_in_scene(
+    action: Action,
+    scene: Scene,
+    *,
+    machine: Machine | None = None,
+    seed: int | None = None,
+    retry: int | None = None,
+    listener: Listener | None = None,
+    max_time: float | None = None,
+) -> RunResult:
+    """Build, settle and execute ``action`` in ``scene``; a failed action is a value, not an exception.
+
+    Args:
+        action: the loaded action.
+        scene: the loaded scene file.
+        machine: the compiled action (default: compiled here).
+        seed: draws the scene's randomised variant and seeds the run; None runs the nominal scene.
+        retry: re-runs after a postcondition failure (default: the action's).
+        listener: gets every event (live view, trace).
+        max_time: longest simulated time of the execution [s] (default: the per-state timeouts only).
+
+    Raises:
+        SpecError, SceneError: the scene cannot serve the action.
+    """
+    machine = machine if machine is not None else compile_action(action)
+    began = time.perf_counter()
+    world = prepare(action, scene, seed)
+    ready = time.perf_counter()
+    names = {role.value: "the " + obj.name.replace("_", " ") for role, obj in world.built.objects.items()}
+    outcome = execute(machine, world, listener=listener, retry=retry, max_time=max_time, names=names)
+    return RunResult(outcome, world, time.perf_counter() - ready, ready - began, seed)
+
+
+def run_files(action_path: str | Path, scene_path: str | Path | None = None, **kwargs: object) -> RunResult:
+    """:func:`run_in_scene` from files (the scene defaults to :func:`default_scene_path`)."""
+    action = load_action(action_path)
+    scene = load_scene_file(scene_path if scene_path is not None else default_scene_path(action_path))
+    machine = compile_action(action, source=action_path)
+    return run_in_scene(action, scene, machine=machine, **kwargs)  # type: ignore[arg-type]

@@ -1,0 +1,151 @@
+"""The MuJoCo world: the fsm layer's World protocol over a built scene (DESIGN.md §2, §5).
+
+One ``step`` is one control tick (10 ms): the running primitive sets the controller's references, then the
+controller updates its gravity feed-forward and steps the physics for one control period. ``sense`` reads
+the relations the sensors see now. A state's outputs run one after another; ``start`` replaces whatever ran.
+
+Lifecycle::
+
+    built = build_scene(scene, action, rng)     # secrun.sim.scene
+    world = MujocoWorld(built, seed=0)          # settles the scene at home (a held tool gripped)
+    outcome = execute(machine, world, ...)      # secrun.fsm
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import mujoco
+import numpy as np
+
+from secrun.fsm.world import Progress, Relations
+from secrun.sim.controller import Controller
+from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build
+from secrun.sim.primitives.positions import held_tool, tool_tip_offset
+from secrun.sim.scene import BuiltScene, settle
+from secrun.sim.sensing import Sensing
+from secrun.spec import Primitive
+
+
+class MujocoWorld:
+    """A built scene, its controller, sensing and the primitives of the current state.
+
+    Attributes:
+        built: the scene. controller: the joint-impedance controller. sensing: sensors → relations.
+        ctx: what the primitives see. start_time: sim time when the machine took over (after settling).
+    """
+
+    def __init__(self, built: BuiltScene, *, seed: int = 0, settle_time: float = 0.5) -> None:
+        """Settles the scene (it must come to rest at home) and prepares sensing and the primitives.
+
+        Args:
+            built: from :func:`secrun.sim.scene.build_scene`, with the action it serves.
+            seed: seeds the primitives' random generator (noise, fault injection).
+            settle_time: simulated time to let the scene come to rest before the machine starts [s].
+
+        Raises:
+            SceneError: the scene does not come to rest, or a held tool is not gripped.
+        """
+        if built.action is None:
+            raise ValueError("MujocoWorld needs a scene built for an action (build_scene(scene, action))")
+        self.built = built
+        self.model, self.data = built.model, built.data
+        self.controller: Controller = settle(built, duration=settle_time)
+        self.start_time = float(self.data.time)
+        self.sensing = Sensing(built)
+        home = np.eye(4)
+        home[:3, 3], home[:3, :3] = _home_tcp(built)
+        self.ctx = PrimitiveContext(
+            self.model,
+            self.data,
+            built.robot,
+            self.controller,
+            built.ik,
+            built.objects,
+            built.goal,
+            home,
+            built.action.thresholds,
+            self.controller.control_period,
+            np.random.default_rng(seed),
+            positions=dict(built.action.positions),
+        )
+        self._queue: list[Primitive] = []
+        self._index = 0
+        self._running: SimPrimitive | None = None
+        self._quat = np.zeros(4)
+
+    # --- the World protocol -------------------------------------------------------------------------
+
+    @property
+    def time(self) -> float:
+        """Simulated time since the machine took over [s]."""
+        return float(self.data.time) - self.start_time
+
+    @property
+    def dt(self) -> float:
+        return self.controller.control_period
+
+    def sense(self) -> Relations:
+        return self.sensing.sense(self.data)  # type: ignore[return-value]
+
+    def start(self, outputs: Sequence[Primitive]) -> None:
+        """Begins Y(i): stops the running primitive and queues ``outputs``; the first starts now, so an
+        unreachable target is reported before any motion."""
+        self._stop_running()
+        self._queue = list(outputs)
+        self._index = 0
+        self._start_next()
+
+    def step(self) -> Progress:
+        """One control tick: the running primitive sets references, then the physics advances."""
+        prim = self._running
+        if prim is not None:
+            prim.step()
+        self.controller.tick()
+        if prim is not None and prim.done:
+            self._stop_running()
+            self._index += 1
+            self._start_next()
+        return self.progress
+
+    @property
+    def done(self) -> bool:
+        return self._running is None
+
+    # --- beyond the protocol ------------------------------------------------------------------------
+
+    @property
+    def progress(self) -> Progress:
+        prim = self._running
+        return Progress(prim.label if prim is not None else None, self._index)
+
+    def tool_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """The working point now: position [m] and quaternion (w, x, y, z) — the TCP, or a held tool's tip."""
+        pos, rot = self.built.robot.tcp_pose(self.data)
+        tool = held_tool(self.ctx)
+        if tool is not None:
+            pos = pos + rot @ tool_tip_offset(self.ctx, tool)
+        mujoco.mju_mat2Quat(self._quat, rot.reshape(9))
+        return pos, self._quat.copy()
+
+    def _start_next(self) -> None:
+        self._running = None
+        if self._index >= len(self._queue):
+            return
+        prim = build(self._queue[self._index], self.ctx)
+        self._running = prim
+        prim.start()
+
+    def _stop_running(self) -> None:
+        if self._running is not None:
+            self._running.stop()
+            self._running = None
+
+
+def _home_tcp(built: BuiltScene) -> tuple[np.ndarray, np.ndarray]:
+    """The TCP pose at the robot's home keyframe, in this scene's world frame."""
+    model = built.model
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
+    mujoco.mj_kinematics(model, data)
+    return built.robot.tcp_pose(data)
