@@ -93,14 +93,14 @@ def _bodies(model: mujoco.MjModel, names: tuple[str, ...]) -> np.ndarray:
 
 
 def held_object(ctx: PrimitiveContext) -> SceneObject | None:
-    """The scene object (not the place) that touches both fingers now, i.e. the one the hand holds."""
+    """The scene object (not the place, not the hand) touching both fingers now: the one the hand holds."""
     data, model = ctx.data, ctx.model
     pairs = model.geom_bodyid[data.contact.geom[: data.ncon]]
     if not len(pairs):
         return None
     left, right = _bodies(model, LEFT_FINGER_BODIES), _bodies(model, RIGHT_FINGER_BODIES)
     for role, obj in ctx.objects.items():
-        if role is Role.PLACE:
+        if role is Role.PLACE or Capability.HAND in obj.capabilities:
             continue
         other = np.where(
             pairs[:, 0] == obj.body, pairs[:, 1], np.where(pairs[:, 1] == obj.body, pairs[:, 0], -1)

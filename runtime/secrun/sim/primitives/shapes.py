@@ -16,7 +16,7 @@ import numpy as np
 from movement_primitives.dmp import DMP
 
 from secrun.sim.primitives.base import PrimitiveContext
-from secrun.sim.primitives.positions import Target
+from secrun.sim.primitives.positions import Target, held_tool
 from secrun.spec import Motion, Move, Shape
 
 #: Kernel weights per dimension of a learnt template DMP.
@@ -25,8 +25,8 @@ N_WEIGHTS = 30
 DEFAULT_DURATION = 2.0
 #: Shape sizes when the file gives none [m]: circle radius, saw stroke, chop depth.
 DEFAULT_AMPLITUDE = {Shape.CIRCLE: 0.03, Shape.SAW: 0.06, Shape.CHOP: 0.05, Shape.DMP: 0.0}
-#: A stirring circle keeps this far inside the container's inner radius [m] (the spoon's own radius and play).
-CONTAINER_MARGIN = 0.015
+#: A stirring circle keeps the held tool this far from the container's inner wall [m].
+CONTAINER_MARGIN = 0.01
 
 
 def _min_jerk(tau: np.ndarray) -> np.ndarray:
@@ -103,13 +103,17 @@ def container_radius(target: Target, ctx: PrimitiveContext) -> float | None:
 
 
 def shape_amplitude(shape: Shape, amplitude: float | None, target: Target, ctx: PrimitiveContext) -> float:
-    """The size of the shape [m]: the file's, or for a circle the container's inner radius less a margin."""
+    """The size of the shape [m]: the file's, or for a circle the container's inner radius less the tool's
+    half-width and a margin."""
     if amplitude is not None:
         return amplitude
     if shape is Shape.CIRCLE:
         radius = container_radius(target, ctx)
         if radius is not None:
-            return max(radius - CONTAINER_MARGIN, 0.005)
+            tool = held_tool(ctx)
+            # the tool's horizontal half-diagonal: its corners, not its centre, must clear the wall
+            reach = float(np.linalg.norm(tool.half_size[:2])) if tool is not None else 0.0
+            return max(radius - reach - CONTAINER_MARGIN, 0.005)
     return DEFAULT_AMPLITUDE[shape]
 
 

@@ -1,0 +1,145 @@
+"""Cost of the simulated primitives against bare ``mj_step`` of the very same model, measured side by side.
+
+For each workload the primitives run on the controller's tick loop (``run_primitives``), then the same
+scene, freshly built, is stepped bare (``mj_step`` with constant ctrl) for the same number of physics steps.
+Each row is the median of ``--repeats`` interleaved runs. Also printed: the share of the wall time spent in
+the differential IK (mink), the one Python cost that scales with the tick rate.
+
+    python bench/primitives.py [--repeats 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from secrun.paths import ACTIONS, SCENES
+from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build, run_primitives
+from secrun.sim.scene import BuiltScene, build_scene, settle
+from secrun.spec import Action, Move, Position, load_action, load_scene_file, primitive_of
+
+
+@dataclass
+class Sample:
+    wall: float  # [s]
+    sim: float  # [s]
+    steps: int
+    ik: float  # wall time inside IK.step [s]
+    bare: float  # wall time of the same steps of bare mj_step [s]
+
+
+def context(action: Action, built: BuiltScene) -> PrimitiveContext:
+    controller = settle(built)
+    pos, rot = built.robot.kinematics.tcp_pose(built.robot.home)
+    home = np.eye(4)
+    home[:3, :3], home[:3, 3] = rot, pos
+    return PrimitiveContext(
+        built.model,
+        built.data,
+        built.robot,
+        controller,
+        built.ik,
+        built.objects,
+        built.goal,
+        home,
+        action.thresholds,
+        controller.control_period,
+        np.random.default_rng(0),
+        positions=action.positions,
+    )
+
+
+class TimedIK:
+    """Wraps the IK to add up the wall time of its differential steps."""
+
+    def __init__(self, ik: object) -> None:
+        self._ik = ik
+        self.seconds = 0.0
+
+    def step(self, *args: object) -> np.ndarray:
+        t = time.perf_counter()
+        try:
+            return self._ik.step(*args)  # type: ignore[attr-defined]
+        finally:
+            self.seconds += time.perf_counter() - t
+
+    def __getattr__(self, name: str) -> object:
+        return getattr(self._ik, name)
+
+
+def whole_action(action: Action) -> Callable[[PrimitiveContext], list[list[SimPrimitive]]]:
+    def plan(ctx: PrimitiveContext) -> list[list[SimPrimitive]]:
+        return [[build(primitive_of(item), ctx) for item in items] for items in action.states.values()]
+
+    return plan
+
+
+def line_moves(ctx: PrimitiveContext) -> list[list[SimPrimitive]]:
+    targets = [Position(over="obj1", height=0.10), "home", Position(over="obj2", height=0.10), "home"]
+    return [[build(Move(to=t), ctx) for t in targets]]
+
+
+def measure(name: str, plan: Callable[[PrimitiveContext], list[list[SimPrimitive]]]) -> Sample:
+    action = load_action(ACTIONS / f"{name}.yaml")
+    scene = load_scene_file(SCENES / f"{name}.yaml")
+    ctx = context(action, build_scene(scene, action))
+    timed = TimedIK(ctx.ik)
+    ctx.ik = timed
+    t0, steps0 = ctx.data.time, 0
+    start = time.perf_counter()
+    sim = 0.0
+    for prims in plan(ctx):
+        sim += run_primitives(prims, ctx.controller, 120.0)
+    wall = time.perf_counter() - start
+    steps = round((ctx.data.time - t0) / ctx.model.opt.timestep) + steps0
+    bare_built = build_scene(scene, action)
+    settle(bare_built)
+    start = time.perf_counter()
+    mujoco.mj_step(bare_built.model, bare_built.data, nstep=steps)
+    bare = time.perf_counter() - start
+    return Sample(wall, sim, steps, timed.seconds, bare)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=5)
+    args = parser.parse_args()
+    workloads: dict[str, tuple[str, Callable[[PrimitiveContext], list[list[SimPrimitive]]]]] = {
+        "4 line moves (put_on scene)": ("put_on", line_moves),
+        "put_on, every state's outputs": ("put_on", whole_action(load_action(ACTIONS / "put_on.yaml"))),
+        "stir (circle x3, DMP)": ("stir", whole_action(load_action(ACTIONS / "stir.yaml"))),
+        "cut (exert + saw)": ("cut", whole_action(load_action(ACTIONS / "cut.yaml"))),
+        "poke (guarded exert)": ("poke", whole_action(load_action(ACTIONS / "poke.yaml"))),
+    }
+    samples: dict[str, list[Sample]] = {key: [] for key in workloads}
+    for _ in range(args.repeats):
+        for key, (scene, plan) in workloads.items():
+            samples[key].append(measure(scene, plan))
+    header = (
+        f"{'workload':32} {'sim s':>6} {'ticks/s':>8} {'bare ms/sim s':>13} {'prims ms/sim s':>14} "
+        f"{'x bare':>7} {'IK share':>8} {'RTF':>6}"
+    )
+    print(f"median of {args.repeats} interleaved runs; bare = mj_step of the same model, same steps")
+    print(header)
+    print("-" * len(header))
+    for key, runs in samples.items():
+        sim = runs[0].sim
+        wall = statistics.median(r.wall for r in runs)
+        bare = statistics.median(r.bare for r in runs)
+        ratio = statistics.median(r.wall / r.bare for r in runs)
+        ik = statistics.median(r.ik / r.wall for r in runs)
+        ticks = sim / 0.01 / wall
+        print(
+            f"{key:32} {sim:6.2f} {ticks:8.0f} {1e3 * bare / sim:13.1f} {1e3 * wall / sim:14.1f} "
+            f"{ratio:7.2f} {ik:8.0%} {sim / wall:6.1f}"
+        )
+
+
+if __name__ == "__main__":
+    main()
