@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from secrun.exceptions import SecrunError
 from secrun.fsm import FailureKind, Monitor, compile_file
 from secrun.spec import RelationValue
 from secrun.testing import column_with, relations
@@ -66,3 +67,14 @@ def test_violations_depend_on_the_state() -> None:
         monitor.observe(column_with(lifted, {5: N}))
     for state in range(PUT_ON.n_states):
         assert monitor.violation(state, 0.0, None).kind is FailureKind.CONSTANT_VIOLATION
+
+
+def test_plain_letters_from_a_world_are_read_as_relations_and_junk_is_refused() -> None:
+    monitor = Monitor(PUT_ON)
+    letters = tuple(v.value for v in PUT_ON.columns[0])
+    for _ in range(PUT_ON.debounce):
+        monitor.observe(letters)
+    assert monitor.values == PUT_ON.columns[0]
+    assert all(type(v) is RelationValue for v in monitor.values)
+    with pytest.raises(SecrunError, match=r"sensed 'X' for R1 r\(tool,obj1\); a relation is one of N, T, A"):
+        monitor.observe(("X", *letters[1:]))

@@ -10,7 +10,7 @@ on entering a state, ``world.start(f2(state))`` → ``world.step()``. The lifecy
    Constant violations and unexpected changes end the run at once. When Y(i) has finished and the settle
    window passes without reaching column i+1, Y(i) runs again up to ``retry`` times (seed 002 §III's
    correction), then the run fails with a postcondition failure. A state that lasts longer than its
-   timeout fails with a timeout.
+   timeout (counted from entering it, retries included) fails with a timeout.
 3. **Finish.** Reaching the final state is success. With ``finish=True`` (the default) the outputs still
    running when it is reached (``move(home)`` after the ``ungrasp`` that made the transition) play to
    their end while the monitor keeps watching: undoing the final column then is still a failure.

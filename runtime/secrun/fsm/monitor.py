@@ -16,10 +16,21 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from secrun.exceptions import PrimitiveError
+from secrun.exceptions import PrimitiveError, SecrunError
 from secrun.fsm.failure import Failure, FailureKind, Mismatch, default_names, describe
 from secrun.fsm.machine import Machine
-from secrun.spec import RelationValue
+from secrun.spec import RelationValue, pair_label
+
+
+def _coerce(value: object, row: int) -> RelationValue:
+    """A world that reports ``"T"`` instead of ``RelationValue.T`` still works; anything else is a bug."""
+    try:
+        return RelationValue(value)
+    except ValueError:
+        valid = ", ".join(v.value for v in RelationValue)
+        raise SecrunError(
+            f"the world sensed {value!r} for {pair_label(row)}; a relation is one of {valid}"
+        ) from None
 
 
 class Monitor:
@@ -62,6 +73,8 @@ class Monitor:
         settled = True
         for r in range(6):
             v = raw[r]
+            if v.__class__ is not RelationValue:
+                v = _coerce(v, r)
             if v is values[r]:
                 count[r] = 0
                 continue
@@ -77,7 +90,7 @@ class Monitor:
             else:
                 settled = False
         self._settled = settled
-        self._last_raw = tuple(raw)
+        self._last_raw = tuple(raw)  # compares equal to enum members even when raw holds plain "N"
         if changed:
             self.values = tuple(values)
         return tuple(changed)
