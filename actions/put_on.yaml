@@ -29,4 +29,4 @@ states:               # Moore outputs Y(i); the last state S5 has none
   S1: [open, {move: above_obj1}, {move: grasp_obj1}, grasp]
   S2: [{move: lifted}]
   S3: [{move: above_obj2}, {move: onto_obj2}]
-  S4: [ungrasp, {move: above_obj2}, {move: home}]
+  S4: [ungrasp, {move: lifted}, {move: home}]

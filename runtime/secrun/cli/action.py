@@ -45,7 +45,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="run in MuJoCo in this scene (no value: scenes/<action stem>.yaml beside the action)",
     )
     parser.add_argument("--trace", metavar="OUT.jsonl", help="write the run's events as JSON lines")
-    parser.add_argument("--seed", type=_non_negative, default=0, help="random seed of the run (default 0)")
+    parser.add_argument(
+        "--seed",
+        type=_non_negative,
+        default=None,
+        help="run the scene's randomised variant N (poses and sizes drawn within its ranges); same seed, "
+        "same trace. Default: the nominal scene",
+    )
     parser.add_argument(
         "--retry", type=_non_negative, default=None, help="re-runs of a state after a postcondition failure"
     )

@@ -58,10 +58,10 @@ def _plain(value: Any) -> Any:
 
 
 def relations_text(relations: Any) -> str | None:
-    """``TTNNNT``: the six relation values as one string (None when there are none yet)."""
+    """``TTNNNT``: the six relation values as one string, ``-`` for a row not settled yet."""
     if relations is None:
         return None
-    return "".join(getattr(r, "value", str(r)) for r in relations)
+    return "".join("-" if r is None else getattr(r, "value", str(r)) for r in relations)
 
 
 class TraceWriter:

@@ -7,12 +7,13 @@ runs call exactly what the CLI calls.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from secrun.fsm import Listener, Machine, Outcome, compile_action, execute
+from secrun.fsm import Event, Listener, Machine, Outcome, compile_action, execute
 from secrun.sim.scene import BuiltScene, build_scene
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Action, load_action
@@ -74,6 +75,7 @@ def run_in_scene(
     seed: int | None = None,
     retry: int | None = None,
     listener: Listener | None = None,
+    on_ready: Callable[[MujocoWorld], Listener | None] | None = None,
     max_time: float | None = None,
 ) -> RunResult:
     """Build, settle and execute ``action`` in ``scene``; a failed action is a value, not an exception.
@@ -85,6 +87,8 @@ def run_in_scene(
         seed: draws the scene's randomised variant and seeds the run; None runs the nominal scene.
         retry: re-runs after a postcondition failure (default: the action's).
         listener: gets every event (live view, trace).
+        on_ready: called with the settled world before the execution; the listener it returns (e.g. a
+            trace writer that records the tool pose) gets every event after ``listener``.
         max_time: longest simulated time of the execution [s] (default: the per-state timeouts only).
 
     Raises:
@@ -94,9 +98,20 @@ def run_in_scene(
     began = time.perf_counter()
     world = prepare(action, scene, seed)
     ready = time.perf_counter()
+    extra = on_ready(world) if on_ready is not None else None
+    if extra is not None:
+        listener = extra if listener is None else _both(listener, extra)
     names = {role.value: "the " + obj.name.replace("_", " ") for role, obj in world.built.objects.items()}
     outcome = execute(machine, world, listener=listener, retry=retry, max_time=max_time, names=names)
     return RunResult(outcome, world, time.perf_counter() - ready, ready - began, seed)
+
+
+def _both(first: Listener, second: Listener) -> Listener:
+    def listener(event: Event) -> None:
+        first(event)
+        second(event)
+
+    return listener
 
 
 def run_files(action_path: str | Path, scene_path: str | Path | None = None, **kwargs: object) -> RunResult:

@@ -1,0 +1,74 @@
+"""``secrun ACTION.yaml --scene [SCENE]``: run the action in MuJoCo, headless (wiring only).
+
+Prints each transition live with the relations that changed, then a summary; ``--trace`` writes the JSONL
+trace, flushed per event. Exit 0 success, 1 the action failed, 2 bad input (the scene cannot serve it).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from rich.console import Console
+
+from secrun.report.live import LiveView, summary_table
+from secrun.report.trace import TraceWriter
+from secrun.sim.run import run_in_scene
+from secrun.sim.world import MujocoWorld
+from secrun.spec import load_action
+from secrun.spec.scene import load_scene_file
+
+#: Options the parser knows (DESIGN.md §6) that this build does not run yet.
+_NOT_YET = {"viewer": "--viewer", "record": "--record", "inject": "--inject"}
+
+
+def run(args: argparse.Namespace) -> int:
+    missing = [flag for name, flag in _NOT_YET.items() if getattr(args, name, None) not in (None, False, [])]
+    if missing:
+        print(f"secrun: error: {', '.join(missing)} not available yet; run without it", file=sys.stderr)
+        return 2
+    action = load_action(args.action)
+    scene = load_scene_file(args.scene)
+    console = Console(highlight=False)
+    writers: list[TraceWriter] = []
+
+    def trace(world: MujocoWorld) -> TraceWriter | None:
+        if not args.trace:
+            return None
+        writers.append(TraceWriter(args.trace, pose=world.tool_pose))
+        return writers[0]
+
+    try:
+        result = run_in_scene(
+            action,
+            scene,
+            machine=args.machine,
+            seed=args.seed,
+            retry=args.retry,
+            listener=LiveView(args.machine, console),
+            on_ready=trace,
+        )
+        for writer in writers:
+            writer.summary(
+                {
+                    "action": action.name,
+                    "scene": str(args.scene),
+                    "seed": args.seed,
+                    **result.outcome.as_dict(),
+                }
+            )
+    finally:
+        for writer in writers:
+            writer.close()
+    console.print(
+        summary_table(
+            result.outcome,
+            action=str(args.action),
+            scene=str(Path(args.scene)),
+            seed=args.seed,
+            wall_time=result.wall_time,
+            setup_time=result.setup_time,
+        )
+    )
+    return 0 if result.outcome.success else 1
