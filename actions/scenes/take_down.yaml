@@ -8,7 +8,7 @@ objects:
     name: cup
     shape: cylinder
     size: [0.05, 0.08]
-    pose: {on: obj2}                # centred on the bucket's top
+    pose: {rests_on: obj2}          # centred on the bucket's top
     mass: 0.15
     rgba: [0.85, 0.25, 0.2, 1]
     capabilities: [graspable]

@@ -9,7 +9,7 @@ objects:
     shape: cover
     size: [0.065, 0.06]
     wall: 0.004
-    pose: {on: obj2}                # a cover "on" an object stands over it, on the table
+    pose: {rests_on: obj2}          # a cover resting on an object stands over it, on the table
     mass: 0.12
     rgba: [0.2, 0.45, 0.8, 1]
     capabilities: [graspable, cover]

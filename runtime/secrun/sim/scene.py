@@ -17,11 +17,13 @@ Contact parameters, and why:
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import mujoco
 import numpy as np
 
 from secrun.exceptions import SceneError
+from secrun.paths import ACTIONS
 from secrun.sim.controller import Controller
 from secrun.sim.ik import IK, tcp_down
 from secrun.sim.objects import SceneObject
@@ -38,7 +40,7 @@ from secrun.sim.robot import (
     Robot,
     scene_spec,
 )
-from secrun.spec import Action, Capability, Role
+from secrun.spec import Action, Capability, Role, load_action
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene, Variation
 
 GEOM = mujoco.mjtGeom
@@ -121,6 +123,12 @@ def build_scene(
         SceneError: MuJoCo rejects the scene (the message says why).
     """
     if action is not None:
+        if action.name != scene.action:
+            raise scene.error(
+                ("action",),
+                "wrong-action",
+                f"action: this scene serves {scene.action!r}, not {action.name!r}",
+            )
         _check_roles(scene, action)
     placements = _draw(scene, rng)
     goal = _draw_goal(scene, rng)
@@ -242,6 +250,25 @@ def grasp_held_tool(built: BuiltScene, controller: Controller, duration: float =
         )
 
 
+def scene_action(scene: Scene, folder: str | Path = ACTIONS) -> Action:
+    """The action a scene serves: ``<folder>/<scene.action>.yaml``, loaded and linted.
+
+    Raises:
+        SpecError: located at the scene's ``action`` key when no such action file exists (the message lists
+            the actions there), or the action file's own located problem.
+    """
+    folder = Path(folder)
+    path = folder / f"{scene.action}.yaml"
+    if not path.is_file():
+        known = ", ".join(sorted(p.stem for p in folder.glob("*.yaml"))) or "none"
+        raise scene.error(
+            ("action",),
+            "unknown-action",
+            f"action: no action file {path.name} in {folder}; actions there: {known}",
+        )
+    return load_action(path)
+
+
 # --- checks -------------------------------------------------------------------------------------------
 
 
@@ -258,6 +285,7 @@ def _check_roles(scene: Scene, action: Action) -> None:
                 "unbound-role",
                 f"objects: {action.name} needs {role.value} ({', '.join(c.value for c in needs)}), "
                 f"but the scene binds only {', '.join(r.value for r in bound) or 'nothing'}",
+                key=True,
             )
         offers = obj.offers()
         missing = [c.value for c in needs if c not in offers and c is not Capability.OBJECT]
@@ -325,8 +353,8 @@ def _draw(scene: Scene, rng: np.random.Generator | None) -> dict[Role, Placement
         x, y, yaw = (pose.pos[0], pose.pos[1], pose.yaw) if pose is not None else (0.0, 0.0, 0.0)
         out[role] = Placement(x + dx, y + dy, np.radians(yaw + dyaw), scale)
     for role, obj in scene.objects.bound().items():
-        if obj.pose is not None and obj.pose.on is not None:  # offsets from the object below
-            below, own = out[obj.pose.on], out[role]
+        if obj.pose is not None and obj.pose.rests_on is not None:  # offsets from the object below
+            below, own = out[obj.pose.rests_on], out[role]
             out[role] = Placement(below.x + own.x, below.y + own.y, own.yaw, own.scale)
     return out
 
@@ -367,7 +395,7 @@ def _rest_heights(
     for role, obj in bound.items():
         if obj.pose is None:
             continue
-        below = obj.pose.on
+        below = obj.pose.rests_on
         if below is None:
             out[role] = TABLE_TOP_Z
             continue
@@ -651,4 +679,4 @@ def _body_velocity(model: mujoco.MjModel, data: mujoco.MjData, body: int) -> np.
     return vel[3:]
 
 
-__all__ = ("BuiltScene", "Placement", "build_scene", "grasp_held_tool", "settle")
+__all__ = ("BuiltScene", "Placement", "build_scene", "grasp_held_tool", "scene_action", "settle")

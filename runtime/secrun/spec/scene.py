@@ -12,7 +12,7 @@ A scene binds each role of one action to an object (DESIGN.md §5)::
 
 Sizes are full extents in metres (a box ``[x, y, z]``, a cylinder, cover or container ``[diameter,
 height]``, a sphere ``[diameter]``); positions are world ``[x, y]`` on the table, or offsets from the object
-named by ``on``; angles are in degrees. Objects stand upright on whatever is below them, so no height is
+named by ``rests_on``; angles are in degrees. Objects stand upright on whatever is below them, so no height is
 written. The checks a schema cannot express (a size with the wrong number of values for its shape, a
 ``held`` object that is not the tool, ...) are :func:`check_scene`'s, each located in the file.
 """
@@ -81,14 +81,14 @@ DEFAULT_CAPABILITIES: dict[ObjectShape, tuple[Capability, ...]] = {
 
 
 class Pose(Model):
-    """Where an object stands: upright, its bottom resting on the table or on the object ``on`` names."""
+    """Where an object stands: upright, its bottom on the table or on the object ``rests_on`` names."""
 
     pos: tuple[float, float] = Field(
         (0.0, 0.0),
-        description="world x, y of its centre [m]; with `on`, the offset from that object's centre",
+        description="world x, y of its centre [m]; with `rests_on`, the offset from that object's centre",
     )
     yaw: float = Field(0.0, ge=-360.0, le=360.0, description="turn about the vertical [deg]")
-    on: Role | None = Field(
+    rests_on: Role | None = Field(
         None, description="rests on top of this role's object (a cover: stands over it on the table)"
     )
 
@@ -217,7 +217,7 @@ class Scene(Model):
 
 
 def check_scene(scene: Scene) -> list[SecrunError]:
-    """What the schema cannot say: sizes per shape, poses, ``on`` / ``in`` / ``held`` references."""
+    """What the schema cannot say: sizes per shape, poses, ``rests_on`` / ``in`` / ``held`` references."""
     out: list[SecrunError] = []
     bound = scene.objects.bound()
     names: dict[str, Role] = {}
@@ -351,12 +351,14 @@ def _check_object(
                 (*at, "in"), "not-applicable", f"{where}.in: only content lies in a container", key=True
             )
         )
-    if spec.pose is not None and spec.pose.on is not None:
-        below = bound.get(spec.pose.on)
-        if spec.pose.on is role:
+    if spec.pose is not None and spec.pose.rests_on is not None:
+        below = bound.get(spec.pose.rests_on)
+        if spec.pose.rests_on is role:
             out.append(
                 scene.error(
-                    (*at, "pose", "on"), "bad-value", f"{where}.pose.on: an object cannot rest on itself"
+                    (*at, "pose", "rests_on"),
+                    "bad-value",
+                    f"{where}.pose.rests_on: an object cannot rest on itself",
                 )
             )
         elif (
@@ -365,15 +367,17 @@ def _check_object(
             what = "is unbound" if below is None else f"is {below.name}, which has no top to rest on"
             out.append(
                 scene.error(
-                    (*at, "pose", "on"), "bad-support", f"{where}.pose.on: {spec.pose.on.value} {what}"
+                    (*at, "pose", "rests_on"),
+                    "bad-support",
+                    f"{where}.pose.rests_on: {spec.pose.rests_on.value} {what}",
                 )
             )
-        elif below.pose is not None and below.pose.on is not None:
+        elif below.pose is not None and below.pose.rests_on is not None:
             out.append(
                 scene.error(
-                    (*at, "pose", "on"),
+                    (*at, "pose", "rests_on"),
                     "bad-support",
-                    f"{where}.pose.on: {spec.pose.on.value} itself rests on another object; "
+                    f"{where}.pose.rests_on: {spec.pose.rests_on.value} itself rests on another object; "
                     "stack at most two high",
                 )
             )

@@ -1,0 +1,173 @@
+"""Every scene file on disk loads, validates, builds, rests and starts its action; every bad one is located.
+
+Parametrised over ``actions/scenes/*.yaml`` and ``tests/data/invalid_scenes/*.yaml``: adding a file adds its
+tests. A bad fixture opens with ``# expect: CODE LINE:COL MESSAGE-FRAGMENT`` and ``# fault: what is wrong``.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import jsonschema
+import mujoco
+import numpy as np
+import pytest
+import yaml
+
+from secrun.exceptions import SecrunError, SpecError
+from secrun.paths import ACTIONS, SCENES, SCHEMAS
+from secrun.sim.scene import BuiltScene, build_scene, scene_action, settle
+from secrun.sim.sensing import Sensing, check_first_column
+from secrun.spec import RelationValue, Role, load_scene_file, schema
+
+SCENE_FILES = sorted(SCENES.glob("*.yaml"))
+ACTION_FILES = sorted(ACTIONS.glob("*.yaml"))
+INVALID = Path(__file__).parent / "data" / "invalid_scenes"
+FIXTURES = sorted(INVALID.glob("*.yaml"))
+SEEDS = range(5)
+_EXPECT = re.compile(r"^# expect: (?P<code>[a-z-]+) (?P<line>\d+):(?P<col>\d+) (?P<fragment>.+)$")
+
+
+def _ids(paths: list[Path]) -> list[str]:
+    return [p.stem for p in paths]
+
+
+def _build(path: Path, seed: int | None = None) -> BuiltScene:
+    scene = load_scene_file(path)
+    rng = None if seed is None else np.random.default_rng(seed)
+    return build_scene(scene, scene_action(scene), rng)
+
+
+def _movable(built: BuiltScene) -> dict[Role, int]:
+    """Role → body of every object that can move on its own (not the hand, the table, content)."""
+    return {
+        role: obj.body for role, obj in built.objects.items() if obj.kind not in ("hand", "table", "content")
+    }
+
+
+def test_every_action_has_a_default_scene() -> None:
+    missing = [p.stem for p in ACTION_FILES if not (SCENES / p.name).is_file()]
+    assert not missing, f"actions without actions/scenes/<stem>.yaml: {missing}"
+
+
+def test_scene_schema_is_fresh() -> None:
+    assert "scene.schema.json" in schema.SCHEMAS
+    assert "scene.schema.json" not in schema.stale(SCHEMAS), "run `python -m secrun.spec`"
+
+
+@pytest.mark.parametrize("path", SCENE_FILES, ids=_ids(SCENE_FILES))
+def test_scene_file_header_and_schema(path: Path) -> None:
+    first = path.read_text().splitlines()[:2]
+    assert first[0] == "# yaml-language-server: $schema=../../schemas/scene.schema.json"
+    assert first[1].startswith("# ") and len(first[1]) > 10, "the second line says what the scene shows"
+    validator = jsonschema.Draft202012Validator(json.loads((SCHEMAS / "scene.schema.json").read_text()))
+    errors = [e.message for e in validator.iter_errors(yaml.safe_load(path.read_text()))]
+    assert not errors
+
+
+@pytest.mark.parametrize("path", SCENE_FILES, ids=_ids(SCENE_FILES))
+def test_scene_serves_the_action_of_its_stem(path: Path) -> None:
+    scene = load_scene_file(path)
+    assert scene.action == path.stem
+    assert scene_action(scene).name == path.stem
+
+
+@pytest.mark.parametrize("path", SCENE_FILES, ids=_ids(SCENE_FILES))
+def test_scene_objects_are_within_reach_and_graspable(path: Path) -> None:
+    built = _build(path)
+    for role, obj in built.objects.items():
+        if obj.kind in ("hand", "table", "content") or obj.held:
+            continue
+        x, y, _ = obj.position(built.data)
+        assert 0.4 <= x <= 0.65 and abs(y) <= 0.25, f"{obj.name} ({role.value}) at ({x:.3f}, {y:.3f})"
+        if "graspable" in [c.value for c in obj.capabilities] and obj.kind != "cover":
+            width = 2 * min(obj.half_size[:2])
+            assert 0.04 <= width <= 0.06, f"{obj.name} is {width:.3f} m wide; the gripper stroke is 0.10 m"
+
+
+@pytest.mark.parametrize("path", SCENE_FILES, ids=_ids(SCENE_FILES))
+def test_scene_rests_for_1s_holding_home_and_starts_its_action(path: Path) -> None:
+    built = _build(path)
+    start = {role: built.data.xpos[body].copy() for role, body in _movable(built).items()}
+    settle(built, duration=1.0)
+    model, data = built.model, built.data
+    assert [w.number for w in data.warning] == [0] * len(data.warning)
+    for role, body in _movable(built).items():
+        moved = np.linalg.norm(data.xpos[body] - start[role])
+        vel = np.zeros(6)
+        mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, vel, 0)
+        assert moved < 0.002, f"{built.objects[role].name} moved {moved * 1e3:.1f} mm while settling"
+        assert np.linalg.norm(vel[3:]) < 1e-3, f"{built.objects[role].name} still moves"
+    assert np.abs(built.robot.q(data) - built.robot.home).max() < 2e-3
+    sensed = Sensing(built).sense()
+    assert built.action is not None
+    assert sensed == built.action.sec.columns()[0]
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("path", SCENE_FILES, ids=_ids(SCENE_FILES))
+def test_randomised_scene_builds_and_starts_its_action(path: Path, seed: int) -> None:
+    built = _build(path, seed)
+    nominal = _build(path)
+    varied = load_scene_file(path).randomize
+    if any(varied.of(r.value) is not None for r in Role):
+        assert built.placements != nominal.placements, "the seed changed nothing"
+    settle(built)
+    check_first_column(built)
+
+
+@pytest.mark.parametrize("path", SCENE_FILES[:1], ids=_ids(SCENE_FILES[:1]))
+def test_same_seed_same_scene(path: Path) -> None:
+    a, b = _build(path, 7), _build(path, 7)
+    assert a.placements == b.placements
+    np.testing.assert_array_equal(a.data.qpos, b.data.qpos)
+
+
+def test_held_tool_is_gripped_by_friction_not_welded() -> None:
+    built = _build(SCENES / "stir.yaml")
+    assert built.model.neq == 1, "only the finger coupling: no weld holds the spoon"
+    settle(built)
+    left, right = built.robot.touch(built.data)
+    assert left > 5.0 and right > 5.0
+    tool = built.objects[Role.TOOL]
+    tcp, _ = built.robot.tcp_pose(built.data)
+    assert abs(tool.position(built.data)[2] - tcp[2]) < tool.half_size[2]
+    # Open the hand: the spoon must fall, so only the pads held it.
+    controller = settle(built, duration=0.0)
+    controller.set_gripper(0.09)
+    controller.run(0.5)
+    assert tool.position(built.data)[2] < tcp[2] - 0.1
+
+
+@pytest.mark.parametrize("path", FIXTURES, ids=_ids(FIXTURES))
+def test_bad_scene_gives_its_located_error(path: Path) -> None:
+    match = _EXPECT.match(path.read_text().splitlines()[0])
+    assert match, f"{path.name}: first line must be '# expect: CODE LINE:COL MESSAGE-FRAGMENT'"
+    assert path.read_text().splitlines()[1].startswith("# fault: ")
+    with pytest.raises(SpecError) as caught:
+        scene = load_scene_file(path)
+        built = build_scene(scene, scene_action(scene))
+        settle(built)
+        check_first_column(built)
+    err = caught.value
+    assert (err.code, err.line, err.col) == (match["code"], int(match["line"]), int(match["col"])), str(err)
+    assert match["fragment"] in err.message
+    assert str(err).startswith(f"{path}:{err.line}:{err.col}: {err.code}: ")
+
+
+def test_scene_without_source_raises_scene_error() -> None:
+    scene = load_scene_file(SCENES / "put_on.yaml")
+    from_code = type(scene).model_validate(scene.model_dump(by_alias=True))
+    action = scene_action(scene)
+    bad = from_code.model_copy(update={"action": "take_down"})
+    with pytest.raises(SecrunError, match="serves 'take_down', not 'put_on'"):
+        build_scene(bad, action)
+
+
+def test_unused_roles_read_absent() -> None:
+    built = _build(SCENES / "pick_place.yaml")
+    settle(built)
+    sensed = Sensing(built).sense()
+    assert sensed[1] is sensed[3] is sensed[5] is RelationValue.A
