@@ -12,6 +12,7 @@ tinted, dont_care rows hatched and greyed (the machine ignores them).
 from __future__ import annotations
 
 import html
+from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib
@@ -28,8 +29,9 @@ FORMATS = (".svg", ".png", ".dot")
 
 # Layout in data units (1 unit = 0.55 inch on the page).
 _INCH = 0.55
-_DX = 4.2  # distance between state centres
-_BOX_W = 2.7
+_BOX_W = 2.7  # narrowest state box; wider when an output label needs it
+_GAP = 1.5  # between state boxes, room for the edge labels
+_CHAR_W = 0.12  # one character of a 7.5 pt monospace label
 _LINE = 0.34  # one text line in a state box
 _CELL_H = 0.55
 _LABEL_W = 5.8  # the matrix's row labels, left of S1
@@ -86,7 +88,8 @@ def figure(machine: Machine) -> Figure:
     rail = -box_h - 1.3
     matrix_top = rail - 1.1
     bottom = matrix_top - 6 * _CELL_H - 1.5
-    left, right = -_LABEL_W - 0.6, (m - 1) * _DX + _BOX_W / 2 + 0.6
+    lay = _Layout.of(machine)
+    left, right = -_LABEL_W - 0.6, lay.x(m - 1) + lay.box_w / 2 + 0.6
     width, height = right - left, top - bottom
     fig = Figure(figsize=(width * _INCH, height * _INCH))
     ax = fig.add_axes((0, 0, 1, 1))
@@ -96,24 +99,39 @@ def figure(machine: Machine) -> Figure:
     ax.text(left + 0.3, top - 0.35, machine.name, fontsize=13, weight="bold", va="top")
     if machine.description:
         ax.text(left + 0.3, top - 0.95, machine.description, fontsize=9, style="italic", va="top")
-    _draw_chain(ax, machine, box_h, rail)
-    _draw_matrix(ax, machine, matrix_top)
+    _draw_chain(ax, lay, machine, box_h, rail)
+    _draw_matrix(ax, lay, machine, matrix_top)
     return fig
 
 
-def _x(state: int) -> float:
-    return state * _DX
+@dataclass(frozen=True)
+class _Layout:
+    """Where the states sit: centres ``dx`` apart, boxes ``box_w`` wide."""
+
+    box_w: float
+
+    @property
+    def dx(self) -> float:
+        return self.box_w + _GAP
+
+    def x(self, state: int) -> float:
+        return state * self.dx
+
+    @staticmethod
+    def of(machine: Machine) -> _Layout:
+        longest = max((len(p.label) for outputs in machine.outputs for p in outputs), default=0)
+        return _Layout(max(_BOX_W, _CHAR_W * longest + 0.5))
 
 
-def _draw_chain(ax: Axes, machine: Machine, box_h: float, rail: float) -> None:
+def _draw_chain(ax: Axes, lay: _Layout, machine: Machine, box_h: float, rail: float) -> None:
     last = machine.last
     for i, name in enumerate(machine.states):
-        x = _x(i)
+        x = lay.x(i)
         colour = _COLOURS["final"] if i == last else _COLOURS["box"]
         ax.add_patch(
             FancyBboxPatch(
-                (x - _BOX_W / 2, -box_h),
-                _BOX_W,
+                (x - lay.box_w / 2, -box_h),
+                lay.box_w,
                 box_h,
                 boxstyle="round,pad=0.05,rounding_size=0.2",
                 facecolor=colour,
@@ -161,8 +179,8 @@ def _draw_chain(ax: Axes, machine: Machine, box_h: float, rail: float) -> None:
         y = -0.3
         ax.add_patch(
             FancyArrowPatch(
-                (x + _BOX_W / 2 + 0.05, y),
-                (_x(i + 1) - _BOX_W / 2 - 0.05, y),
+                (x + lay.box_w / 2 + 0.05, y),
+                (lay.x(i + 1) - lay.box_w / 2 - 0.05, y),
                 arrowstyle="-|>",
                 mutation_scale=14,
                 color=_COLOURS["edge"],
@@ -172,7 +190,7 @@ def _draw_chain(ax: Axes, machine: Machine, box_h: float, rail: float) -> None:
         labels = change_labels(machine, i)
         for k, label in enumerate(labels):
             ax.text(
-                (x + _x(i + 1)) / 2,
+                (x + lay.x(i + 1)) / 2,
                 y + 0.12 + 0.3 * (len(labels) - 1 - k),
                 label,
                 ha="center",
@@ -193,7 +211,7 @@ def _draw_chain(ax: Axes, machine: Machine, box_h: float, rail: float) -> None:
                 linestyle="--",
             )
         )
-    x0, x1 = _x(0) - _BOX_W / 2, _x(last) + _BOX_W / 2
+    x0, x1 = lay.x(0) - lay.box_w / 2, lay.x(last) + lay.box_w / 2
     ax.add_patch(Rectangle((x0, rail - 0.18), x1 - x0, 0.36, facecolor="#fbe9e7", edgecolor=_COLOURS["fail"]))
     ax.text(
         (x0 + x1) / 2,
@@ -206,10 +224,10 @@ def _draw_chain(ax: Axes, machine: Machine, box_h: float, rail: float) -> None:
     )
 
 
-def _draw_matrix(ax: Axes, machine: Machine, top: float) -> None:
+def _draw_matrix(ax: Axes, lay: _Layout, machine: Machine, top: float) -> None:
     cols = machine.columns
     for i, name in enumerate(machine.states):
-        ax.text(_x(i), top + 0.1, name, ha="center", va="bottom", fontsize=9, weight="bold")
+        ax.text(lay.x(i), top + 0.1, name, ha="center", va="bottom", fontsize=9, weight="bold")
     for row in range(6):
         y = top - (row + 1) * _CELL_H
         kind = machine.types[row]
@@ -246,7 +264,7 @@ def _draw_matrix(ax: Axes, machine: Machine, top: float) -> None:
             )
             ax.add_patch(
                 Rectangle(
-                    (_x(i) - 0.5, y),
+                    (lay.x(i) - 0.5, y),
                     1.0,
                     _CELL_H,
                     facecolor=fill,
@@ -256,7 +274,7 @@ def _draw_matrix(ax: Axes, machine: Machine, top: float) -> None:
                 )
             )
             ax.text(
-                _x(i),
+                lay.x(i),
                 y + _CELL_H / 2,
                 _cell_text(machine, i, row),
                 ha="center",
