@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import dataclasses
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -115,3 +117,14 @@ def test_machine_is_frozen() -> None:
     assert isinstance(m, Machine)
     with pytest.raises(dataclasses.FrozenInstanceError):
         m.settle = 1.0  # type: ignore[misc]
+
+
+@pytest.mark.parametrize("module", ["secrun.fsm", "secrun.testing"])
+def test_the_fsm_layer_imports_no_physics_and_no_lower_layer(module: str) -> None:
+    code = (
+        f"import sys, {module}; "
+        "bad = sorted(m for m in sys.modules if m.split('.')[0] in ('mujoco', 'pinocchio', 'mink') "
+        "or m.startswith(('matplotlib', 'secrun.sim', 'secrun.report', 'secrun.cli'))); print(bad)"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert result.stdout.strip() == "[]"
