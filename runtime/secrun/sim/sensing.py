@@ -51,6 +51,8 @@ class Sensing:
     Attributes:
         built: the scene. thresholds: the action's thresholds. sensors: the sensor of each row R1..R6.
         hidden: per role, True when the last ray check found it hidden from the camera.
+        ray_owner, ray_blocked: per ray of the last check, the role it looks at and whether it was blocked
+            (out of view, or another object's geom first).
         hidden_every: ticks between ray checks.
     """
 
@@ -122,7 +124,20 @@ class Sensing:
         self._gripper = model.body("gripper").id
         self._gripper_mass = float(model.body_subtreemass[self._gripper])
         self._ft_site = model.site("wrist_ft").id
-        self._samples = [self._sample_points(o) if o is not None else None for o in self.objects]
+        # Ray casts: sample points of obj1 and obj2 (the hand, a held tool and the place are the robot's own
+        # or fixed, never absent), which role each ray belongs to, and which role each visible geom shows.
+        seen = [
+            (i, self._sample_points(o)) for i, o in enumerate(self.objects) if i in (1, 2) and o is not None
+        ]
+        self.ray_owner = np.concatenate([np.full(len(p), i) for i, p in seen]) if seen else np.zeros(0, int)
+        self._ray_samples = np.vstack([p for _, p in seen]) if seen else np.zeros((0, 3))
+        self._ray_geom = np.zeros(len(self.ray_owner), dtype=np.int32)
+        self._ray_dist = np.zeros(len(self.ray_owner))
+        self.ray_blocked = np.zeros(len(self.ray_owner), dtype=bool)
+        self._visual_role = np.full(model.ngeom, -1, dtype=np.int64)
+        for i, obj in enumerate(self.objects):
+            if obj is not None:
+                self._visual_role[list(obj.visual_geoms)] = i
         self._camera = built.camera
         aspect = model.vis.global_.offwidth / max(1, model.vis.global_.offheight)
         half_fovy = np.radians(model.cam_fovy[self._camera]) / 2
@@ -284,41 +299,45 @@ class Sensing:
         return np.vstack([np.zeros(3), signs * h])
 
     def _hidden(self, data: mujoco.MjData) -> np.ndarray:
-        """Per role: every sample point is out of view or behind another object's geom."""
+        """Per role: every sample point is out of view or behind another object's geom (one multi-ray)."""
         hidden = np.zeros(4, dtype=bool)
+        if not len(self.ray_owner):
+            return hidden
         cam_pos = data.cam_xpos[self._camera]
         cam_rot = data.cam_xmat[self._camera].reshape(3, 3)
-        for role in (1, 2):  # the hand, a held tool and the place are never out of the robot's knowledge
-            obj, samples = self.objects[role], self._samples[role]
-            if obj is None or samples is None:
-                continue
-            points = data.xpos[obj.body] + samples @ data.xmat[obj.body].reshape(3, 3).T
-            rays = points - cam_pos
-            length = np.linalg.norm(rays, axis=1)
-            local = rays @ cam_rot
-            depth = -local[:, 2]
-            in_view = (depth > 0) & (
-                np.abs(local[:, :2]) <= self._tan_fov * np.maximum(depth, 1e-9)[:, None]
-            ).all(1)
-            geom_id = np.zeros(len(points), dtype=np.int32)
-            dist = np.zeros(len(points))
-            mujoco.mj_multiRay(
-                self.model,
-                data,
-                cam_pos,
-                (rays / length[:, None]).flatten(),
-                RAY_GROUPS,
-                1,
-                -1,
-                geom_id,
-                dist,
-                None,
-                len(points),
-                float(length.max() + 1.0),
-            )
-            own = np.isin(geom_id, obj.visual_geoms)
-            blocked = (geom_id >= 0) & ~own & (dist < length - 1e-6)
-            hidden[role] = bool((~in_view | blocked).all())
+        bodies = self._body[self.ray_owner]
+        points = data.xpos[bodies] + np.einsum(
+            "kij,kj->ki", data.xmat[bodies].reshape(-1, 3, 3), self._ray_samples
+        )
+        rays = points - cam_pos
+        length = np.linalg.norm(rays, axis=1)
+        local = rays @ cam_rot
+        depth = -local[:, 2]
+        in_view = (depth > 0) & (
+            np.abs(local[:, :2]) <= self._tan_fov * np.maximum(depth, 1e-9)[:, None]
+        ).all(1)
+        n = len(points)
+        mujoco.mj_multiRay(
+            self.model,
+            data,
+            cam_pos,
+            (rays / length[:, None]).ravel(),
+            RAY_GROUPS,
+            1,
+            -1,
+            self._ray_geom,
+            self._ray_dist,
+            None,
+            n,
+            float(length.max() + 1.0),
+        )
+        hit = self._ray_geom
+        owner = np.where(hit >= 0, self._visual_role[hit], -1)
+        blocked = (hit >= 0) & (owner != self.ray_owner) & (self._ray_dist < length - 1e-6)
+        self.ray_blocked = ~in_view | blocked
+        for role in (1, 2):
+            mine = self.ray_owner == role
+            hidden[role] = bool(mine.any() and self.ray_blocked[mine].all())
         return hidden
 
 

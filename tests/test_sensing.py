@@ -1,0 +1,241 @@
+"""Sensing in real MuJoCo physics: the arm moves by IK and the joint-impedance controller, objects are held by
+friction, and each relation is read from the sensors as the action's ``relations`` say (no scripted values).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pytest
+
+from secrun.paths import SCENES
+from secrun.sim.controller import Controller
+from secrun.sim.ik import tcp_down
+from secrun.sim.scene import BuiltScene, build_scene, scene_action, settle
+from secrun.sim.sensing import Sensing
+from secrun.spec import RelationValue, Role, Scene, Sensor, load_scene_file
+
+N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
+R1, R2, R3, R4, R5, R6 = range(6)
+
+
+def _scene_built(stem: str) -> tuple[BuiltScene, Controller]:
+    scene = load_scene_file(SCENES / f"{stem}.yaml")
+    built = build_scene(scene, scene_action(scene))
+    return built, settle(built)
+
+
+def _free_scene(objects: dict[str, Any], **extra: Any) -> tuple[BuiltScene, Controller]:
+    """A scene written in code, built for no action (every bound role is sensed)."""
+    scene = Scene.model_validate(
+        {
+            "action": "probe",
+            "objects": {
+                "tool": {"name": "hand", "shape": "hand"},
+                "place": {"name": "table", "shape": "table"},
+                **objects,
+            },
+            **extra,
+        }
+    )
+    built = build_scene(scene)
+    return built, settle(built)
+
+
+def _move_tcp(built: BuiltScene, ctl: Controller, pos: np.ndarray, duration: float = 1.0) -> None:
+    """Drive the TCP (pointing down) to ``pos`` along a smooth joint-space path, then hold 0.2 s."""
+    q0 = ctl.q_ref.copy()
+    q1 = built.ik.solve(np.asarray(pos, dtype=float), tcp_down(), q_init=q0)
+    n = max(1, round(duration / ctl.control_period))
+    for i in range(1, n + 1):
+        ctl.set_reference(q0 + (0.5 - 0.5 * np.cos(np.pi * i / n)) * (q1 - q0))
+        ctl.tick()
+    ctl.run(0.2)
+
+
+def _box(name: str, x: float, y: float, size: float = 0.04, **extra: Any) -> dict[str, Any]:
+    return {
+        "name": name,
+        "shape": "box",
+        "size": [size] * 3,
+        "pose": {"pos": [x, y]},
+        "mass": 0.1,
+        "capabilities": ["graspable"],
+        **extra,
+    }
+
+
+def _grasp(built: BuiltScene, ctl: Controller, role: Role = Role.OBJ1) -> np.ndarray:
+    """Top grasp of the role's object, 2.5 cm below its top; returns the grasp TCP position."""
+    obj = built.objects[role]
+    at = obj.position(built.data)
+    at[2] = obj.top_z(built.data) - 0.025
+    _move_tcp(built, ctl, at + [0, 0, 0.10])
+    _move_tcp(built, ctl, at, duration=0.8)
+    return at
+
+
+def test_hand_grasping_an_object_reads_touch_then_lifting_it_leaves_the_table() -> None:
+    built, ctl = _scene_built("put_on")
+    sensing = Sensing(built)
+    assert sensing.sense()[R1] is N
+    at = _grasp(built, ctl)
+    assert sensing.sense()[R1] is N, "open pads around the cup do not touch it"
+    ctl.set_gripper(0.0)
+    ctl.run(0.5)
+    assert min(built.robot.touch(built.data)) > built.action.thresholds.touch_force
+    sensed = sensing.sense()
+    assert sensed[R1] is T and sensed[R5] is T
+    _move_tcp(built, ctl, at + [0, 0, 0.08])
+    sensed = sensing.sense()
+    assert sensed[R1] is T, "still held after the lift"
+    assert sensed[R5] is N, "the cup has left the table"
+    assert sensed[R6] is T, "the bucket stays on the table"
+
+
+def test_holding_an_object_never_flickers() -> None:
+    built, ctl = _scene_built("put_on")
+    at = _grasp(built, ctl)
+    ctl.set_gripper(0.0)
+    ctl.run(0.3)
+    _move_tcp(built, ctl, at + [0, 0, 0.05])
+    sensing = Sensing(built, hidden_every=1)
+    seen = set()
+    for _ in range(100):  # 1 s at the control rate, ray casts every tick
+        ctl.tick()
+        seen.add(sensing.sense())
+    assert seen == {(T, N, N, N, N, T)}
+
+
+def test_scene_at_rest_never_flickers() -> None:
+    built, ctl = _scene_built("hide")
+    sensing = Sensing(built, hidden_every=1)
+    seen = set()
+    for _ in range(200):
+        ctl.tick()
+        seen.add(sensing.sense())
+    assert seen == {built.action.sec.columns()[0]}
+
+
+def test_object_on_a_support_touches_it_not_the_table() -> None:
+    built, ctl = _scene_built("take_down")
+    sensed = Sensing(built).sense()
+    assert (sensed[R4], sensed[R5], sensed[R6]) == (T, N, T)
+    at = _grasp(built, ctl)
+    ctl.set_gripper(0.0)
+    ctl.run(0.5)
+    _move_tcp(built, ctl, at + [0, 0, 0.06])
+    assert Sensing(built).sense()[R4] is N, "lifted off the bucket"
+
+
+def test_an_object_under_a_cover_is_absent_and_reappears_when_the_cover_is_lifted() -> None:
+    built, ctl = _scene_built("uncover")
+    sensing = Sensing(built)
+    sensed = sensing.sense()
+    assert sensing.hidden[2]
+    assert (sensed[R2], sensed[R4], sensed[R6]) == (A, A, A)
+    assert sensed[R5] is T, "the cover itself is seen, standing on the table"
+    at = _grasp(built, ctl)
+    ctl.set_gripper(0.0)
+    ctl.run(0.5)
+    _move_tcp(built, ctl, at + [0, 0, 0.10])
+    sensed = Sensing(built).sense()
+    assert (sensed[R4], sensed[R6]) == (N, T), "the block is seen again, on the table, apart from the cover"
+
+
+def test_a_partly_covered_object_is_still_seen() -> None:
+    # The cover stands between the camera and the block, a little to the side: some rays to the block are
+    # blocked, not all, so the block is seen.
+    cover = {
+        "name": "cover",
+        "shape": "cover",
+        "size": [0.065, 0.06],
+        "pose": {"pos": [0.56, 0.04]},
+        "mass": 0.1,
+    }
+    built, _ = _free_scene({"obj1": cover, "obj2": _box("block", 0.50, 0.0, 0.03)})
+    sensing = Sensing(built)
+    sensed = sensing.sense()
+    rays = sensing.ray_blocked[sensing.ray_owner == 2]
+    assert 0 < rays.sum() < len(rays), f"blocked rays to the block: {rays.astype(int)}"
+    assert not sensing.hidden.any()
+    assert sensed[R4] is N and sensed[R6] is T
+
+
+def test_an_object_right_behind_a_cover_is_hidden() -> None:
+    cover = {
+        "name": "cover",
+        "shape": "cover",
+        "size": [0.065, 0.06],
+        "pose": {"pos": [0.55, 0.0]},
+        "mass": 0.1,
+    }
+    built, _ = _free_scene({"obj1": cover, "obj2": _box("block", 0.50, 0.0, 0.03)})
+    sensing = Sensing(built)
+    assert sensing.sense()[R6] is A and sensing.hidden[2]
+
+
+def test_an_object_outside_the_camera_view_is_absent() -> None:
+    camera = {
+        "pos": [0.5, 0.0, 1.0],
+        "lookat": [0.5, 0.6, 1.0],
+        "fovy": 40,
+    }  # looks sideways, above the table
+    built, _ = _free_scene({"obj1": _box("block", 0.5, 0.0)}, camera=camera)
+    assert Sensing(built).sense()[R5] is A
+    built, _ = _free_scene({"obj1": _box("block", 0.5, 0.0)})
+    assert Sensing(built).sense()[R5] is T
+
+
+@pytest.mark.parametrize(("gap", "expected"), [(0.002, T), (0.006, N)])
+def test_vision_counts_a_gap_under_the_margin_as_touching(gap: float, expected: RelationValue) -> None:
+    built, _ = _free_scene({"obj1": _box("a", 0.5, 0.0), "obj2": _box("b", 0.5, 0.04 + gap)})
+    assert built.data.ncon == 8, "only the two boxes on the table touch: no contact between them"
+    sensing = Sensing(built, sensors=(Sensor.VISION,) * 6)
+    assert sensing.thresholds.contact_margin == pytest.approx(0.004)
+    assert sensing.sense()[R4] is expected
+
+
+def test_spoon_tip_in_the_soup() -> None:
+    built, ctl = _scene_built("stir")
+    sensing = Sensing(built)
+    assert sensing.sense() == (N, N, N, T, N, T)
+    soup, spoon = built.objects[Role.OBJ1], built.objects[Role.TOOL]
+    tcp, _ = built.robot.tcp_pose(built.data)
+    tip_below_tcp = tcp[2] - (spoon.position(built.data)[2] - spoon.half_size[2])
+    target = soup.position(built.data)
+    target[2] = soup.top_z(built.data) - 0.015 + tip_below_tcp
+    _move_tcp(built, ctl, target + [0, 0, 0.06])
+    assert sensing.sense()[R1] is N
+    _move_tcp(built, ctl, target, duration=0.8)
+    sensed = sensing.sense()
+    assert sensed[R1] is T, "the tip is in the soup"
+    assert sensed[R4] is T and sensed[R6] is T
+    assert min(built.robot.touch(built.data)) > 5.0, "the spoon is still gripped"
+
+
+def test_force_sensor_feels_a_press_not_a_light_touch() -> None:
+    built, ctl = _scene_built("poke")
+    sensing = Sensing(built)
+    assert sensing.sensors[R1] is Sensor.FORCE
+    box = built.objects[Role.OBJ1]
+    ctl.set_gripper(0.0)
+    ctl.run(0.3)
+    top = box.position(built.data)
+    top[2] = box.top_z(built.data) + 0.02  # the fingertips are 2 cm below the TCP
+    _move_tcp(built, ctl, top + [0, 0, 0.05])
+    assert sensing.sense()[R1] is N
+    _move_tcp(built, ctl, top + [0, 0, 0.003], duration=0.8)
+    assert sensing.sense()[R1] is N, "3 mm above: no force"
+    _move_tcp(built, ctl, top - [0, 0, 0.01], duration=0.5)  # the impedance presses 1 cm into the box
+    assert sensing.sense()[R1] is T
+    assert Sensing(built, sensors=(Sensor.VISION,) * 6).sense()[R1] is T
+
+
+def test_position_sensor_is_proprioception() -> None:
+    built, ctl = _scene_built("pick_place")
+    sensing = Sensing(built, sensors=(Sensor.POSITION,) + (Sensor.VISION,) * 5)
+    assert sensing.sense()[R1] is N
+    _grasp(built, ctl)
+    assert sensing.sense()[R1] is T, "the TCP lies between the open pads, inside the cup's box"
