@@ -6,7 +6,7 @@ name: stir
 description: Dip the held tool into obj1 (the content of obj2), stir three circles inside obj2, lift it out.
 grammar: the spoon stirs the liquid in the bowl on the table
 roles: {tool: held_tool, obj1: content, obj2: container, place: surface}
-relations:            # [type, sensor]; the liquid does not collide, so vision decides spoon-in-liquid
+relations:            # [type, sensor]; the liquid never collides: the spoon is in it while its tip is inside
   tool-obj1:  [variable,  vision]
   tool-obj2:  [dont_care, vision]
   tool-place: [dont_care, force]
