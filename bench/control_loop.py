@@ -1,0 +1,163 @@
+"""What the whole runtime costs beside bare physics, for put_on in its default scene (issue 5).
+
+Measured side by side in one run, repetitions interleaved so machine noise hits both alike:
+
+* runtime: ``execute`` of put_on's machine in the settled scene — sensing, monitor, primitives (ruckig,
+  mink IK), the controller's gravity feed-forward and the physics;
+* bare: ``mj_step`` of the very same model from the very same settled state, constant ctrl, for the same
+  number of physics steps.
+
+Then where the runtime's time goes (one instrumented run), and the whole-process time of
+``secrun actions/put_on.yaml --scene`` beside ``python -c "import mujoco, pinocchio, mink"``.
+
+    python bench/control_loop.py [--repeat 7]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import mujoco
+from rich.console import Console
+from rich.table import Table
+
+from secrun.fsm import compile_action, execute
+from secrun.paths import ACTIONS
+from secrun.sim.run import default_scene_path, prepare
+from secrun.sim.world import MujocoWorld
+from secrun.spec import load_action
+from secrun.spec.scene import load_scene_file
+
+ACTION = ACTIONS / "put_on.yaml"
+
+
+def _runtime(action, scene, machine) -> tuple[float, int, MujocoWorld]:  # noqa: ANN001
+    world = prepare(action, scene)
+    steps0 = world.data.time
+    began = time.perf_counter()
+    outcome = execute(machine, world)
+    wall = time.perf_counter() - began
+    if not outcome.success:
+        sys.exit(f"put_on failed in its default scene: {outcome.failure.sentence}")
+    steps = round((world.data.time - steps0) / world.model.opt.timestep)
+    return wall, steps, world
+
+
+def _bare(action, scene, steps: int) -> float:  # noqa: ANN001
+    world = prepare(action, scene)  # the same model, settled to the same state as the runtime started from
+    began = time.perf_counter()
+    mujoco.mj_step(world.model, world.data, nstep=steps)
+    return time.perf_counter() - began
+
+
+def _instrumented(action, scene, machine) -> dict[str, float]:  # noqa: ANN001
+    """Seconds spent in each part of the loop (wrapping adds a little overhead to each part)."""
+    world = prepare(action, scene)
+    spent = {"physics (mj_step)": 0.0, "gravity feed-forward": 0.0, "sensing": 0.0, "primitives": 0.0}
+    ctl = world.controller
+
+    def timed(name: str, fn):  # noqa: ANN001, ANN202
+        def wrapper(*args, **kwargs):  # noqa: ANN002, ANN003, ANN202
+            t = time.perf_counter()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                spent[name] += time.perf_counter() - t
+
+        return wrapper
+
+    ctl.step = timed("physics (mj_step)", ctl.step)
+    ctl.update = timed("gravity feed-forward", ctl.update)
+    world.sensing.sense = timed("sensing", world.sensing.sense)
+    build_running = world._start_next
+
+    def start_next() -> None:
+        build_running()
+        prim = world._running
+        if prim is not None:
+            prim.step = timed("primitives", prim.step)
+
+    world._start_next = start_next
+    began = time.perf_counter()
+    execute(machine, world)
+    total = time.perf_counter() - began
+    spent["monitor + executor + rest"] = total - sum(spent.values())
+    spent["total"] = total
+    return spent
+
+
+def _process(argv: list[str]) -> float:
+    began = time.perf_counter()
+    subprocess.run(argv, check=True, capture_output=True)
+    return time.perf_counter() - began
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--repeat", type=int, default=7)
+    args = parser.parse_args()
+    action, scene = load_action(ACTION), load_scene_file(default_scene_path(ACTION))
+    machine = compile_action(action, source=ACTION)
+    _runtime(action, scene, machine)  # warm-up: imports, caches, JIT-free but page-cache-full
+    runs, bares, ratios = [], [], []
+    steps = 0
+    for _ in range(args.repeat):
+        wall, steps, _world = _runtime(action, scene, machine)
+        bare = _bare(action, scene, steps)
+        runs.append(wall)
+        bares.append(bare)
+        ratios.append(wall / bare)
+    sim_seconds = steps * 0.001
+    console = Console()
+    table = Table(title=f"put_on, default scene: {sim_seconds:.2f} s simulated, {steps} physics steps")
+    for col in ("loop", "wall ms / sim s (median)", "spread", "× bare", "real-time factor"):
+        table.add_column(col, justify="right" if col != "loop" else "left")
+    for name, values in (("bare mj_step", bares), ("secrun runtime", runs)):
+        per = [v / sim_seconds * 1e3 for v in values]
+        med = statistics.median(per)
+        ratio = 1.0 if name.startswith("bare") else statistics.median(ratios)
+        table.add_row(
+            name, f"{med:.1f}", f"{min(per):.1f}–{max(per):.1f}", f"{ratio:.2f}", f"{1e3 / med:.1f}×"
+        )
+    console.print(table)
+    ratio = statistics.median(ratios)
+    console.print(f"ratio runtime / bare (median of {args.repeat} paired runs): [bold]{ratio:.2f}×[/]")
+
+    spent = _instrumented(action, scene, machine)
+    where = Table(title="where the runtime's time goes (one instrumented run)")
+    where.add_column("part")
+    where.add_column("µs per physics step", justify="right")
+    where.add_column("share", justify="right")
+    for name, seconds in spent.items():
+        where.add_row(name, f"{seconds / steps * 1e6:.1f}", f"{seconds / spent['total']:.0%}")
+    console.print(where)
+
+    exe = str(Path(sys.executable).with_name("secrun"))
+    secrun = [exe, str(ACTION), "--scene"]
+    imports = [sys.executable, "-c", "import mujoco, pinocchio, mink"]
+    procs, imps = [], []
+    for _ in range(3):
+        procs.append(_process(secrun))
+        imps.append(_process(imports))
+    whole = Table(title="whole process (median of 3)")
+    whole.add_column("command")
+    whole.add_column("wall s", justify="right")
+    whole.add_column("× imports", justify="right")
+    whole.add_row('python -c "import mujoco, pinocchio, mink"', f"{statistics.median(imps):.2f}", "1.00")
+    whole.add_row(
+        "secrun actions/put_on.yaml --scene",
+        f"{statistics.median(procs):.2f}",
+        f"{statistics.median(procs) / statistics.median(imps):.2f}",
+    )
+    console.print(whole)
+
+
+if __name__ == "__main__":
+    main()
