@@ -98,6 +98,15 @@ class BuiltScene:
     camera: int
     placements: dict[Role, Placement] = field(default_factory=dict)
     gripper_opening: float = 0.09
+    contact_sensors: dict[tuple[str, Role], int] = field(default_factory=dict)
+
+    def contact_found(self, first: str, second: Role) -> int | None:
+        """``data.sensordata`` index of the contact sensor "first touches second" (:data:`CONTACT_SENSOR`).
+
+        ``first`` is a role name (``tool``, ``obj1``, ...) or ``left_pad`` / ``right_pad``; None when the
+        scene has no such sensor (an unbound role, content, which never collides, or pads of a held tool).
+        """
+        return self.contact_sensors.get((first, second))
 
     def held_tool(self) -> SceneObject | None:
         """The tool that starts in the hand, if any."""
@@ -152,6 +161,7 @@ def build_scene(
             assert obj.inside is not None
             _add_content(spec, obj, bound[obj.inside], sizes[obj.inside])
     camera_name = _add_camera(spec, scene)
+    _add_contact_sensors(spec, bound)
     try:
         model = spec.compile()
     except ValueError as err:
@@ -174,6 +184,7 @@ def build_scene(
         mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera_name),
         placements,
         opening,
+        _contact_sensor_addresses(model, bound),
     )
     tool = built.held_tool()
     if tool is not None:
@@ -585,6 +596,59 @@ def _add_content(
         rgba=list(obj.rgba),
     )
     geom.density = obj.mass / _volume(geom)
+
+
+#: Name of the contact sensor that counts contacts between a role's object (or a pad) and another role's.
+CONTACT_SENSOR = "secrun_contact_{first}_{second}"
+
+
+def _contact_sides(
+    bound: dict[Role, ObjectSpec],
+) -> list[tuple[str, Role, mujoco.mjtObj, str, mujoco.mjtObj, str]]:
+    """(first, second, objtype 1, name 1, objtype 2, name 2) of every sensed contact pair."""
+    obj = mujoco.mjtObj
+    sides: dict[Role, tuple[mujoco.mjtObj, str]] = {}
+    for role, spec_ in bound.items():
+        if spec_.shape is ObjectShape.HAND:
+            sides[role] = (obj.mjOBJ_XBODY, "gripper")  # the gripper's subtree: palm, fingers and pads
+        elif spec_.shape is ObjectShape.TABLE:
+            sides[role] = (obj.mjOBJ_BODY, TABLE_BODY)
+        elif spec_.shape is not ObjectShape.CONTENT:
+            sides[role] = (obj.mjOBJ_BODY, spec_.name)
+    out = []
+    roles = list(sides)
+    for i, a in enumerate(roles):
+        for b in roles[i + 1 :]:
+            out.append((a.value, b, *sides[a], *sides[b]))
+    hand = bound.get(Role.TOOL)
+    if hand is not None and hand.shape is ObjectShape.HAND:
+        for pad in ("left_pad", "right_pad"):
+            out += [(pad, b, obj.mjOBJ_GEOM, pad, *sides[b]) for b in roles if b is not Role.TOOL]
+    return out
+
+
+def _add_contact_sensors(spec: mujoco.MjSpec, bound: dict[Role, ObjectSpec]) -> None:
+    """MuJoCo contact sensors (data "found") for every pair of roles and every pad × role.
+
+    They are evaluated in C inside ``mj_step``, so sensing reads touching flags from ``sensordata`` instead
+    of scanning ``data.contact`` in Python.
+    """
+    for first, second, type1, name1, type2, name2 in _contact_sides(bound):
+        sensor = spec.add_sensor(
+            name=CONTACT_SENSOR.format(first=first, second=second.value), type=mujoco.mjtSensor.mjSENS_CONTACT
+        )
+        sensor.objtype, sensor.objname, sensor.reftype, sensor.refname = type1, name1, type2, name2
+        sensor.intprm = [1, 0, 1]  # data = found, no reduction, one slot: the number of matching contacts
+
+
+def _contact_sensor_addresses(
+    model: mujoco.MjModel, bound: dict[Role, ObjectSpec]
+) -> dict[tuple[str, Role], int]:
+    out = {}
+    for first, second, *_ in _contact_sides(bound):
+        sensor = model.sensor(CONTACT_SENSOR.format(first=first, second=second.value))
+        out[(first, second)] = int(model.sensor_adr[sensor.id])
+    return out
 
 
 def _add_camera(spec: mujoco.MjSpec, scene: Scene) -> str:

@@ -17,12 +17,15 @@ Content (a liquid, which never collides) is T with its container while it lies i
 tool while the working point is inside the volume. Roles the action leaves unused or the scene leaves
 unbound read A.
 
-Cost: one pass per tick over ``data.contact`` as numpy arrays (geom → role lookup tables, no Python loop
-over contacts); exact distances (``mj_geomDistance``) only for pairs whose bounding boxes come within the
+Cost: touching flags come from MuJoCo contact sensors the scene builder adds (one per role pair and pad ×
+role, evaluated in C inside ``mj_step``), read as one slice of ``sensordata``; no Python loop over
+``data.contact``. Exact distances (``mj_geomDistance``) only for pairs whose bounding boxes come within the
 margin without touching; the ray casts that decide hiddenness run every ``hidden_every`` ticks.
 """
 
 from __future__ import annotations
+
+from enum import Enum
 
 import mujoco
 import numpy as np
@@ -43,6 +46,18 @@ PAIR_INDEX = np.array([(_INDEX[a], _INDEX[b]) for a, b in PAIRS])
 RAY_GROUPS = np.array([int(g in (OBJECT_GROUP, CONTENT_GROUP)) for g in range(6)], dtype=np.uint8)
 #: Fraction of the half extents at which an object's sample points sit (inside, so rays meet its surface).
 SAMPLE_SCALE = 0.7
+
+
+class _How(Enum):
+    """How one relation is decided (fixed per row when sensing starts)."""
+
+    ABSENT = "absent"
+    PADS = "pads"
+    CONTACT = "contact"
+    CONTENT = "content"
+    POSITION = "position"
+    VISION = "vision"
+    FORCE = "force"
 
 
 class Sensing:
@@ -92,11 +107,27 @@ class Sensing:
         tool = self.objects[0]
         self.hand = tool is not None and tool.kind == "hand"
         self.held = tool is not None and tool.held
-        # Contact keys: the role of each geom, except the hand's two pads, which are 4 (left) and 5 (right).
-        self._key = self.geom_role.copy()
-        if self.hand:
-            for side, name in enumerate(("left_pad", "right_pad")):
-                self._key[model.geom(name).id] = 4 + side
+        # The scene's contact sensors (evaluated in C by mj_step), scattered into role x role and pad x role.
+        adr, flat, flat_of, pad_flat, pad_of = [], [], [], [], []
+        for (first, second), address in built.contact_sensors.items():
+            b = _INDEX[second]
+            if first in ("left_pad", "right_pad"):
+                pad_flat.append(4 * (first == "right_pad") + b)
+                pad_of.append(len(adr))
+            else:
+                a = _INDEX[Role(first)]
+                flat += [4 * a + b, 4 * b + a]
+                flat_of += [len(adr), len(adr)]
+            adr.append(address)
+        self._found_adr = np.array(adr, dtype=np.int64)
+        self._found_flat, self._found_of_flat = (
+            np.array(flat, dtype=np.int64),
+            np.array(flat_of, dtype=np.int64),
+        )
+        self._pad_flat, self._pad_of_flat = (
+            np.array(pad_flat, dtype=np.int64),
+            np.array(pad_of, dtype=np.int64),
+        )
         self.touch_adr = np.array([model.sensor_adr[model.sensor(n).id] for n in (LEFT_TOUCH, RIGHT_TOUCH)])
         self.content = [i for i, obj in enumerate(self.objects) if obj is not None and obj.kind == "content"]
         # Per role: its colliding geoms, and a sphere around its body origin that holds them all (the hand's
@@ -144,7 +175,24 @@ class Sensing:
         self._tan_fov = np.array([np.tan(half_fovy) * aspect, np.tan(half_fovy)])
         self._ticks = 0
         self.hidden = np.zeros(4, dtype=bool)
-        self._pairs = [tuple(p) for p in PAIR_INDEX]
+        self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
+
+    def _how(self, row: int, a: int, b: int) -> tuple[_How, int, int]:
+        """How row ``row`` (roles ``a``, ``b``) is decided, fixed for the whole run."""
+        sensor = self.sensors[row]
+        if not (self.present[a] and self.present[b]):
+            how = _How.ABSENT
+        elif a in self.content or b in self.content:
+            how = _How.CONTENT
+        elif a == 0 and sensor is Sensor.TACTILE:
+            how = _How.PADS if self.hand else _How.CONTACT
+        elif a == 0 and sensor is Sensor.POSITION:
+            how = _How.POSITION
+        elif a == 0 and sensor is Sensor.FORCE:
+            how = _How.FORCE
+        else:
+            how = _How.VISION
+        return how, a, b
 
     # --- one tick -------------------------------------------------------------------------------------
 
@@ -155,50 +203,42 @@ class Sensing:
             self.hidden = self._hidden(data)
         self._ticks += 1
         contact, pad_contact = self._contacts(data)
-        far = self._far(data)
-        touch = data.sensordata[self.touch_adr] > self.thresholds.touch_force
+        far: np.ndarray | None = None
         out = []
-        for row, (a, b) in enumerate(self._pairs):
-            if not (self.present[a] and self.present[b]) or self.hidden[a] or self.hidden[b]:
+        for row, (how, a, b) in enumerate(self._plan):
+            if how is _How.ABSENT or self.hidden[a] or self.hidden[b]:
                 out.append(A)
                 continue
-            if a in self.content or b in self.content:
-                out.append(T if self._content_relation(data, a, b) else N)
-                continue
-            sensor = self.sensors[row]
-            if sensor is Sensor.TACTILE and a == 0 and self.hand:
+            if how is _How.PADS:
+                touch = data.sensordata[self.touch_adr] > self.thresholds.touch_force
                 value = bool((touch & pad_contact[:, b]).any())
-            elif sensor is Sensor.TACTILE and a == 0:
+            elif how is _How.CONTACT:
                 value = bool(contact[a, b])
-            elif sensor is Sensor.POSITION and a == 0:
+            elif how is _How.CONTENT:
+                value = self._content_relation(data, a, b)
+            elif how is _How.POSITION:
                 value = self._inside(
                     data, self.objects[b], self._working_point(data), self.thresholds.contact_margin
                 )
-            else:
-                value = bool(contact[a, b]) or (
-                    not far[row] and a in self._members and b in self._members and self._near(data, a, b)
-                )
-                if sensor is Sensor.FORCE and a == 0:
+            else:  # vision, or force gated by vision
+                value = bool(contact[a, b])
+                if not value and a in self._members and b in self._members:
+                    if far is None:
+                        far = self._far(data)
+                    value = not far[row] and self._near(data, a, b)
+                if how is _How.FORCE:
                     value = value and self._pushes(data, b)
             out.append(T if value else N)
         return tuple(out)
 
     def _contacts(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
-        """Role × role contact matrix, and pad (left, right) × role contact, from ``data.contact``."""
-        flat = np.zeros(36, dtype=bool)
-        if data.ncon:
-            key = self._key[data.contact.geom]  # (ncon, 2): role 0..3, or 4 / 5 for the left / right pad
-            a, b = key[:, 0], key[:, 1]
-            valid = (a >= 0) & (b >= 0)
-            flat[a[valid] * 6 + b[valid]] = True
-        six = flat.reshape(6, 6)
-        six = six | six.T
-        contact = six[:4, :4].copy()
-        pad_contact = six[4:, :4]
-        contact[0] |= pad_contact.any(0)  # a pad is part of the hand
-        contact[:, 0] = contact[0]
-        np.fill_diagonal(contact, False)
-        return contact, pad_contact
+        """Role × role contact matrix, and pad (left, right) × role contact, from the contact sensors."""
+        found = data.sensordata[self._found_adr] > 0
+        contact = np.zeros(16, dtype=bool)
+        contact[self._found_flat] = found[self._found_of_flat]
+        pads = np.zeros(8, dtype=bool)
+        pads[self._pad_flat] = found[self._pad_of_flat]
+        return contact.reshape(4, 4), pads.reshape(2, 4)
 
     def _far(self, data: mujoco.MjData) -> np.ndarray:
         """Per pair row: surely farther apart than the margin (bounding spheres; the place's static box).
