@@ -21,7 +21,7 @@ import numpy as np
 
 from secrun.paths import ACTIONS, SCENES
 from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build, run_primitives
-from secrun.sim.scene import BuiltScene, build_scene, settle
+from secrun.sim.scene import build_scene, settle
 from secrun.spec import Action, Move, Position, load_action, load_scene_file, primitive_of
 
 
@@ -31,28 +31,8 @@ class Sample:
     sim: float  # [s]
     steps: int
     ik: float  # wall time inside IK.step [s]
+    physics: float  # wall time inside the controller's mj_step calls [s]
     bare: float  # wall time of the same steps of bare mj_step [s]
-
-
-def context(action: Action, built: BuiltScene) -> PrimitiveContext:
-    controller = settle(built)
-    pos, rot = built.robot.kinematics.tcp_pose(built.robot.home)
-    home = np.eye(4)
-    home[:3, :3], home[:3, 3] = rot, pos
-    return PrimitiveContext(
-        built.model,
-        built.data,
-        built.robot,
-        controller,
-        built.ik,
-        built.objects,
-        built.goal,
-        home,
-        action.thresholds,
-        controller.control_period,
-        np.random.default_rng(0),
-        positions=action.positions,
-    )
 
 
 class TimedIK:
@@ -88,9 +68,19 @@ def line_moves(ctx: PrimitiveContext) -> list[list[SimPrimitive]]:
 def measure(name: str, plan: Callable[[PrimitiveContext], list[list[SimPrimitive]]]) -> Sample:
     action = load_action(ACTIONS / f"{name}.yaml")
     scene = load_scene_file(SCENES / f"{name}.yaml")
-    ctx = context(action, build_scene(scene, action))
+    built = build_scene(scene, action)
+    ctx = PrimitiveContext.for_scene(built, settle(built), action)
     timed = TimedIK(ctx.ik)
     ctx.ik = timed
+    physics = [0.0]
+    step = ctx.controller.step
+
+    def timed_step(n: int | None = None) -> None:
+        t = time.perf_counter()
+        step(n)
+        physics[0] += time.perf_counter() - t
+
+    ctx.controller.step = timed_step  # type: ignore[method-assign]
     t0, steps0 = ctx.data.time, 0
     start = time.perf_counter()
     sim = 0.0
@@ -103,7 +93,7 @@ def measure(name: str, plan: Callable[[PrimitiveContext], list[list[SimPrimitive
     start = time.perf_counter()
     mujoco.mj_step(bare_built.model, bare_built.data, nstep=steps)
     bare = time.perf_counter() - start
-    return Sample(wall, sim, steps, timed.seconds, bare)
+    return Sample(wall, sim, steps, timed.seconds, physics[0], bare)
 
 
 def main() -> None:
@@ -121,23 +111,27 @@ def main() -> None:
     for _ in range(args.repeats):
         for key, (scene, plan) in workloads.items():
             samples[key].append(measure(scene, plan))
+    print(f"median of {args.repeats} interleaved runs; bare = mj_step of the same model at rest, same steps")
+    print("task physics = the mj_step calls inside the run; python = everything else (IK, primitives, g(q))")
     header = (
-        f"{'workload':32} {'sim s':>6} {'ticks/s':>8} {'bare ms/sim s':>13} {'prims ms/sim s':>14} "
-        f"{'x bare':>7} {'IK share':>8} {'RTF':>6}"
+        f"{'workload':32} {'sim s':>6} {'ticks/s':>8} {'bare':>6} {'run':>6} {'x bare':>7} "
+        f"{'physics':>8} {'python':>7} {'IK':>6} {'RTF':>6}"
     )
-    print(f"median of {args.repeats} interleaved runs; bare = mj_step of the same model, same steps")
+    print(f"{'':32} {'':>6} {'':>8} {'ms per simulated s':>13} {'':>7} {'x bare':>24}")
     print(header)
     print("-" * len(header))
     for key, runs in samples.items():
         sim = runs[0].sim
-        wall = statistics.median(r.wall for r in runs)
-        bare = statistics.median(r.bare for r in runs)
-        ratio = statistics.median(r.wall / r.bare for r in runs)
-        ik = statistics.median(r.ik / r.wall for r in runs)
-        ticks = sim / 0.01 / wall
+
+        def median(value: Callable[[Sample], float], runs: list[Sample] = runs) -> float:
+            return statistics.median(value(r) for r in runs)
+
+        wall, bare = median(lambda r: r.wall), median(lambda r: r.bare)
         print(
-            f"{key:32} {sim:6.2f} {ticks:8.0f} {1e3 * bare / sim:13.1f} {1e3 * wall / sim:14.1f} "
-            f"{ratio:7.2f} {ik:8.0%} {sim / wall:6.1f}"
+            f"{key:32} {sim:6.2f} {sim / 0.01 / wall:8.0f} {1e3 * bare / sim:6.1f} {1e3 * wall / sim:6.1f} "
+            f"{median(lambda r: r.wall / r.bare):7.2f} {median(lambda r: r.physics / r.bare):8.2f} "
+            f"{median(lambda r: (r.wall - r.physics) / r.bare):7.2f} {median(lambda r: r.ik / r.bare):6.2f} "
+            f"{sim / wall:6.1f}"
         )
 
 

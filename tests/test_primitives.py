@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from secrun.exceptions import PrimitiveError
-from secrun.paths import ACTIONS
+from secrun.paths import ACTIONS, SCENES
 from secrun.sim import IK, Controller, Robot, scene_spec
 from secrun.sim.ik import tcp_down
 from secrun.sim.objects import SceneObject
@@ -27,8 +27,10 @@ from secrun.sim.primitives.cartesian import ANGULAR_LIMITS, LINEAR_LIMITS, Carte
 from secrun.sim.primitives.move import POSITION_TOLERANCE
 from secrun.sim.primitives.positions import FINGER_HALF_THICKNESS, GRASP_DEPTH, yaw_of
 from secrun.sim.primitives.shapes import period_dmp, rollout, template
+from secrun.sim.scene import build_scene, settle
 from secrun.spec import (
     PRIMITIVE_NAMES,
+    Action,
     Capability,
     Close,
     Exert,
@@ -42,6 +44,7 @@ from secrun.spec import (
     Thresholds,
     Ungrasp,
     load_action,
+    load_scene_file,
     primitive_of,
 )
 
@@ -460,3 +463,84 @@ def test_shaped_move_checks_its_path_before_motion() -> None:
     with pytest.raises(PrimitiveError, match="unreachable"):
         build(Move(to=far, shape=Shape.CIRCLE, amplitude=0.3, repetitions=2), world.ctx).start()
     assert world.ctx.data.time == 0.0
+
+
+# --- every action's outputs in its default scene --------------------------------------------------------
+
+SCENED = [p for p in ACTION_FILES if (SCENES / p.name).is_file()]
+
+
+def scene_context(name: str, seed: int | None = None) -> tuple[Action, PrimitiveContext]:
+    action = load_action(ACTIONS / f"{name}.yaml")
+    rng = None if seed is None else np.random.default_rng(seed)
+    built = build_scene(load_scene_file(SCENES / f"{name}.yaml"), action, rng)
+    return action, PrimitiveContext.for_scene(built, settle(built), action)
+
+
+def run_outputs(action: Action, ctx: PrimitiveContext) -> None:
+    for items in action.states.values():
+        run_primitives([build(primitive_of(item), ctx) for item in items], ctx.controller, 60.0)
+    assert [w.number for w in ctx.data.warning] == [0] * len(ctx.data.warning), "MuJoCo warned"
+
+
+@pytest.mark.parametrize("path", SCENED, ids=[p.stem for p in SCENED])
+def test_every_action_runs_its_outputs_in_its_default_scene(path: Path) -> None:
+    action, ctx = scene_context(path.stem)
+    run_outputs(action, ctx)
+    assert np.linalg.norm(ctx.robot.tcp_pose(ctx.data)[0] - ctx.home_tcp[:3, 3]) < POSITION_TOLERANCE
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(5))
+@pytest.mark.parametrize("path", SCENED, ids=[p.stem for p in SCENED])
+def test_every_action_runs_its_outputs_in_randomised_scenes(path: Path, seed: int) -> None:
+    action, ctx = scene_context(path.stem, seed)
+    run_outputs(action, ctx)
+
+
+def test_put_on_puts_the_cup_on_the_bucket() -> None:
+    action, ctx = scene_context("put_on")
+    run_outputs(action, ctx)
+    cup, bucket = ctx.objects[Role.OBJ1], ctx.objects[Role.OBJ2]
+    assert cup.bottom_z(ctx.data) == pytest.approx(bucket.top_z(ctx.data), abs=0.003)
+    assert np.linalg.norm(cup.position(ctx.data)[:2] - bucket.position(ctx.data)[:2]) < 0.015
+
+
+def test_push_brings_the_box_to_the_goal() -> None:
+    action, ctx = scene_context("push")
+    assert ctx.goal is not None
+    run_outputs(action, ctx)
+    box = ctx.objects[Role.OBJ1].position(ctx.data)
+    assert np.linalg.norm(box[:2] - ctx.goal[:2]) < 0.02
+
+
+def test_a_held_tools_tip_is_the_working_point() -> None:
+    action, ctx = scene_context("stir")
+    tool, soup = ctx.objects[Role.TOOL], ctx.objects[Role.OBJ1]
+    move = build(Move(to="in_liquid"), ctx)
+    run_primitives([build(Move(to="above_obj2"), ctx), move], ctx.controller, 10.0)
+    tip = tool.position(ctx.data)[2] - tool.half_size[2]  # the spoon hangs straight down from the pads
+    assert tip == pytest.approx(soup.top_z(ctx.data) - 0.02, abs=POSITION_TOLERANCE)
+    assert tool.position(ctx.data)[:2] == pytest.approx(soup.position(ctx.data)[:2], abs=POSITION_TOLERANCE)
+
+
+def test_stirring_circle_stays_inside_the_bowl() -> None:
+    action, ctx = scene_context("stir")
+    spoon, bowl = ctx.objects[Role.TOOL], ctx.objects[Role.OBJ2]
+    bowl_before = bowl.position(ctx.data)
+    run_primitives(
+        [build(Move(to="above_obj2"), ctx), build(Move(to="in_liquid"), ctx)], ctx.controller, 10.0
+    )
+    stir = Move(to="in_liquid", shape=Shape.CIRCLE, duration=2.0, repetitions=3)
+    radii: list[float] = []
+
+    def sample(_: SimPrimitive) -> None:
+        radii.append(float(np.linalg.norm(spoon.position(ctx.data)[:2] - bowl.position(ctx.data)[:2])))
+
+    run_primitives([build(stir, ctx)], ctx.controller, 20.0, sample)
+    assert bowl.inner_radius is not None
+    assert max(radii) + float(np.linalg.norm(spoon.half_size[:2])) < bowl.inner_radius, (
+        "the spoon hits the wall"
+    )
+    assert max(radii) > 0.5 * bowl.inner_radius, "it stirs, not just dips"
+    assert np.linalg.norm(bowl.position(ctx.data) - bowl_before) < 0.002, "the bowl stays put"

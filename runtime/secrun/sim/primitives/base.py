@@ -10,13 +10,16 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import mujoco
 import numpy as np
 
 from secrun.sim.objects import SceneObject
-from secrun.spec import Position, Role, Thresholds
+from secrun.spec import Action, Position, Role, Thresholds
+
+if TYPE_CHECKING:
+    from secrun.sim.scene import BuiltScene
 
 
 @dataclass
@@ -49,6 +52,36 @@ class PrimitiveContext:
     dt: float
     rng: np.random.Generator
     positions: Mapping[str, Position] = field(default_factory=dict)
+
+    @classmethod
+    def for_scene(
+        cls, built: BuiltScene, controller: Any, action: Action, rng: np.random.Generator | None = None
+    ) -> PrimitiveContext:
+        """The context of a built scene running ``action`` (its thresholds and named positions).
+
+        Args:
+            built: the scene (secrun.sim.scene.build_scene), settled.
+            controller: the controller driving ``built.data`` (secrun.sim.scene.settle returns one).
+            action: the action being run.
+            rng: the run's random generator (default: seeded with 0).
+        """
+        pos, rot = built.robot.kinematics.tcp_pose(built.robot.home)
+        home = np.eye(4)
+        home[:3, :3], home[:3, 3] = rot, pos
+        return cls(
+            built.model,
+            built.data,
+            built.robot,
+            controller,
+            built.ik,
+            built.objects,
+            built.goal,
+            home,
+            action.thresholds,
+            controller.control_period,
+            rng if rng is not None else np.random.default_rng(0),
+            positions=action.positions,
+        )
 
 
 class SimPrimitive(ABC):

@@ -115,3 +115,14 @@ class CartesianLine:
         self.rot = self._start_rot @ rotation_matrix(self._axis * angle)
         self._finished = result == Result.Finished
         return self.pos, self.rot
+
+    def samples(self) -> tuple[np.ndarray, np.ndarray]:
+        """The whole motion, one sample per period after the start: positions (n, 3), rotations (n, 3, 3)."""
+        positions, rotations = [], []
+        while not self._finished:
+            pos, rot = self.step()
+            positions.append(pos)
+            rotations.append(rot)
+        if not positions:
+            return np.empty((0, 3)), np.empty((0, 3, 3))
+        return np.array(positions), np.array(rotations)

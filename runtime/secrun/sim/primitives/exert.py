@@ -159,6 +159,11 @@ class ExertPrimitive(SimPrimitive):
         self._reference.track(pos, rot)
         self.reference = (pos, rot)
 
+    def stop(self) -> None:
+        """Ends with the reference at rest where it is (an interrupted motion stops, it does not jump)."""
+        if self._reference is not None:
+            self._reference.stop()
+
     @property
     def done(self) -> bool:
         return self.contact_point is not None and self.pressing_time >= self.spec.duration

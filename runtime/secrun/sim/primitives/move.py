@@ -15,8 +15,6 @@ The target is checked with a full IK solve in :meth:`start`, so an unreachable t
 
 from __future__ import annotations
 
-from typing import Protocol
-
 import numpy as np
 
 from secrun.exceptions import PrimitiveError
@@ -24,7 +22,7 @@ from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
 from secrun.sim.primitives.cartesian import CartesianLine, rotation_vector
 from secrun.sim.primitives.positions import Target, resolve
 from secrun.sim.primitives.shapes import shape_path
-from secrun.sim.primitives.tracking import JointReference
+from secrun.sim.primitives.tracking import CartesianPath, JointReference, PathFollower
 from secrun.spec import Move, Shape
 
 #: The move is done when the measured TCP is this close to the target: position [m], angle [rad].
@@ -37,33 +35,6 @@ SETTLE_TIMEOUT = 1.0
 REFERENCE_TOLERANCE = 2e-4
 #: How many points of a shaped path are checked with a full IK solve before motion.
 SHAPE_CHECKS = 8
-
-
-class Segment(Protocol):
-    """A piece of Cartesian reference sampled once per control tick."""
-
-    @property
-    def finished(self) -> bool: ...
-
-    def step(self) -> tuple[np.ndarray, np.ndarray]: ...
-
-
-class PathSegment:
-    """A precomputed path of TCP positions at one orientation, one sample per control tick."""
-
-    def __init__(self, points: np.ndarray, rot: np.ndarray) -> None:
-        self._points = points
-        self._rot = rot
-        self._k = 0
-
-    @property
-    def finished(self) -> bool:
-        return self._k >= len(self._points)
-
-    def step(self) -> tuple[np.ndarray, np.ndarray]:
-        k = min(self._k, len(self._points) - 1)
-        self._k += 1
-        return self._points[k], self._rot
 
 
 def pose_error(pos: np.ndarray, rot: np.ndarray, target: Target) -> tuple[float, float]:
@@ -86,7 +57,7 @@ class MovePrimitive(SimPrimitive):
         self.target: Target | None = None
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
         self._reference: JointReference | None = None
-        self._segments: list[Segment] = []
+        self._path: PathFollower | None = None
         self._settle = 0.0
         self._converged = False
         self._done = False
@@ -104,7 +75,8 @@ class MovePrimitive(SimPrimitive):
         start_pos, start_rot = self._reference.tcp_pose()
         speed = self.spec.speed
         if self.spec.shape is Shape.LINE:
-            self._segments = [CartesianLine(start_pos, start_rot, target.pos, target.rot, ctx.dt, speed)]
+            line = CartesianLine(start_pos, start_rot, target.pos, target.rot, ctx.dt, speed)
+            path = CartesianPath(*line.samples())
             self.target = target
         else:
             points = shape_path(self.spec, target, ctx)
@@ -113,8 +85,10 @@ class MovePrimitive(SimPrimitive):
                     points[k], target.rot, f"{target.what}, {self.spec.shape.value} point {k}"
                 )
             lead_in = CartesianLine(start_pos, start_rot, points[0], target.rot, ctx.dt, speed)
-            self._segments = [lead_in, PathSegment(points, target.rot)]
+            shape = CartesianPath(points, np.broadcast_to(target.rot, (len(points), 3, 3)))
+            path = CartesianPath(*lead_in.samples()).then(shape)
             self.target = Target(points[-1].copy(), target.rot, target.what, target.anchor)
+        self._path = PathFollower(self._reference, path) if len(path) else None
         self.reference = (start_pos, start_rot)
 
     def _check_reachable(self, pos: np.ndarray, rot: np.ndarray, what: str) -> None:
@@ -129,11 +103,8 @@ class MovePrimitive(SimPrimitive):
     def step(self) -> None:
         """Advances the reference by one control tick and sets the controller's joint reference."""
         assert self.target is not None and self._reference is not None, "start() first"
-        while self._segments and self._segments[0].finished:
-            self._segments.pop(0)
-        if self._segments:
-            self.reference = self._segments[0].step()
-            self._reference.track(*self.reference)
+        if self._path is not None and not self._path.finished:
+            self.reference = self._path.step()
             return
         if not self._converged:
             self._reference.track(self.target.pos, self.target.rot)
@@ -145,6 +116,11 @@ class MovePrimitive(SimPrimitive):
         self._settle += self.ctx.dt
         dp, da = pose_error(*self.ctx.robot.tcp_pose(self.ctx.data), self.target)
         self._done = (dp < POSITION_TOLERANCE and da < ANGLE_TOLERANCE) or self._settle >= SETTLE_TIMEOUT
+
+    def stop(self) -> None:
+        """Ends with the reference at rest where it is (an interrupted motion stops, it does not jump)."""
+        if self._reference is not None:
+            self._reference.stop()
 
     @property
     def done(self) -> bool:

@@ -5,14 +5,20 @@ velocity, so a moving reference is followed with a lag of (D/K) q̇ (0.06–0.1 
 0.3 m/s). Commanding q_ref + (D/K) q̇_ref turns the law into K(q_ref − q) + D(q̇_ref − q̇), which tracks a
 moving reference without that lag and is exactly the plain law once the reference stops.
 
-Why IK every second tick: the mink QP costs 120–170 µs per call in Python, which at 100 Hz alone is about
-0.5× bare physics (control_loop_prototype.md), while the whole runtime must stay within 2×. The Cartesian
-reference and the controller still run at 100 Hz; between two solves (50 Hz) the joint reference is
-extrapolated with the last solve's joint velocity, which misses the exact solution by about a·Δt² (0.1 mm at
-1 m/s²), well below the controller's tracking error.
+Why IK is not solved every tick: the mink QP costs 120–170 µs per call in Python, which at 100 Hz alone is
+about 0.5–0.7× bare physics (control_loop_prototype.md), while the whole runtime must stay within 2×. The
+Cartesian reference and the controller run at 100 Hz; the IK does not:
+
+- a *planned* path (a move: its whole Cartesian reference is known at start) is solved at waypoints every
+  PATH_IK_EVERY ticks (25 Hz) and the joints are interpolated linearly between them; the chord error is
+  a·Δt²/8 (0.2 mm at 1 m/s², 40 ms), far below the controller's tracking error;
+- a *reactive* reference (exert: it depends on the measured force) is solved every REACTIVE_IK_EVERY ticks
+  (50 Hz) and extrapolated in between with the last solve's joint velocity (about a·Δt² = 0.1 mm).
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -20,8 +26,32 @@ from secrun.exceptions import PrimitiveError
 from secrun.sim.ik import describe_pose
 from secrun.sim.primitives.base import PrimitiveContext
 
-#: Control ticks per IK solve (2: IK at 50 Hz under a 100 Hz controller).
-IK_EVERY = 2
+#: Control ticks between IK waypoints of a planned path (4: 25 Hz under the 100 Hz controller).
+PATH_IK_EVERY = 4
+#: Control ticks per IK solve of a reactive reference (2: 50 Hz).
+REACTIVE_IK_EVERY = 2
+
+
+@dataclass(frozen=True)
+class CartesianPath:
+    """A planned TCP reference, one sample per control tick.
+
+    Attributes:
+        positions: (n, 3) TCP positions [m]. rotations: (n, 3, 3) TCP rotations.
+    """
+
+    positions: np.ndarray
+    rotations: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.positions)
+
+    def then(self, other: CartesianPath) -> CartesianPath:
+        """This path followed by ``other``."""
+        return CartesianPath(
+            np.concatenate((self.positions, other.positions)),
+            np.concatenate((self.rotations, other.rotations)),
+        )
 
 
 class JointReference:
@@ -39,7 +69,7 @@ class JointReference:
         self.q = np.asarray(ctx.controller.q_ref, dtype=float).copy()
         self.velocity = np.zeros_like(self.q)
         self._solved = self.q.copy()
-        self._tick = 0
+        self._tick = 0  # ticks of reactive tracking since the last hold
         robot = ctx.robot
         self._lead = robot.damping / robot.stiffness
         self._lower, self._upper = robot.limits.lower, robot.limits.upper
@@ -48,30 +78,81 @@ class JointReference:
         """The TCP pose of the reference (Pinocchio forward kinematics)."""
         return self.ctx.robot.kinematics.tcp_pose(self.q)
 
-    def track(self, pos: np.ndarray, rot: np.ndarray) -> None:
-        """Moves the reference toward the pose for one tick (an IK step every IK_EVERY ticks) and commands it.
+    def solve(self, q_from: np.ndarray, pos: np.ndarray, rot: np.ndarray, period: float) -> np.ndarray:
+        """One IK step from ``q_from`` toward the pose over ``period`` [s] (joint velocity limits hold).
 
         Raises:
             PrimitiveError: the IK QP has no solution; names the pose.
         """
-        ctx = self.ctx
-        if self._tick % IK_EVERY == 0:
-            period = IK_EVERY * ctx.dt
-            try:
-                q = ctx.ik.step(self._solved, pos, rot, period)
-            except PrimitiveError as err:
-                raise PrimitiveError(self.label, str(err), target=describe_pose(pos, rot)) from err
-            self.velocity = (q - self._solved) / period
-            self._solved = self.q = q
+        try:
+            q = self.ctx.ik.step(q_from, pos, rot, period)
+        except PrimitiveError as err:
+            raise PrimitiveError(self.label, str(err), target=describe_pose(pos, rot)) from err
+        self._solved = q
+        return q
+
+    def command(self, q: np.ndarray, velocity: np.ndarray) -> None:
+        """Sends ``q`` with its velocity feed-forward to the controller (clipped into the joint limits)."""
+        self.q, self.velocity = q, velocity
+        lead = np.clip(q + self._lead * velocity, self._lower, self._upper)
+        self.ctx.controller.set_reference(lead, self.label)
+
+    def track(self, pos: np.ndarray, rot: np.ndarray) -> None:
+        """Moves a reactive reference toward the pose for one tick (IK every REACTIVE_IK_EVERY ticks).
+
+        Raises:
+            PrimitiveError: the IK QP has no solution; names the pose.
+        """
+        dt = self.ctx.dt
+        if self._tick % REACTIVE_IK_EVERY == 0:
+            period = REACTIVE_IK_EVERY * dt
+            solved = self._solved
+            q = self.solve(solved, pos, rot, period)
+            self.command(q, (q - solved) / period)
         else:
-            self.q = np.clip(self.q + self.velocity * ctx.dt, self._lower, self._upper)
+            self.command(np.clip(self.q + self.velocity * dt, self._lower, self._upper), self.velocity)
         self._tick += 1
-        lead = np.clip(self.q + self._lead * self.velocity, self._lower, self._upper)
-        ctx.controller.set_reference(lead, self.label)
+
+    def stop(self) -> None:
+        """Commands the current reference without lead (interrupted mid-motion: the arm stops where it is)."""
+        self._solved = self.q.copy()
+        self.hold()
 
     def hold(self) -> None:
         """Commands the last IK solution itself (no lead, no extrapolation): the arm comes to rest on it."""
-        self.q = self._solved.copy()
-        self.velocity[:] = 0.0
+        self.command(self._solved.copy(), np.zeros_like(self.q))
         self._tick = 0
-        self.ctx.controller.set_reference(self.q, self.label)
+
+
+class PathFollower:
+    """Steps a planned :class:`CartesianPath`: IK at waypoints, joints interpolated linearly between them."""
+
+    def __init__(self, reference: JointReference, path: CartesianPath) -> None:
+        self.reference = reference
+        self.path = path
+        self.index = -1
+        self._from_q, self._from_i = reference.q.copy(), -1
+        self._to_q, self._to_i = self._from_q, -1
+
+    @property
+    def finished(self) -> bool:
+        """True once the last sample has been commanded."""
+        return self.index >= len(self.path) - 1
+
+    def step(self) -> tuple[np.ndarray, np.ndarray]:
+        """Commands the next sample's joint reference and returns that sample (position, rotation)."""
+        self.index = i = min(self.index + 1, len(self.path) - 1)
+        if i > self._to_i:
+            self._from_q, self._from_i = self._to_q, self._to_i
+            self._to_i = min(self._from_i + PATH_IK_EVERY, len(self.path) - 1)
+            period = (self._to_i - self._from_i) * self.reference.ctx.dt
+            positions, rotations = self.path.positions, self.path.rotations
+            self._to_q = self.reference.solve(
+                self._from_q, positions[self._to_i], rotations[self._to_i], period
+            )
+        span = self._to_i - self._from_i
+        delta = self._to_q - self._from_q
+        self.reference.command(
+            self._from_q + (i - self._from_i) / span * delta, delta / (span * self.reference.ctx.dt)
+        )
+        return self.path.positions[i], self.path.rotations[i]
