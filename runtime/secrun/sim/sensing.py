@@ -142,16 +142,30 @@ class Sensing:
             offset = np.linalg.norm(data.geom_xpos[geoms] - data.xpos[self._body[i]], axis=1)
             stroke = 0.1 if i == 0 and self.hand else 0.0
             self._radius[i] = float((offset + model.geom_rbound[geoms]).max()) + stroke
+        self._all_members = (
+            np.concatenate(list(self._members.values())) if self._members else np.zeros(0, int)
+        )
+        starts = np.cumsum([0] + [len(g) for g in self._members.values()])[:-1]
+        self._member_rows = {
+            i: np.arange(start, start + len(g))
+            for (i, g), start in zip(self._members.items(), starts, strict=True)
+        }
+        self._boxes_tick = -1
+        self._lo = self._hi = np.zeros((0, 3))
         self._pair_a, self._pair_b = PAIR_INDEX[:, 0].copy(), PAIR_INDEX[:, 1].copy()
         self._pair_radius = self._radius[self._pair_a] + self._radius[self._pair_b]
         # A static place (the table) is a box, far better bounded by its own world box than by a sphere.
         place = self.objects[3]
         self._place_box = None
         if place is not None and place.geoms and model.body_dofnum[place.body] == 0 and place.shape == "box":
-            lo, hi = self._boxes(data, 3)
+            lo, hi = self._boxes(data, self._members[3])
             self._place_box = (lo.min(0), hi.max(0))
         self._place_rows = np.flatnonzero(self._pair_b == 3)
         self._place_other = self._pair_a[self._place_rows]
+        reach = self._pair_radius + self.thresholds.contact_margin
+        if self._place_box is not None:
+            reach[self._place_rows] = self._radius[self._place_other] + self.thresholds.contact_margin
+        self._reach2 = reach**2
         self._gripper = model.body("gripper").id
         self._gripper_mass = float(model.body_subtreemass[self._gripper])
         self._ft_site = model.site("wrist_ft").id
@@ -175,6 +189,7 @@ class Sensing:
         self._tan_fov = np.array([np.tan(half_fovy) * aspect, np.tan(half_fovy)])
         self._ticks = 0
         self.hidden = np.zeros(4, dtype=bool)
+        self._hidden_flags = [False] * 4
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
 
     def _how(self, row: int, a: int, b: int) -> tuple[_How, int, int]:
@@ -201,12 +216,14 @@ class Sensing:
         data = self.built.data if data is None else data
         if self._ticks % self.hidden_every == 0:
             self.hidden = self._hidden(data)
+            self._hidden_flags = self.hidden.tolist()
         self._ticks += 1
+        hidden = self._hidden_flags
         contact, pad_contact = self._contacts(data)
         far: np.ndarray | None = None
         out = []
         for row, (how, a, b) in enumerate(self._plan):
-            if how is _How.ABSENT or self.hidden[a] or self.hidden[b]:
+            if how is _How.ABSENT or hidden[a] or hidden[b]:
                 out.append(A)
                 continue
             if how is _How.PADS:
@@ -245,14 +262,15 @@ class Sensing:
 
         One vectorised test for all six pairs; only pairs it cannot rule out go to :meth:`_near`.
         """
+        # Squared distances against squared reach (radii + margin): no square roots, few numpy calls.
         centre = data.xpos[self._body]
-        gap = np.linalg.norm(centre[self._pair_a] - centre[self._pair_b], axis=1) - self._pair_radius
+        apart = centre[self._pair_a] - centre[self._pair_b]
+        distance2 = np.einsum("ij,ij->i", apart, apart)
         if self._place_box is not None:
             lo, hi = self._place_box
             outside = np.maximum(np.maximum(lo - centre, centre - hi), 0.0)
-            to_place = np.linalg.norm(outside, axis=1) - self._radius
-            gap[self._place_rows] = to_place[self._place_other]
-        return gap >= self.thresholds.contact_margin
+            distance2[self._place_rows] = np.einsum("ij,ij->i", outside, outside)[self._place_other]
+        return distance2 >= self._reach2
 
     def _near(self, data: mujoco.MjData, a: int, b: int) -> bool:
         """Roles ``a`` and ``b`` (not in contact, not ruled out by :meth:`_far`) are closer than the margin.
@@ -260,8 +278,11 @@ class Sensing:
         The geoms' world AABBs first, ``mj_geomDistance`` only for geom pairs whose boxes come that close.
         """
         margin = self.thresholds.contact_margin
-        lo_a, hi_a = self._boxes(data, a)
-        lo_b, hi_b = self._boxes(data, b)
+        if self._boxes_tick != self._ticks:  # every member geom's box, once per tick, in one pass
+            self._lo, self._hi = self._boxes(data, self._all_members)
+            self._boxes_tick = self._ticks
+        ia, ib = self._member_rows[a], self._member_rows[b]
+        lo_a, hi_a, lo_b, hi_b = self._lo[ia], self._hi[ia], self._lo[ib], self._hi[ib]
         gap = np.maximum(lo_b[None] - hi_a[:, None], lo_a[:, None] - hi_b[None]).max(2)
         ga, gb = self._members[a], self._members[b]
         for i, j in zip(*np.nonzero(gap < margin), strict=True):
@@ -269,9 +290,8 @@ class Sensing:
                 return True
         return False
 
-    def _boxes(self, data: mujoco.MjData, role: int) -> tuple[np.ndarray, np.ndarray]:
-        """World AABBs (low, high corners) of a role's geoms."""
-        geoms = self._members[role]
+    def _boxes(self, data: mujoco.MjData, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World AABBs (low, high corners) of some geoms."""
         rot = data.geom_xmat[geoms].reshape(-1, 3, 3)
         aabb = self.model.geom_aabb[geoms]
         centre = data.geom_xpos[geoms] + np.einsum("gij,gj->gi", rot, aabb[:, :3])
