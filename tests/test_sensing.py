@@ -144,18 +144,23 @@ def test_an_object_under_a_cover_is_absent_and_reappears_when_the_cover_is_lifte
     assert (sensed[R4], sensed[R6]) == (N, T), "the block is seen again, on the table, apart from the cover"
 
 
-def test_a_partly_covered_object_is_still_seen() -> None:
-    # The cover stands between the camera and the block, a little to the side: some rays to the block are
-    # blocked, not all, so the block is seen.
+def _cover_and_block(cover_at: tuple[float, float]) -> Sensing:
+    """A 6.5 cm cover and a 3 cm block at (0.50, 0), which is farther from the camera (at x = 1.6)."""
     cover = {
         "name": "cover",
         "shape": "cover",
         "size": [0.065, 0.06],
-        "pose": {"pos": [0.56, 0.04]},
+        "pose": {"pos": list(cover_at)},
         "mass": 0.1,
     }
     built, _ = _free_scene({"obj1": cover, "obj2": _box("block", 0.50, 0.0, 0.03)})
-    sensing = Sensing(built)
+    return Sensing(built)
+
+
+def test_a_partly_covered_object_is_still_seen() -> None:
+    # The cover stands between the camera and the block, a little to the side: some rays to the block are
+    # blocked, not all, so the block is seen.
+    sensing = _cover_and_block((0.56, 0.04))
     sensed = sensing.sense()
     rays = sensing.ray_blocked[sensing.ray_owner == 2]
     assert 0 < rays.sum() < len(rays), f"blocked rays to the block: {rays.astype(int)}"
@@ -164,16 +169,9 @@ def test_a_partly_covered_object_is_still_seen() -> None:
 
 
 def test_an_object_right_behind_a_cover_is_hidden() -> None:
-    cover = {
-        "name": "cover",
-        "shape": "cover",
-        "size": [0.065, 0.06],
-        "pose": {"pos": [0.55, 0.0]},
-        "mass": 0.1,
-    }
-    built, _ = _free_scene({"obj1": cover, "obj2": _box("block", 0.50, 0.0, 0.03)})
-    sensing = Sensing(built)
+    sensing = _cover_and_block((0.55, 0.0))
     assert sensing.sense()[R6] is A and sensing.hidden[2]
+    assert sensing.ray_blocked[sensing.ray_owner == 2].all()
 
 
 def test_an_object_outside_the_camera_view_is_absent() -> None:
