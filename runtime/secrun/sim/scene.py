@@ -149,6 +149,14 @@ def build_scene(
     rests = _rest_heights(scene, sizes, placements)
     tcp = _home_tcp(spec) if any(s.held for s in bound.values()) else None
     for role, obj in bound.items():
+        if obj.held and _half_extents(obj, sizes[role])[1] * 2 >= GRIPPER_MAX_OPENING:
+            raise scene.error(
+                ("objects", role.value, "size"),
+                "too-wide",
+                f"objects.{role.value}: {obj.name} is {2 * _half_extents(obj, sizes[role])[1]:.3f} m across "
+                f"the fingers; the gripper opens {GRIPPER_MAX_OPENING} m",
+            )
+    for role, obj in bound.items():
         if obj.shape in BUILTIN_SHAPES or obj.shape is ObjectShape.CONTENT:
             continue
         if obj.held:
