@@ -20,7 +20,7 @@ import mujoco
 import numpy as np
 
 from secrun.paths import ACTIONS, SCENES
-from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build, run_primitives
+from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build, run_primitives, tracking
 from secrun.sim.scene import build_scene, settle
 from secrun.spec import Action, Move, Position, load_action, load_scene_file, primitive_of
 
@@ -65,7 +65,8 @@ def line_moves(ctx: PrimitiveContext) -> list[list[SimPrimitive]]:
     return [[build(Move(to=t), ctx) for t in targets]]
 
 
-def measure(name: str, plan: Callable[[PrimitiveContext], list[list[SimPrimitive]]]) -> Sample:
+def measure(name: str, plan: Callable[[PrimitiveContext], list[list[SimPrimitive]]], ik_every: int) -> Sample:
+    tracking.PATH_IK_EVERY = ik_every  # the one knob compared here: ticks between IK waypoints of a move
     action = load_action(ACTIONS / f"{name}.yaml")
     scene = load_scene_file(SCENES / f"{name}.yaml")
     built = build_scene(scene, action)
@@ -100,24 +101,32 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5)
     args = parser.parse_args()
-    workloads: dict[str, tuple[str, Callable[[PrimitiveContext], list[list[SimPrimitive]]]]] = {
-        "4 line moves (put_on scene)": ("put_on", line_moves),
-        "put_on, every state's outputs": ("put_on", whole_action(load_action(ACTIONS / "put_on.yaml"))),
-        "stir (circle x3, DMP)": ("stir", whole_action(load_action(ACTIONS / "stir.yaml"))),
-        "cut (exert + saw)": ("cut", whole_action(load_action(ACTIONS / "cut.yaml"))),
-        "poke (guarded exert)": ("poke", whole_action(load_action(ACTIONS / "poke.yaml"))),
+    default = tracking.PATH_IK_EVERY
+    workloads: dict[str, tuple[str, Callable[[PrimitiveContext], list[list[SimPrimitive]]], int]] = {
+        "4 line moves, IK 100 Hz": ("put_on", line_moves, 1),
+        "4 line moves, IK 50 Hz": ("put_on", line_moves, 2),
+        f"4 line moves, IK {100 // default} Hz (default)": ("put_on", line_moves, default),
+        "put_on, every state's outputs": (
+            "put_on",
+            whole_action(load_action(ACTIONS / "put_on.yaml")),
+            default,
+        ),
+        "stir (circle x3, DMP)": ("stir", whole_action(load_action(ACTIONS / "stir.yaml")), default),
+        "cut (exert + saw)": ("cut", whole_action(load_action(ACTIONS / "cut.yaml")), default),
+        "poke (guarded exert)": ("poke", whole_action(load_action(ACTIONS / "poke.yaml")), default),
     }
     samples: dict[str, list[Sample]] = {key: [] for key in workloads}
     for _ in range(args.repeats):
-        for key, (scene, plan) in workloads.items():
-            samples[key].append(measure(scene, plan))
+        for key, (scene, plan, ik_every) in workloads.items():
+            samples[key].append(measure(scene, plan, ik_every))
+    tracking.PATH_IK_EVERY = default
     print(f"median of {args.repeats} interleaved runs; bare = mj_step of the same model at rest, same steps")
     print("task physics = the mj_step calls inside the run; python = everything else (IK, primitives, g(q))")
     header = (
-        f"{'workload':32} {'sim s':>6} {'ticks/s':>8} {'bare':>6} {'run':>6} {'x bare':>7} "
+        f"{'workload':36} {'sim s':>6} {'ticks/s':>8} {'bare':>6} {'run':>6} {'x bare':>7} "
         f"{'physics':>8} {'python':>7} {'IK':>6} {'RTF':>6}"
     )
-    print(f"{'':32} {'':>6} {'':>8} {'ms per simulated s':>13} {'':>7} {'x bare':>24}")
+    print(f"{'':36} {'':>6} {'':>8} {'ms per simulated s':>13} {'':>7} {'x bare':>24}")
     print(header)
     print("-" * len(header))
     for key, runs in samples.items():
@@ -128,7 +137,7 @@ def main() -> None:
 
         wall, bare = median(lambda r: r.wall), median(lambda r: r.bare)
         print(
-            f"{key:32} {sim:6.2f} {sim / 0.01 / wall:8.0f} {1e3 * bare / sim:6.1f} {1e3 * wall / sim:6.1f} "
+            f"{key:36} {sim:6.2f} {sim / 0.01 / wall:8.0f} {1e3 * bare / sim:6.1f} {1e3 * wall / sim:6.1f} "
             f"{median(lambda r: r.wall / r.bare):7.2f} {median(lambda r: r.physics / r.bare):8.2f} "
             f"{median(lambda r: (r.wall - r.physics) / r.bare):7.2f} {median(lambda r: r.ik / r.bare):6.2f} "
             f"{sim / wall:6.1f}"

@@ -106,15 +106,14 @@ class ExertPrimitive(SimPrimitive):
             offsets = motion_offsets(self.spec.motion, self.spec.duration, ctx.dt)
             # Only the free directions move: the force direction is the integrator's.
             self._motion = offsets - np.outer(offsets @ self.direction, self.direction)
-        self.force = self._measure(alpha=1.0)
+        self._measure(alpha=1.0)
 
-    def _measure(self, alpha: float = FORCE_FILTER) -> float:
+    def _measure(self, alpha: float = FORCE_FILTER) -> None:
         f_sensor, _ = self.ctx.robot.wrist_wrench(self.ctx.data)
         r_site = self.ctx.data.site_xmat[self._site].reshape(3, 3)
         f_env = -r_site @ f_sensor - self._mass * self.ctx.model.opt.gravity
         # The surface pushes back against the direction: the tool applies -f_env along it.
         self.force += alpha * (float(-f_env @ self.direction) - self.force)
-        return self.force
 
     def _stiffness(self) -> float:
         """The arm's Cartesian stiffness along the direction at the reference [N/m] (joint stiffness)."""

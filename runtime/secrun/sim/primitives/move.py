@@ -1,9 +1,10 @@
 """``move(p, P)``: the working point to a position along a straight line or a shaped, repeated path.
 
-Design, for cost (the runtime must stay within 2× bare ``mj_step``; control_loop_prototype.md): the
-Cartesian reference is sampled once per control tick (10 ms) and one differential-IK step (mink, with
-joint position and velocity limits) turns it into the joint reference of the impedance controller. IK runs
-at 100 Hz only while the reference moves or has not converged; a settled reference costs no QP at all.
+Design, for cost (the runtime must stay within 2× bare ``mj_step``; control_loop_prototype.md): the whole
+Cartesian reference is planned at start, one sample per control tick (10 ms); differential IK (mink, with
+joint position and velocity limits) solves it at waypoints every 40 ms and the joint reference of the
+impedance controller is interpolated between them (:mod:`secrun.sim.primitives.tracking`). After the path,
+IK runs only until the reference has converged on the target; a settled reference costs no QP at all.
 
 - ``shape: line``: a jerk-limited straight line from ruckig (:class:`CartesianLine`), orientation
   interpolated.
@@ -96,8 +97,9 @@ class MovePrimitive(SimPrimitive):
         try:
             self.ctx.ik.solve(pos, rot, q_init=self._reference.q, label=self.label)
         except PrimitiveError as err:
+            reason = str(err).removeprefix(f"{err.primitive}: ")
             raise PrimitiveError(
-                self.label, f"target {what} is unreachable: {err}", target=err.target
+                self.label, f"target {what} is unreachable: {reason}", target=err.target
             ) from err
 
     def step(self) -> None:

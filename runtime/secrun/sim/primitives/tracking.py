@@ -13,7 +13,8 @@ Cartesian reference and the controller run at 100 Hz; the IK does not:
   PATH_IK_EVERY ticks (25 Hz) and the joints are interpolated linearly between them; the chord error is
   a·Δt²/8 (0.2 mm at 1 m/s², 40 ms), far below the controller's tracking error;
 - a *reactive* reference (exert: it depends on the measured force) is solved every REACTIVE_IK_EVERY ticks
-  (50 Hz) and extrapolated in between with the last solve's joint velocity (about a·Δt² = 0.1 mm).
+  (25 Hz) and extrapolated in between with the last solve's joint velocity; exact at the constant speed of
+  a guarded approach, and within a·Δt² (0.2 mm at the 0.1 m/s² of a saw stroke) otherwise.
 """
 
 from __future__ import annotations
@@ -28,8 +29,8 @@ from secrun.sim.primitives.base import PrimitiveContext
 
 #: Control ticks between IK waypoints of a planned path (4: 25 Hz under the 100 Hz controller).
 PATH_IK_EVERY = 4
-#: Control ticks per IK solve of a reactive reference (2: 50 Hz).
-REACTIVE_IK_EVERY = 2
+#: Control ticks per IK solve of a reactive reference (4: 25 Hz).
+REACTIVE_IK_EVERY = 4
 
 
 @dataclass(frozen=True)
@@ -87,7 +88,8 @@ class JointReference:
         try:
             q = self.ctx.ik.step(q_from, pos, rot, period)
         except PrimitiveError as err:
-            raise PrimitiveError(self.label, str(err), target=describe_pose(pos, rot)) from err
+            reason = str(err).removeprefix(f"{err.primitive}: ")
+            raise PrimitiveError(self.label, reason, target=describe_pose(pos, rot)) from err
         self._solved = q
         return q
 
