@@ -146,7 +146,7 @@ def build_scene(
     table = _prepare_table(spec)
     bound = scene.objects.bound()
     sizes = {role: _scaled(spec_, placements.get(role)) for role, spec_ in bound.items()}
-    rests = _rest_heights(scene, sizes, placements)
+    rests = _rest_heights(scene, sizes)
     tcp = _home_tcp(spec) if any(s.held for s in bound.values()) else None
     for role, obj in bound.items():
         if obj.held and _half_extents(obj, sizes[role])[1] * 2 >= GRIPPER_MAX_OPENING:
@@ -203,7 +203,7 @@ def build_scene(
         built.gripper_opening = 0.0
         data.ctrl[robot.gripper_ctrl] = 0.0
     mujoco.mj_forward(model, data)
-    _check_reach(built)
+    _check_reach(built, randomised=rng is not None)
     return built
 
 
@@ -317,8 +317,11 @@ def _check_roles(scene: Scene, action: Action) -> None:
             )
 
 
-def _check_reach(built: BuiltScene) -> None:
-    """Every placed object and the goal lie in the table workspace and a top grasp of them is reachable."""
+def _check_reach(built: BuiltScene, randomised: bool) -> None:
+    """Every placed object and the goal lie in the table workspace and a top grasp of them is reachable.
+
+    A randomised variant that leaves the workspace is blamed on the ``randomize`` range, not the pose.
+    """
     scene, data = built.scene, built.data
     base = built.model.body(BASE_BODY).id
     base_pos, base_rot = data.xpos[base], data.xmat[base].reshape(3, 3)
@@ -326,14 +329,14 @@ def _check_reach(built: BuiltScene) -> None:
     for role, obj in built.objects.items():
         if obj.kind in (ObjectShape.HAND.value, ObjectShape.TABLE.value) or obj.held:
             continue
-        where = (
-            ("randomize", role.value) if scene.randomize.of(role.value) else ("objects", role.value, "pose")
-        )
+        varied = randomised and scene.randomize.of(role.value) is not None
+        where = ("randomize", role.value) if varied else ("objects", role.value, "pose")
         top = obj.position(data)
         top[2] = obj.top_z(data)
         points.append((where, f"{obj.name} ({role.value})", top))
     if built.goal is not None:
-        points.append((("randomize", "goal") if scene.randomize.goal else ("goal",), "the goal", built.goal))
+        varied = randomised and scene.randomize.goal is not None
+        points.append((("randomize", "goal") if varied else ("goal",), "the goal", built.goal))
     for where, what, point in points:
         local = base_rot.T @ (point - base_pos)
         inside = WORKSPACE_X[0] <= local[0] <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= local[1] <= WORKSPACE_Y[1]
@@ -405,9 +408,7 @@ def _half_extents(obj: ObjectSpec, size: tuple[float, ...]) -> np.ndarray:
     return np.array([size[0] / 2, size[0] / 2, size[1] / 2])
 
 
-def _rest_heights(
-    scene: Scene, sizes: dict[Role, tuple[float, ...]], placements: dict[Role, Placement]
-) -> dict[Role, float]:
+def _rest_heights(scene: Scene, sizes: dict[Role, tuple[float, ...]]) -> dict[Role, float]:
     """World z of each placed object's bottom: the table, or the top of what it rests on."""
     bound = scene.objects.bound()
     out: dict[Role, float] = {}
