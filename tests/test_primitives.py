@@ -544,3 +544,27 @@ def test_stirring_circle_stays_inside_the_bowl() -> None:
     )
     assert max(radii) > 0.5 * bowl.inner_radius, "it stirs, not just dips"
     assert np.linalg.norm(bowl.position(ctx.data) - bowl_before) < 0.002, "the bowl stays put"
+
+
+def test_an_interrupted_move_stops_where_it_is() -> None:
+    world = make_world(cube())
+    ctx = world.ctx
+    move = build(Move(to=Position(over="goal", height=0.15)), ctx)
+    move.start()
+    for _ in range(40):
+        move.step()
+        ctx.controller.tick()
+    moving = np.abs(ctx.robot.qdot(ctx.data)).max()
+    move.stop()
+    held = ctx.controller.q_ref.copy()
+    ctx.controller.run(0.8)
+    assert moving > 0.1, "it was under way"
+    assert np.abs(ctx.robot.qdot(ctx.data)).max() < 0.01, "and came to rest"
+    assert ctx.controller.q_ref == pytest.approx(held)
+    assert np.abs(ctx.robot.q(ctx.data) - held).max() < 2e-3
+
+
+def test_public_names_resolve() -> None:
+    import secrun.sim.primitives as primitives
+
+    assert all(hasattr(primitives, name) for name in primitives.__all__)

@@ -13,7 +13,7 @@ from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
 from secrun.sim.primitives.exert import ExertPrimitive
 from secrun.sim.primitives.gripper import ClosePrimitive, GraspPrimitive, OpenPrimitive, UngraspPrimitive
 from secrun.sim.primitives.move import MovePrimitive
-from secrun.sim.primitives.positions import Target, resolve
+from secrun.sim.primitives.positions import Target, held_object, held_tool, resolve
 from secrun.sim.primitives.runner import run_primitives
 from secrun.spec import PRIMITIVE_NAMES, Primitive
 
@@ -46,6 +46,8 @@ __all__ = (
     "Target",
     "UngraspPrimitive",
     "build",
+    "held_object",
+    "held_tool",
     "resolve",
     "run_primitives",
 )

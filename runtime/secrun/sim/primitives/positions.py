@@ -67,10 +67,10 @@ def nearest_yaw(yaw: float, reference: float) -> float:
 
 def grasp_yaw(obj: SceneObject, data: mujoco.MjData) -> float:
     """The TCP yaw [rad] that closes the fingers across the object's narrow horizontal side."""
+    if obj.shape != "box":
+        return 0.0  # round: any yaw closes across it; keep the home yaw
     rot = obj.rotation(data)
     psi = float(np.arctan2(rot[1, 0], rot[0, 0]))
-    if obj.shape != "box":
-        return 0.0
     # tcp_down(yaw) strokes along (-sin yaw, cos yaw): body x at yaw = psi - π/2, body y at yaw = psi.
     return psi - np.pi / 2 if obj.half_size[0] <= obj.half_size[1] else psi
 
