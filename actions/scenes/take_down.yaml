@@ -15,7 +15,7 @@ objects:
   obj2:
     name: bucket
     shape: cylinder
-    size: [0.10, 0.07]
+    size: [0.10, 0.05]              # lower than the 6 cm at which the cup travels to the goal
     pose: {pos: [0.55, 0.10]}
     mass: 0.8
     friction: 0.9

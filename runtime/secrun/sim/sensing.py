@@ -9,7 +9,8 @@ Each relation is decided by the sensor its action file names:
   from the scene camera (ray casts, see below).
 - **force**: the wrist force, with the gripper's own weight removed, pushes back along the pair's axis (up
   for the place, from the object toward the tool otherwise) by more than ``force``, while the tool touches
-  that object. The gate is needed because the wrist cannot tell *which* object pushes.
+  that object. The gate is needed because the wrist cannot tell *which* object pushes. The push is
+  low-pass filtered (20 ms) and released only below half the threshold, so an impact's bounce is one touch.
 - **position**: proprioception: the tool's working point (TCP, or a held tool's tip) lies inside the
   object's bounding box grown by ``contact_margin``.
 
@@ -44,6 +45,9 @@ PAIR_INDEX = np.array([(_INDEX[a], _INDEX[b]) for a, b in PAIRS])
 #: What rays see: objects and content (groups 0, 1); not the robot (groups 2, 3), whose own pose the
 #: robot knows, so its arm passing in front of an object does not make the object absent.
 RAY_GROUPS = np.array([int(g in (OBJECT_GROUP, CONTENT_GROUP)) for g in range(6)], dtype=np.uint8)
+#: Low-pass time constant of the wrist force [s], and the fraction of ``force`` below which a push ends.
+FORCE_TIME_CONSTANT = 0.02
+FORCE_RELEASE = 0.5
 #: Fraction of the half extents at which an object's sample points sit (inside, so rays meet its surface).
 SAMPLE_SCALE = 0.7
 
@@ -188,6 +192,7 @@ class Sensing:
         half_fovy = np.radians(model.cam_fovy[self._camera]) / 2
         self._tan_fov = np.array([np.tan(half_fovy) * aspect, np.tan(half_fovy)])
         self._ticks = 0
+        self._force: dict[int, tuple[float, float, bool]] = {}  # role -> (time, filtered push, pushing)
         self.hidden = np.zeros(4, dtype=bool)
         self._hidden_flags = [False] * 4
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
@@ -313,7 +318,25 @@ class Sensing:
             axis = self._working_point(data) - obj.position(data)
             norm = np.linalg.norm(axis)
             axis = axis / norm if norm > 1e-9 else np.array([0.0, 0.0, 1.0])
-        return float(f_env @ axis) > self.thresholds.force
+        return self._latch(role, data.time, float(f_env @ axis))
+
+    def _latch(self, role: int, now: float, push: float) -> bool:
+        """Low-pass the push [N] (time constant FORCE_TIME_CONSTANT) and threshold it with hysteresis.
+
+        An impedance-controlled hand striking a rigid object bounces for a few tens of milliseconds; the raw
+        wrist force then dips under the threshold although the hand never left the object. The filter
+        state restarts whenever the force was not read on the previous call (the tool had left the object).
+        """
+        last = self._force.get(role)
+        if last is None or not 0.0 < now - last[0] <= 0.05:
+            filtered, on = push, False
+        else:
+            alpha = 1.0 - np.exp(-(now - last[0]) / FORCE_TIME_CONSTANT)
+            filtered, on = last[1] + alpha * (push - last[1]), last[2]
+        threshold = self.thresholds.force * (FORCE_RELEASE if on else 1.0)
+        on = filtered > threshold
+        self._force[role] = (now, filtered, on)
+        return on
 
     def _working_point(self, data: mujoco.MjData) -> np.ndarray:
         """The TCP, or a held tool's tip (the bottom centre of the tool upright in the hand)."""
