@@ -429,9 +429,11 @@ def test_exert_without_contact_fails() -> None:
 @pytest.mark.parametrize("shape", [Shape.CIRCLE, Shape.SAW, Shape.CHOP])
 def test_learnt_shape_reproduces_its_template(shape: Shape) -> None:
     dt, duration, amplitude = 0.01, 1.5, 0.04
-    path = rollout(period_dmp(shape, amplitude, duration, dt), 2)
+    dmp = period_dmp(shape, amplitude, duration, dt)
+    _, raw = dmp.open_loop()
+    assert raw[0] == pytest.approx(raw[-1], abs=1e-3), "the learnt period ends where it starts by itself"
+    path = rollout(dmp, 2)
     one = template(shape, amplitude, np.linspace(0, 1, 400))
-    assert path[0] == pytest.approx(path[-1], abs=1e-3), "start = end, so it repeats"
     assert np.ptp(path, axis=0) == pytest.approx(np.ptp(one, axis=0), abs=0.003)
     assert len(path) == 2 * round(duration / dt) + 1
 
@@ -568,3 +570,11 @@ def test_public_names_resolve() -> None:
     import secrun.sim.primitives as primitives
 
     assert all(hasattr(primitives, name) for name in primitives.__all__)
+
+
+def test_a_dmp_from_free_weights_closes_so_repetitions_chain() -> None:
+    weights = ((0.0,) * 5 + (300.0,) * 5, (0.0,) * 10, (50.0, -50.0) * 5)
+    path = rollout(period_dmp(Shape.DMP, 0.0, 1.0, 0.01, weights), 3)
+    assert path[0] == pytest.approx(path[-1], abs=1e-12)
+    assert np.linalg.norm(np.diff(path, axis=0), axis=1).max() < 0.01, "no jump between repetitions"
+    assert np.ptp(path[:, 0]) > 0.01, "the weights shape the path"

@@ -85,8 +85,15 @@ def period_dmp(
 
 
 def rollout(dmp: DMP, repetitions: int) -> np.ndarray:
-    """The DMP's path repeated: one sample per control period, the shared end/start samples once."""
+    """The DMP's path repeated: one sample per control period, the shared end/start samples once.
+
+    A period must end where it starts so repetitions chain without a jump. A learnt template does to within
+    a millimetre; free kernel weights need not (a forcing term still large near the end), so the endpoint
+    miss is removed along the period with a minimum-jerk ramp: smooth, and zero at the start.
+    """
     _, period = dmp.open_loop()
+    ramp = _min_jerk(np.linspace(0.0, 1.0, len(period)))
+    period = period - np.outer(ramp, period[-1] - period[0])
     return np.concatenate([period[:-1]] * repetitions + [period[-1:]])
 
 
