@@ -168,6 +168,15 @@ def test_a_partly_covered_object_is_still_seen() -> None:
     assert sensed[R4] is N and sensed[R6] is T
 
 
+def test_a_glimpse_of_an_object_is_not_seeing_it() -> None:
+    # Most rays to the block meet the cover, a few get past its side: under half seen is not seen.
+    sensing = _cover_and_block((0.56, 0.025))
+    sensed = sensing.sense()
+    rays = sensing.ray_blocked[sensing.ray_owner == 2]
+    assert 0 < (~rays).sum() < len(rays) / 2, f"blocked rays to the block: {rays.astype(int)}"
+    assert sensing.hidden[2] and sensed[R6] is A
+
+
 def test_an_object_right_behind_a_cover_is_hidden() -> None:
     sensing = _cover_and_block((0.55, 0.0))
     assert sensing.sense()[R6] is A and sensing.hidden[2]

@@ -6,7 +6,10 @@ Each relation is decided by the sensor its action file names:
   role's object. A held tool has no touch sensor of its own (the pads always touch it), so for a held tool
   tactile means its own geoms are in contact.
 - **vision**: the two objects are in contact or closer than ``contact_margin``; **A** when either is hidden
-  from the scene camera (ray casts, see below).
+  from the scene camera: rays from the camera to nine points inside the object (its centre and eight toward
+  its corners or rim) find fewer than half of them in view and not behind another object's geom. The
+  robot's own geoms never block a ray: the robot knows where its arm is, and a grasp must not make the
+  grasped object absent.
 - **force**: the wrist force, with the gripper's own weight removed, pushes back along the pair's axis (up
   for the place, from the object toward the tool otherwise) by more than ``force``, while the tool touches
   that object. The gate is needed because the wrist cannot tell *which* object pushes. The push is
@@ -45,6 +48,9 @@ PAIR_INDEX = np.array([(_INDEX[a], _INDEX[b]) for a, b in PAIRS])
 #: What rays see: objects and content (groups 0, 1); not the robot (groups 2, 3), whose own pose the
 #: robot knows, so its arm passing in front of an object does not make the object absent.
 RAY_GROUPS = np.array([int(g in (OBJECT_GROUP, CONTENT_GROUP)) for g in range(6)], dtype=np.uint8)
+#: An object is seen when at least this fraction of its sample rays reach it. A glimpse under the rim of a
+#: cover being lifted is not yet seeing the object (the uncovering is not done until the rim clears it).
+VISIBLE_FRACTION = 0.5
 #: Low-pass time constant of the wrist force [s], and the fraction of ``force`` below which a push ends.
 FORCE_TIME_CONSTANT = 0.02
 FORCE_RELEASE = 0.5
@@ -382,7 +388,8 @@ class Sensing:
         return np.vstack([np.zeros(3), signs * h])
 
     def _hidden(self, data: mujoco.MjData) -> np.ndarray:
-        """Per role: every sample point is out of view or behind another object's geom (one multi-ray)."""
+        """Per role: fewer than VISIBLE_FRACTION of its sample points are in view and not behind another
+        object's geom (one multi-ray for all)."""
         hidden = np.zeros(4, dtype=bool)
         if not len(self.ray_owner):
             return hidden
@@ -420,7 +427,7 @@ class Sensing:
         self.ray_blocked = ~in_view | blocked
         for role in (1, 2):
             mine = self.ray_owner == role
-            hidden[role] = bool(mine.any() and self.ray_blocked[mine].all())
+            hidden[role] = bool(mine.any() and (~self.ray_blocked[mine]).mean() < VISIBLE_FRACTION)
         return hidden
 
 
