@@ -53,21 +53,8 @@ class MujocoWorld:
         self.controller: Controller = settle(built, duration=settle_time)
         self.start_time = float(self.data.time)
         self.sensing = Sensing(built)
-        home = np.eye(4)
-        home[:3, 3], home[:3, :3] = _home_tcp(built)
-        self.ctx = PrimitiveContext(
-            self.model,
-            self.data,
-            built.robot,
-            self.controller,
-            built.ik,
-            built.objects,
-            built.goal,
-            home,
-            built.action.thresholds,
-            self.controller.control_period,
-            np.random.default_rng(seed),
-            positions=dict(built.action.positions),
+        self.ctx = PrimitiveContext.for_scene(
+            built, self.controller, built.action, np.random.default_rng(seed)
         )
         self._queue: list[Primitive] = []
         self._index = 0
@@ -140,12 +127,3 @@ class MujocoWorld:
         if self._running is not None:
             self._running.stop()
             self._running = None
-
-
-def _home_tcp(built: BuiltScene) -> tuple[np.ndarray, np.ndarray]:
-    """The TCP pose at the robot's home keyframe, in this scene's world frame."""
-    model = built.model
-    data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
-    mujoco.mj_kinematics(model, data)
-    return built.robot.tcp_pose(data)
