@@ -222,6 +222,30 @@ def test_spoon_tip_in_the_soup() -> None:
     assert min(built.robot.touch(built.data)) > 5.0, "the spoon is still gripped"
 
 
+@pytest.mark.parametrize(
+    ("camera", "expected"), [(None, T), ({"pos": [0.5, 0.0, 1.0], "lookat": [0.5, 0.6, 1.0]}, A)]
+)
+def test_content_is_seen_when_its_container_is(
+    camera: dict[str, Any] | None, expected: RelationValue
+) -> None:
+    bowl = {
+        "name": "bowl",
+        "shape": "container",
+        "size": [0.14, 0.06],
+        "pose": {"pos": [0.52, 0.0]},
+        "mass": 0.4,
+    }
+    soup = {"name": "soup", "shape": "content", "in": "obj2", "fill": 0.6}
+    extra = {"camera": camera} if camera else {}
+    built, _ = _free_scene({"obj1": soup, "obj2": bowl}, **extra)
+    sensing = Sensing(built)
+    sensed = sensing.sense()
+    assert sensed[R4] is expected, "soup in the bowl"
+    assert sensed[R6] is expected, "bowl on the table"
+    if expected is T:
+        assert not sensing.ray_blocked.any(), "the soup does not hide its own bowl"
+
+
 def test_force_sensor_feels_a_press_not_a_light_touch() -> None:
     built, ctl = _scene_built("poke")
     sensing = Sensing(built)

@@ -181,9 +181,14 @@ class Sensing:
         self._ft_site = model.site("wrist_ft").id
         # Ray casts: sample points of obj1 and obj2 (the hand, a held tool and the place are the robot's own
         # or fixed, never absent), which role each ray belongs to, and which role each visible geom shows.
+        # Content is seen exactly when its container is: its surface shows through the container's opening.
         seen = [
-            (i, self._sample_points(o)) for i, o in enumerate(self.objects) if i in (1, 2) and o is not None
+            (i, self._sample_points(o))
+            for i, o in enumerate(self.objects)
+            if i in (1, 2) and o is not None and o.kind != "content"
         ]
+        containers = [j for j, c in enumerate(self.objects) if c is not None and c.kind == "container"]
+        self._content_in = {i: containers[0] for i in self.content if containers}
         self.ray_owner = np.concatenate([np.full(len(p), i) for i, p in seen]) if seen else np.zeros(0, int)
         self._ray_samples = np.vstack([p for _, p in seen]) if seen else np.zeros((0, 3))
         self._ray_geom = np.zeros(len(self.ray_owner), dtype=np.int32)
@@ -192,7 +197,8 @@ class Sensing:
         self._visual_role = np.full(model.ngeom, -1, dtype=np.int64)
         for i, obj in enumerate(self.objects):
             if obj is not None:
-                self._visual_role[list(obj.visual_geoms)] = i
+                # A ray meeting the content has reached the inside of its container.
+                self._visual_role[list(obj.visual_geoms)] = self._content_in.get(i, i)
         self._camera = built.camera
         aspect = model.vis.global_.offwidth / max(1, model.vis.global_.offheight)
         half_fovy = np.radians(model.cam_fovy[self._camera]) / 2
@@ -428,6 +434,8 @@ class Sensing:
         for role in (1, 2):
             mine = self.ray_owner == role
             hidden[role] = bool(mine.any() and (~self.ray_blocked[mine]).mean() < VISIBLE_FRACTION)
+        for content, container in self._content_in.items():
+            hidden[content] = hidden[container]
         return hidden
 
 
