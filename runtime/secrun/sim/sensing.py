@@ -194,6 +194,8 @@ class Sensing:
         self._ray_geom = np.zeros(len(self.ray_owner), dtype=np.int32)
         self._ray_dist = np.zeros(len(self.ray_owner))
         self.ray_blocked = np.zeros(len(self.ray_owner), dtype=bool)
+        # A held tool is the robot's, like its arm: it never hides an object (a spoon in the soup).
+        self._ray_exclude = int(tool.body) if tool is not None and self.held else -1
         self._visual_role = np.full(model.ngeom, -1, dtype=np.int64)
         for i, obj in enumerate(self.objects):
             if obj is not None:
@@ -420,7 +422,7 @@ class Sensing:
             (rays / length[:, None]).ravel(),
             RAY_GROUPS,
             1,
-            -1,
+            self._ray_exclude,
             self._ray_geom,
             self._ray_dist,
             None,
