@@ -8,14 +8,14 @@ Each relation is decided by the sensor its action file names:
 - **vision**: the two objects are in contact or closer than ``contact_margin``; **A** when either is hidden
   from the scene camera: rays from the camera to nine points inside the object (its centre and eight toward
   its corners or rim) find fewer than half of them in view and not behind another object's geom. The
-  robot's own geoms never block a ray: the robot knows where its arm is, and a grasp must not make the
-  grasped object absent.
+  robot's own geoms and a held tool never block a ray: the robot knows where its arm is, and a grasp must
+  not make the grasped object absent. Content is seen exactly when its container is.
 - **force**: the wrist force, with the gripper's own weight removed, pushes back along the pair's axis (up
   for the place, from the object toward the tool otherwise) by more than ``force``, while the tool touches
   that object. The gate is needed because the wrist cannot tell *which* object pushes. The push is
   low-pass filtered (20 ms) and released only below half the threshold, so an impact's bounce is one touch.
 - **position**: proprioception: the tool's working point (TCP, or a held tool's tip) lies inside the
-  object's bounding box grown by ``contact_margin``.
+  object's bounding box grown by ``contact_margin`` (a pair without the tool is decided as by vision).
 
 Content (a liquid, which never collides) is T with its container while it lies inside it, and T with the
 tool while the working point is inside the volume. Roles the action leaves unused or the scene leaves
@@ -110,10 +110,6 @@ class Sensing:
         self.objects: list[SceneObject | None] = [
             built.objects.get(r) if u else None for r, u in zip(ROLES, used, strict=True)
         ]
-        self.geom_role = np.full(model.ngeom, -1, dtype=np.int64)
-        for i, obj in enumerate(self.objects):
-            if obj is not None:
-                self.geom_role[list(obj.geoms)] = i
         tool = self.objects[0]
         self.hand = tool is not None and tool.kind == "hand"
         self.held = tool is not None and tool.held
