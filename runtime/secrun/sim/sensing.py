@@ -36,7 +36,7 @@ import numpy as np
 
 from secrun.exceptions import SecrunError
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import LEFT_TOUCH, RIGHT_TOUCH
+from secrun.sim.robot import GRIPPER_MAX_OPENING, LEFT_TOUCH, RIGHT_TOUCH
 from secrun.sim.scene import CONTENT_GROUP, OBJECT_GROUP, BuiltScene
 from secrun.spec import PAIRS, RelationType, RelationValue, Role, Sensor, Thresholds, pair_label
 
@@ -136,18 +136,26 @@ class Sensing:
         )
         self.touch_adr = np.array([model.sensor_adr[model.sensor(n).id] for n in (LEFT_TOUCH, RIGHT_TOUCH)])
         self.content = [i for i, obj in enumerate(self.objects) if obj is not None and obj.kind == "content"]
-        # Per role: its colliding geoms, and a sphere around its body origin that holds them all (the hand's
-        # grows by the fingers' stroke), for the cheap first test of nearness.
+        # Per role: its colliding geoms, and a sphere fixed in its body frame that holds them all, for the
+        # cheap first test of nearness. The hand's is centred among its geoms (not at the flange) and grows
+        # by what the fingers can still open.
         self._members = {
             i: np.array(o.geoms, dtype=np.int64) for i, o in enumerate(self.objects) if o and o.geoms
         }
         self._body = np.array([o.body if o is not None else 0 for o in self.objects])
         self._radius = np.zeros(4)
+        self._centre_local = np.zeros((4, 3))
         data = built.data
         for i, geoms in self._members.items():
-            offset = np.linalg.norm(data.geom_xpos[geoms] - data.xpos[self._body[i]], axis=1)
-            stroke = 0.1 if i == 0 and self.hand else 0.0
-            self._radius[i] = float((offset + model.geom_rbound[geoms]).max()) + stroke
+            body_pos, body_rot = data.xpos[self._body[i]], data.xmat[self._body[i]].reshape(3, 3)
+            local = (data.geom_xpos[geoms] - body_pos) @ body_rot
+            rbound = model.geom_rbound[geoms]
+            centre = ((local - rbound[:, None]).min(0) + (local + rbound[:, None]).max(0)) / 2
+            opening = 0.0
+            if i == 0 and self.hand:
+                opening = max(0.0, GRIPPER_MAX_OPENING - self.robot.opening(data)) / 2
+            self._centre_local[i] = centre
+            self._radius[i] = float((np.linalg.norm(local - centre, axis=1) + rbound).max()) + opening
         self._all_members = (
             np.concatenate(list(self._members.values())) if self._members else np.zeros(0, int)
         )
@@ -278,7 +286,9 @@ class Sensing:
         One vectorised test for all six pairs; only pairs it cannot rule out go to :meth:`_near`.
         """
         # Squared distances against squared reach (radii + margin): no square roots, few numpy calls.
-        centre = data.xpos[self._body]
+        centre = data.xpos[self._body] + np.einsum(
+            "bij,bj->bi", data.xmat[self._body].reshape(-1, 3, 3), self._centre_local
+        )
         apart = centre[self._pair_a] - centre[self._pair_b]
         distance2 = np.einsum("ij,ij->i", apart, apart)
         if self._place_box is not None:
