@@ -171,3 +171,18 @@ def test_unused_roles_read_absent() -> None:
     settle(built)
     sensed = Sensing(built).sense()
     assert sensed[1] is sensed[3] is sensed[5] is RelationValue.A
+
+
+def test_robot_base_pose_moves_the_robot_and_its_reach() -> None:
+    scene = load_scene_file(SCENES / "put_on.yaml")
+    action = scene_action(scene)
+    shifted = scene.model_copy(update={"robot": type(scene.robot)(pos=(0.05, 0.0, 0.0), yaw=0.0)})
+    built = build_scene(shifted, action)
+    tcp, _ = built.robot.tcp_pose(built.data)
+    nominal = build_scene(scene, action)
+    np.testing.assert_allclose(tcp - nominal.robot.tcp_pose(nominal.data)[0], [0.05, 0.0, 0.0], atol=1e-9)
+    settle(built)
+    check_first_column(built)
+    turned = scene.model_copy(update={"robot": type(scene.robot)(pos=(0.0, 0.0, 0.0), yaw=90.0)})
+    with pytest.raises(SecrunError, match="out-of-reach"):
+        build_scene(turned, action)
