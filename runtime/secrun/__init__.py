@@ -1,6 +1,13 @@
 """secrun: manipulation actions as Semantic Event Chains, compiled to Moore machines, run in MuJoCo."""
 
-from secrun.exceptions import CompileError, PrimitiveError, RobotModelError, SceneError, SecrunError, SpecError
+from secrun.exceptions import (
+    CompileError,
+    PrimitiveError,
+    RobotModelError,
+    SceneError,
+    SecrunError,
+    SpecError,
+)
 
 __version__ = "0.1.0"
 

@@ -35,7 +35,9 @@ def build_parser(command: str | None) -> argparse.ArgumentParser:
     name = COMMANDS.get(command, ACTION_COMMAND) if command else ACTION_COMMAND
     module = importlib.import_module(f"secrun.cli.{name}")
     prog = f"secrun {command}" if command else "secrun"
-    parser = _Parser(prog=prog, description=module.__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = _Parser(
+        prog=prog, description=module.__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     module.add_arguments(parser)
     parser.set_defaults(_run=module.run)
     return parser

@@ -30,7 +30,8 @@ def run(args: argparse.Namespace) -> int:
         return 2
     action = load_action(args.action)
     scene = load_scene_file(args.scene)
-    console = Console(highlight=False)
+    # soft_wrap: live lines stay whole when piped to a log, whatever the terminal width.
+    console = Console(highlight=False, soft_wrap=True)
     writers: list[TraceWriter] = []
 
     def trace(world: MujocoWorld) -> TraceWriter | None:

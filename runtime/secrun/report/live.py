@@ -31,7 +31,7 @@ class LiveView:
         """Args: machine: the running machine. console: default stdout. primitives: also print each
         primitive's start (verbose)."""
         self.machine = machine
-        self.console = console or Console(highlight=False)
+        self.console = console or Console(highlight=False, soft_wrap=True)
         self.primitives = primitives
 
     def __call__(self, event: Event) -> None:

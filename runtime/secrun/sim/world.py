@@ -23,7 +23,7 @@ from secrun.sim.controller import Controller
 from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build
 from secrun.sim.primitives.positions import held_tool, tool_tip_offset
 from secrun.sim.scene import BuiltScene, settle
-from secrun.sim.sensing import Sensing
+from secrun.sim.sensing import Sensing, check_first_column
 from secrun.spec import Primitive
 
 
@@ -45,6 +45,7 @@ class MujocoWorld:
 
         Raises:
             SceneError: the scene does not come to rest, or a held tool is not gripped.
+            SpecError: the action's first column does not hold in the settled scene (located in its file).
         """
         if built.action is None:
             raise ValueError("MujocoWorld needs a scene built for an action (build_scene(scene, action))")
@@ -53,6 +54,9 @@ class MujocoWorld:
         self.controller: Controller = settle(built, duration=settle_time)
         self.start_time = float(self.data.time)
         self.sensing = Sensing(built)
+        # A scene whose first column does not hold cannot serve the action: say so before the run, located
+        # in the scene file, rather than as the run's precondition failure.
+        check_first_column(built, self.sensing)
         self.ctx = PrimitiveContext.for_scene(
             built, self.controller, built.action, np.random.default_rng(seed)
         )

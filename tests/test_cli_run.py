@@ -1,0 +1,100 @@
+"""``secrun ACTION.yaml --scene``: live transitions, the summary, traces, seeds and exit codes, end to end."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from secrun.cli import main
+from secrun.paths import ACTIONS
+from secrun.report.trace import read_trace
+
+PUT_ON = ACTIONS / "put_on.yaml"
+
+
+def _copy_put_on(folder: Path, scene_edit: tuple[str, str] | None = None) -> Path:
+    """put_on and its default scene in ``folder``, the scene optionally edited (old, new)."""
+    (folder / "scenes").mkdir()
+    action = folder / "put_on.yaml"
+    shutil.copy(PUT_ON, action)
+    scene = (ACTIONS / "scenes" / "put_on.yaml").read_text()
+    if scene_edit is not None:
+        old, new = scene_edit
+        assert old in scene
+        scene = scene.replace(old, new, 1)
+    (folder / "scenes" / "put_on.yaml").write_text(scene)
+    return action
+
+
+def test_put_on_runs_live_and_writes_a_trace(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    trace = tmp_path / "put_on.jsonl"
+    assert main([str(PUT_ON), "--scene", "--trace", str(trace)]) == 0
+    out = capsys.readouterr().out
+    # Each transition, live, names the relation that changed with its sensor; then the summary.
+    assert "S1 → S2  R1 r(tool,obj1) N→T (tactile)" in out
+    assert "S3 → S4  R4 r(obj1,obj2) N→T (vision)" in out
+    for field in ("result", "success", "sim time", "wall time", "real-time factor"):
+        assert field in out
+    records = list(read_trace(trace))
+    kinds = [r["event"] for r in records]
+    assert kinds[0] == "start" and kinds[-2] == "end" and kinds[-1] == "summary"
+    assert kinds.count("transition") == 4
+    assert records[-1]["success"] is True and records[-1]["visited"] == ["S1", "S2", "S3", "S4", "S5"]
+    for record in records[:-1]:
+        assert len(record["relations"]) == 6 and len(record["tool"]["pos"]) == 3
+    transitions = [r for r in records if r["event"] == "transition"]
+    assert [r["relations"] for r in transitions][-1] == "NNNTNT"
+    times = [r["t"] for r in records[:-1]]
+    assert times == sorted(times)
+
+
+def test_same_seed_gives_an_identical_trace(tmp_path: Path) -> None:
+    a, b, c = tmp_path / "a.jsonl", tmp_path / "b.jsonl", tmp_path / "c.jsonl"
+    for path, seed in ((a, "7"), (b, "7"), (c, "8")):
+        assert main([str(PUT_ON), "--scene", "--seed", seed, "--trace", str(path)]) == 0
+    assert a.read_bytes() == b.read_bytes()
+    assert a.read_bytes() != c.read_bytes()
+
+
+def test_a_trace_cut_off_mid_line_is_valid_up_to_its_last_whole_line(tmp_path: Path) -> None:
+    trace = tmp_path / "t.jsonl"
+    assert main([str(PUT_ON), "--scene", "--trace", str(trace)]) == 0
+    text = trace.read_text()
+    cut = tmp_path / "cut.jsonl"
+    cut.write_text(text[: len(text) // 2])
+    whole = text[: len(text) // 2].count("\n")
+    assert len(list(read_trace(cut))) == whole
+
+
+def test_a_failed_action_exits_1_with_its_sentence(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    action = _copy_put_on(tmp_path, ("mass: 0.15", "mass: 12.0"))
+    assert main([str(action), "--scene"]) == 1
+    out = " ".join(capsys.readouterr().out.split())
+    assert "failed (unexpected_change)" in out
+    assert "In S2, while move(lifted) ran, R1 r(tool,obj1) became N (tactile) but the chain expects T" in out
+
+
+def test_a_scene_whose_first_column_does_not_hold_exits_2_located(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    action = _copy_put_on(tmp_path, ("pose: {pos: [0.52, -0.12]}", "pose: {pos: [0.0, 0.0], rests_on: obj2}"))
+    assert main([str(action), "--scene"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert ":8:5: precondition:" in err[0] and "R4 r(obj1,obj2) reads T, S1 expects N" in err[0]
+
+
+def test_a_scene_out_of_reach_exits_2_located(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    action = _copy_put_on(tmp_path, ("pose: {pos: [0.52, -0.12]}", "pose: {pos: [1.30, -0.12]}"))
+    assert main([str(action), "--scene"]) == 2
+    err = capsys.readouterr().err
+    assert "put_on.yaml:11:" in err and "out-of-reach" in err and "Traceback" not in err
+
+
+def test_options_not_built_yet_exit_2_with_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main([str(PUT_ON), "--scene", "--viewer"]) == 2
+    assert capsys.readouterr().err.count("\n") == 1
