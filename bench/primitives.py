@@ -20,6 +20,7 @@ import mujoco
 import numpy as np
 
 from secrun.paths import ACTIONS, SCENES
+from secrun.sim.controller import CONTROL_PERIOD
 from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build, run_primitives, tracking
 from secrun.sim.scene import build_scene, settle
 from secrun.spec import Action, Move, Position, load_action, load_scene_file, primitive_of
@@ -65,8 +66,11 @@ def line_moves(ctx: PrimitiveContext) -> list[list[SimPrimitive]]:
     return [[build(Move(to=t), ctx) for t in targets]]
 
 
-def measure(name: str, plan: Callable[[PrimitiveContext], list[list[SimPrimitive]]], ik_every: int) -> Sample:
-    tracking.PATH_IK_EVERY = ik_every  # the one knob compared here: ticks between IK waypoints of a move
+Plan = Callable[[PrimitiveContext], list[list[SimPrimitive]]]
+
+
+def measure(name: str, plan: Plan, ik_period: float) -> Sample:
+    tracking.PATH_IK_PERIOD = ik_period  # the one knob compared here: time between IK waypoints of a move
     action = load_action(ACTIONS / f"{name}.yaml")
     scene = load_scene_file(SCENES / f"{name}.yaml")
     built = build_scene(scene, action)
@@ -101,11 +105,16 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5)
     args = parser.parse_args()
-    default = tracking.PATH_IK_EVERY
+    default = tracking.PATH_IK_PERIOD
+    tick = CONTROL_PERIOD
+
+    def hz(period: float) -> str:
+        return f"IK {1 / (tracking.ticks_per(period, tick) * tick):.0f} Hz"
+
     workloads: dict[str, tuple[str, Callable[[PrimitiveContext], list[list[SimPrimitive]]], int]] = {
-        "4 line moves, IK 100 Hz": ("put_on", line_moves, 1),
-        "4 line moves, IK 50 Hz": ("put_on", line_moves, 2),
-        f"4 line moves, IK {100 // default} Hz (default)": ("put_on", line_moves, default),
+        f"4 line moves, {hz(tick)} (every tick)": ("put_on", line_moves, tick),
+        f"4 line moves, {hz(default)} (default)": ("put_on", line_moves, default),
+        f"4 line moves, {hz(2 * default)}": ("put_on", line_moves, 2 * default),
         "put_on, every state's outputs": (
             "put_on",
             whole_action(load_action(ACTIONS / "put_on.yaml")),
@@ -119,7 +128,7 @@ def main() -> None:
     for _ in range(args.repeats):
         for key, (scene, plan, ik_every) in workloads.items():
             samples[key].append(measure(scene, plan, ik_every))
-    tracking.PATH_IK_EVERY = default
+    tracking.PATH_IK_PERIOD = default
     print(f"median of {args.repeats} interleaved runs; bare = mj_step of the same model at rest, same steps")
     print("task physics = the mj_step calls inside the run; python = everything else (IK, primitives, g(q))")
     header = (
@@ -137,7 +146,7 @@ def main() -> None:
 
         wall, bare = median(lambda r: r.wall), median(lambda r: r.bare)
         print(
-            f"{key:36} {sim:6.2f} {sim / 0.01 / wall:8.0f} {1e3 * bare / sim:6.1f} {1e3 * wall / sim:6.1f} "
+            f"{key:36} {sim:6.2f} {sim / tick / wall:8.0f} {1e3 * bare / sim:6.1f} {1e3 * wall / sim:6.1f} "
             f"{median(lambda r: r.wall / r.bare):7.2f} {median(lambda r: r.physics / r.bare):8.2f} "
             f"{median(lambda r: (r.wall - r.physics) / r.bare):7.2f} {median(lambda r: r.ik / r.bare):6.2f} "
             f"{sim / wall:6.1f}"

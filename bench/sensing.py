@@ -6,7 +6,7 @@ interleaved so machine noise hits both alike:
 * ``sense()``: the six relations (contact sensors, distances where needed, ray casts every 10th call);
 * ``mj_step``: one physics step of the very same model and state.
 
-A control tick is 10 physics steps (10 ms) and one ``sense()``, so the last column, sense / (10 × mj_step),
+A control tick is 20 physics steps (20 ms) and one ``sense()``, so the last column, sense / (20 × mj_step),
 is what sensing adds to the physics of a run. One extra row puts the open hand around put_on's cup (the
 pads 2 mm from it: the exact-distance path), and one row shows a ray check alone (``hidden_every=1``).
 
@@ -26,10 +26,14 @@ from rich.console import Console
 from rich.table import Table
 
 from secrun.paths import SCENES
+from secrun.sim.controller import CONTROL_PERIOD
 from secrun.sim.ik import tcp_down
 from secrun.sim.scene import BuiltScene, build_scene, scene_action, settle
 from secrun.sim.sensing import Sensing
 from secrun.spec import Role, load_scene_file
+
+#: Physics steps per control tick (one sense() per tick), at the scenes' 1 ms timestep.
+TICK = round(CONTROL_PERIOD / 0.001)
 
 
 def _per_call(fn: Callable[[], object], batch: int) -> float:
@@ -75,7 +79,8 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=15, help="interleaved batches per figure (median)")
     args = parser.parse_args()
     table = Table(title="sense() beside mj_step, same model and state (medians)")
-    for column in ("scene", "ncon", "sense µs", "mj_step µs", "sense / mj_step", "sense / (10 × mj_step)"):
+    columns = ("scene", "ncon", "sense µs", "mj_step µs", "sense / mj_step", f"sense / ({TICK} × mj_step)")
+    for column in columns:
         table.add_column(column, justify="left" if column == "scene" else "right")
     rows: list[tuple[str, BuiltScene, Callable[[], object]]] = []
     for path in sorted(SCENES.glob("*.yaml")):
@@ -99,7 +104,7 @@ def main() -> None:
             f"{t_sense * 1e6:.1f}",
             f"{t_step * 1e6:.1f}",
             f"{t_sense / t_step:.2f}",
-            f"{t_sense / (10 * t_step):.3f}",
+            f"{t_sense / (TICK * t_step):.3f}",
         )
     Console().print(table)
 

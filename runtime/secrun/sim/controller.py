@@ -7,7 +7,13 @@ feedback part runs in C inside ``mj_step``: each arm actuator is a MuJoCo ``gene
 implicitly, which keeps the light wrist stable at 1 ms. The gravity torque enters through the same input:
 writing ``ctrl = q_ref + g(q)/K`` gives exactly ``τ = K(q_ref − q) − D q̇ + g(q)``, and the actuator's
 ``forcerange`` (the torque limits) then clips the whole torque, gravity included, as the real drive would.
-g(q) is recomputed once per control tick (default 10 ms); it changes by well under 0.1 Nm in that time.
+g(q) is recomputed once per control tick; the impedance itself acts at every 1 ms physics step, in C.
+
+Why a 20 ms tick (50 Hz): the tick is where Python runs — the primitives update the references, sensing
+reads the relations, the machine steps — so its rate sets what the runtime costs beside bare physics.
+bench/control_loop.py measured put_on at 2.06× bare with a 10 ms tick and 1.54× with 20 ms; every action
+succeeds at both. 50 Hz is also the rate of the seed's vision relations, and with the velocity feed-forward
+of the primitives (sim/primitives/tracking.py) the arm follows a moving reference within millimetres.
 
 Lifecycle::
 
@@ -25,6 +31,9 @@ import numpy as np
 from secrun.exceptions import PrimitiveError
 from secrun.sim.robot import GRIPPER_MAX_OPENING, Robot
 
+#: The default control tick [s] (see the module docstring for why 20 ms).
+CONTROL_PERIOD = 0.02
+
 
 class Controller:
     """Joint impedance with Pinocchio gravity feed-forward for one robot in one MuJoCo simulation.
@@ -35,7 +44,7 @@ class Controller:
         q_ref: the joint reference [rad] (a copy is kept; change it with :meth:`set_reference`).
     """
 
-    def __init__(self, robot: Robot, data: mujoco.MjData, control_period: float = 0.01) -> None:
+    def __init__(self, robot: Robot, data: mujoco.MjData, control_period: float = CONTROL_PERIOD) -> None:
         """Starts holding the current configuration.
 
         Args:

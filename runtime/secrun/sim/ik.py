@@ -152,7 +152,7 @@ class IK:
         """One differential-IK step: the arm angles [rad] after moving from ``q_ref`` toward the pose for dt.
 
         Joint position and velocity limits hold. Meant for following a moving Cartesian reference at the
-        control rate (e.g. ruckig at 100 Hz, dt = 0.01 s).
+        control rate (e.g. ruckig at 50 Hz, dt = 0.02 s).
 
         Raises:
             PrimitiveError: the QP has no solution (e.g. ``q_ref`` outside the joint limits).

@@ -86,7 +86,7 @@ class Sensing:
         built: BuiltScene,
         thresholds: Thresholds | None = None,
         sensors: tuple[Sensor, ...] | None = None,
-        hidden_every: int = 10,
+        hidden_every: int = 5,
     ) -> None:
         """Precomputes the lookup tables.
 
@@ -94,7 +94,8 @@ class Sensing:
             built: the scene, from :func:`secrun.sim.scene.build_scene`.
             thresholds: default: the scene's action's, else the defaults.
             sensors: the sensor of each relation R1..R6; default: the scene's action's (vision without one).
-            hidden_every: ray-cast period in ticks (1: every call).
+            hidden_every: ray-cast period in ticks (1: every call); 5 ticks of 20 ms check ten times a
+                second, faster than a person lifts a cover, at a tenth of the cost of checking every tick.
         """
         action = built.action
         self.built = built

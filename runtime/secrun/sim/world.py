@@ -1,6 +1,6 @@
 """The MuJoCo world: the fsm layer's World protocol over a built scene (DESIGN.md §2, §5).
 
-One ``step`` is one control tick (10 ms): the running primitive sets the controller's references, then the
+One ``step`` is one control tick (20 ms): the running primitive sets the controller's references, then the
 controller updates its gravity feed-forward and steps the physics for one control period. ``sense`` reads
 the relations the sensors see now. A state's outputs run one after another; ``start`` replaces whatever ran.
 

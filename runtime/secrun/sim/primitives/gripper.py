@@ -20,7 +20,7 @@ OPENING_TOLERANCE = 0.001
 #: Fingers count as stalled (blocked) when the opening changes less than this per tick [m].
 STALL_STEP = 5e-5
 #: Ticks a condition must hold before a hand primitive counts it (pad forces ring for a few ms at contact).
-HOLD_TICKS = 5
+HOLD_TIME = 0.05
 #: The longest a hand primitive runs [s] (fully open to closed takes about 1 s at CLOSING_SPEED).
 HAND_TIMEOUT = 2.0
 #: Opening left when a grasp has closed on nothing [m]: the pads have met.
@@ -65,9 +65,9 @@ class HandPrimitive(SimPrimitive):
         self.ctx.controller.set_gripper(self.command)
 
     def _count(self, condition: bool) -> bool:
-        """Counts consecutive ticks of ``condition``; True once it has held for HOLD_TICKS."""
+        """Counts consecutive ticks of ``condition``; True once it has held for HOLD_TIME."""
         self._held = self._held + 1 if condition else 0
-        return self._held >= HOLD_TICKS
+        return self._held * self.ctx.dt >= HOLD_TIME - 1e-9
 
     def _stalled(self) -> bool:
         opening = self.opening

@@ -5,14 +5,15 @@ velocity, so a moving reference is followed with a lag of (D/K) q̇ (0.06–0.1 
 0.3 m/s). Commanding q_ref + (D/K) q̇_ref turns the law into K(q_ref − q) + D(q̇_ref − q̇), which tracks a
 moving reference without that lag and is exactly the plain law once the reference stops.
 
-Why IK is not solved every tick: the mink QP costs 120–170 µs per call in Python, which at 100 Hz alone is
-about 0.5–0.7× bare physics (control_loop_prototype.md), while the whole runtime must stay within 2×. The
-Cartesian reference and the controller run at 100 Hz; the IK does not:
+Why IK is not solved every tick: the mink QP costs 120–170 µs per call in Python, which at 100 Hz alone
+would be about 0.5–0.7× bare physics (control_loop_prototype.md), while the whole runtime must stay
+within 2×. The Cartesian reference and the controller's references run at the control tick (50 Hz); the
+IK runs slower:
 
 - a *planned* path (a move: its whole Cartesian reference is known at start) is solved at waypoints every
-  PATH_IK_EVERY ticks (25 Hz) and the joints are interpolated linearly between them; the chord error is
+  PATH_IK_PERIOD (25 Hz) and the joints are interpolated linearly between them; the chord error is
   a·Δt²/8 (0.2 mm at 1 m/s², 40 ms), far below the controller's tracking error;
-- a *reactive* reference (exert: it depends on the measured force) is solved every REACTIVE_IK_EVERY ticks
+- a *reactive* reference (exert: it depends on the measured force) is solved every REACTIVE_IK_PERIOD
   (25 Hz) and extrapolated in between with the last solve's joint velocity; exact at the constant speed of
   a guarded approach, and within a·Δt² (0.2 mm at the 0.1 m/s² of a saw stroke) otherwise.
 """
@@ -27,10 +28,15 @@ from secrun.exceptions import PrimitiveError
 from secrun.sim.ik import describe_pose
 from secrun.sim.primitives.base import PrimitiveContext
 
-#: Control ticks between IK waypoints of a planned path (4: 25 Hz under the 100 Hz controller).
-PATH_IK_EVERY = 4
-#: Control ticks per IK solve of a reactive reference (4: 25 Hz).
-REACTIVE_IK_EVERY = 4
+#: Time between IK waypoints of a planned path [s] (25 Hz), rounded to whole control ticks.
+PATH_IK_PERIOD = 0.04
+#: Time between IK solves of a reactive reference [s] (25 Hz), rounded to whole control ticks.
+REACTIVE_IK_PERIOD = 0.04
+
+
+def ticks_per(period: float, dt: float) -> int:
+    """Whole control ticks of ``dt`` in ``period`` (at least one)."""
+    return max(1, round(period / dt))
 
 
 @dataclass(frozen=True)
@@ -100,14 +106,15 @@ class JointReference:
         self.ctx.controller.set_reference(lead, self.label)
 
     def track(self, pos: np.ndarray, rot: np.ndarray) -> None:
-        """Moves a reactive reference toward the pose for one tick (IK every REACTIVE_IK_EVERY ticks).
+        """Moves a reactive reference toward the pose for one tick (IK every REACTIVE_IK_PERIOD).
 
         Raises:
             PrimitiveError: the IK QP has no solution; names the pose.
         """
         dt = self.ctx.dt
-        if self._tick % REACTIVE_IK_EVERY == 0:
-            period = REACTIVE_IK_EVERY * dt
+        every = ticks_per(REACTIVE_IK_PERIOD, dt)
+        if self._tick % every == 0:
+            period = every * dt
             solved = self._solved
             q = self.solve(solved, pos, rot, period)
             self.command(q, (q - solved) / period)
@@ -146,7 +153,8 @@ class PathFollower:
         self.index = i = min(self.index + 1, len(self.path) - 1)
         if i > self._to_i:
             self._from_q, self._from_i = self._to_q, self._to_i
-            self._to_i = min(self._from_i + PATH_IK_EVERY, len(self.path) - 1)
+            every = ticks_per(PATH_IK_PERIOD, self.reference.ctx.dt)
+            self._to_i = min(self._from_i + every, len(self.path) - 1)
             period = (self._to_i - self._from_i) * self.reference.ctx.dt
             positions, rotations = self.path.positions, self.path.rotations
             self._to_q = self.reference.solve(
