@@ -4,8 +4,8 @@ Usage: ``python bench/robot.py [--rounds 7] [--scene robots/kuka_lwr4/scene.xml]
 
 Every operation is timed in the same run, in interleaved rounds (so a noisy neighbour on the shared cores
 hits all of them alike); the table gives the median over rounds of the mean per call, and its ratio to one
-``mj_step``. A control tick is 10 physics steps, so an operation run once per tick costs ratio/10 of the
-physics it drives.
+``mj_step``. A control tick is 20 physics steps (CONTROL_PERIOD), so an operation run once per tick costs
+ratio/20 of the physics it drives.
 """
 
 from __future__ import annotations
@@ -61,12 +61,15 @@ def _operations(scene: Path) -> dict[str, tuple[Callable[[], object], int]]:
         "Pinocchio FK + Jacobian (tcp_pose + tcp_jacobian)": (fk_and_jacobian, 2000),
         "Pinocchio gravity (Kinematics.gravity)": (lambda: kin.gravity(q), 2000),
         "Controller.update (g(q) -> ctrl)": (controller.update, 2000),
-        "mink IK.step (one differential step, daqp)": (lambda: ik.step(robot.home, near, rot, 0.01), 300),
+        "mink IK.step (one differential step, daqp)": (
+            lambda: ik.step(robot.home, near, rot, controller.control_period),
+            300,
+        ),
         "mink IK.solve (home -> random workspace target)": (
             lambda: ik.solve(targets[next(cycle) % len(targets)], rot),
             32,
         ),
-        "Controller.tick (update + 10 mj_step)": (controller.tick, 200),
+        f"Controller.tick (update + {controller.steps_per_tick} mj_step)": (controller.tick, 200),
     }
 
 
