@@ -20,10 +20,12 @@ sec:                  # columns are the states S1..S3; sliding to the goal chang
   obj1-place: T T T
   obj2-place: A A A
 positions:
+  # Down onto the table from straight above the start: a diagonal from home would pass the box's corner.
+  approach: {behind: obj1, toward: goal, gap: 0.05, height: 0.10}
   pre_push: {behind: obj1, toward: goal, gap: 0.05}     # 5 cm short of the box's far side from the goal
   contact:  {behind: obj1, toward: goal, gap: 0.0}      # touching it
   pushed:   {behind: obj1, toward: goal, gap: 0.0, arrived: true}  # where the hand is once the box is at the goal
 states:               # Moore outputs Y(i); the last state S3 has none
-  S1: [close, {move: pre_push}, {move: {to: contact, speed: 0.05}}]
+  S1: [close, {move: approach}, {move: pre_push}, {move: {to: contact, speed: 0.05}}]
   S2: [{move: {to: pushed, speed: 0.05}}, {move: home}]
 retry: 1
