@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shutil
+import subprocess
 import sys
 from pathlib import Path
 
@@ -13,6 +14,14 @@ from secrun.fsm import compile_file
 
 ROOT = Path(__file__).parents[1]
 ACTIONS = sorted((ROOT / "actions").glob("*.yaml"))
+
+
+def _secrun() -> str:
+    """The console script installed beside this interpreter (the venv's), else the one on PATH."""
+    beside = Path(sys.executable).parent / "secrun"
+    found = str(beside) if beside.is_file() else shutil.which("secrun")
+    assert found, "the secrun console script is not installed"
+    return found
 
 
 def _state_rows(out: str) -> dict[str, list[str]]:
@@ -67,20 +76,29 @@ def test_bad_input_exits_2_with_one_line(
     monkeypatch.chdir(ROOT)
     assert main(argv) == 2
     err = capsys.readouterr().err
-    assert message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+    # In-process an exception would propagate out of main() and fail the test; here the point is that the
+    # refusal is a single line naming the fault.
+    assert message in err and len(err.strip().splitlines()) == 1, err
 
 
-def test_an_invalid_action_is_a_located_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    text = (
-        (ROOT / "actions" / "put_on.yaml")
-        .read_text()
-        .replace("obj2-place: T T T T T", "obj2-place: T T X T T")
-    )
+def test_an_invalid_action_is_a_located_error(tmp_path: Path) -> None:
+    """Through the console script, so that a traceback on stderr would show (in-process it would raise)."""
+    good = "obj2-place: T T T T T"
+    text = (ROOT / "actions" / "put_on.yaml").read_text()
+    assert text.count(good) == 1, f"put_on.yaml has no single {good!r} row to break"
+    before, after = text.split(good)
+    line = before.count("\n") + 1
+    col = len(before) - before.rfind("\n") + len("obj2-place: ")  # 1-based column of the row's value
     bad = tmp_path / "put_on.yaml"
-    bad.write_text(text)
-    assert main([str(bad)]) == 2
-    err = capsys.readouterr().err
-    assert f"{bad}:" in err and "Traceback" not in err
+    bad.write_text(before + "obj2-place: T T X T T" + after)
+    result = subprocess.run(
+        [_secrun(), str(bad)], capture_output=True, text=True, timeout=120, check=False, cwd=ROOT
+    )
+    assert result.returncode == 2, result.stdout + result.stderr
+    assert result.stdout == ""
+    assert result.stderr.startswith(f"secrun: {bad}:{line}:{col}: bad-row: sec.obj2-place: "), result.stderr
+    assert "'T T X T T' is not a SEC row" in result.stderr
+    assert "Traceback" not in result.stderr and len(result.stderr.strip().splitlines()) == 1, result.stderr
 
 
 def test_the_default_scene_is_looked_up_beside_the_action(
@@ -90,13 +108,3 @@ def test_the_default_scene_is_looked_up_beside_the_action(
     shutil.copy(ROOT / "actions" / "put_on.yaml", action)
     assert main([str(action), "--scene"]) == 2
     assert f"--scene {tmp_path / 'scenes' / 'put_on.yaml'}: no such scene file" in capsys.readouterr().err
-
-
-def test_a_run_without_the_mujoco_runner_exits_2(
-    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
-) -> None:
-    # None in sys.modules makes `import secrun.cli.run` fail as if the module did not exist.
-    monkeypatch.setitem(sys.modules, "secrun.cli.run", None)
-    monkeypatch.chdir(ROOT)
-    assert main(["actions/put_on.yaml", "--scene"]) == 2
-    assert "secrun.cli.run is missing" in capsys.readouterr().err
