@@ -7,7 +7,6 @@ install runs with the secrun installed beside this interpreter.
 
 from __future__ import annotations
 
-import importlib.util
 import re
 import shlex
 import subprocess
@@ -38,7 +37,7 @@ def test_the_setup_is_two_commands() -> None:
         assert re.search(r"pip install -e", line), f"{line!r} does not install the checkout"
 
 
-def _main_job() -> list[str]:
+def _main_job() -> list[list[str]]:
     """The main command's steps after the install, as argv lists, with the venv's bin/ for `.venv/bin/`."""
     main = next(line for line in commands() if "pytest" not in line)
     steps = [shlex.split(step) for step in main.split("&&")]
@@ -47,11 +46,18 @@ def _main_job() -> list[str]:
     return [[str(BIN / "secrun"), *argv[1:]] for argv in runs]
 
 
-@pytest.mark.parametrize("argv", _main_job() if README.is_file() and len(commands()) == 2 else [])
-def test_the_main_command_runs(argv: list[str]) -> None:
-    if "--scene" in argv and importlib.util.find_spec("secrun.cli.run") is None:
-        # The MuJoCo run is not wired up yet; the dry run of the same action still has to work.
-        argv = [a for a in argv if a != "--scene"]
+def _main_job_or_why_not() -> list[list[str] | str]:
+    """The parameters of the run test: the main job's steps, or why there are none (so the test fails,
+    rather than vanishing, when the README loses its main command)."""
+    try:
+        return list(_main_job())
+    except (OSError, StopIteration, AssertionError) as exc:
+        return [f"the README has no main command to run: {exc!r}"]
+
+
+@pytest.mark.parametrize("argv", _main_job_or_why_not())
+def test_the_main_command_runs(argv: list[str] | str) -> None:
+    assert isinstance(argv, list), argv
     result = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True, timeout=600, check=False)
     assert result.returncode == 0, result.stdout + result.stderr
     assert "Traceback" not in result.stderr
