@@ -98,3 +98,17 @@ def test_a_scene_out_of_reach_exits_2_located(tmp_path: Path, capsys: pytest.Cap
 def test_options_not_built_yet_exit_2_with_one_line(capsys: pytest.CaptureFixture[str]) -> None:
     assert main([str(PUT_ON), "--scene", "--viewer"]) == 2
     assert capsys.readouterr().err.count("\n") == 1
+
+
+def test_an_unwritable_trace_exits_2_with_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main([str(PUT_ON), "--scene", "--trace", str(tmp_path)]) == 2  # a folder, not a file
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"cannot write the trace {tmp_path}" in err
+
+
+def test_no_arguments_is_usage_on_stderr_and_exit_2(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main([]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and "usage: secrun ACTION.yaml" in captured.err

@@ -13,3 +13,9 @@ SCENES = ACTIONS / "scenes"
 TASKS = ACTIONS / "tasks"
 ROBOTS = ROOT / "robots"
 SCHEMAS = ROOT / "schemas"
+
+
+def default_scene_path(action_path: str | Path) -> Path:
+    """``scenes/<stem>.yaml`` beside the action file: the scene ``--scene`` without a value runs."""
+    path = Path(action_path)
+    return path.parent / "scenes" / f"{path.stem}.yaml"

@@ -57,8 +57,8 @@ Segment = tuple[float, RelationsLike]
 
 #: Seconds each primitive runs when no duration is given.
 DEFAULT_DURATION = 0.1
-#: The scripted control period [s]; coarser than MuJoCo's, since nothing here needs physics.
-DEFAULT_DT = 0.01
+#: The scripted control period [s]: the MuJoCo world's control tick, so debounce windows last as long.
+DEFAULT_DT = 0.02
 
 
 def relations(value: RelationsLike) -> Relations:
@@ -155,7 +155,7 @@ class ScriptedWorld:
         dt: float = DEFAULT_DT,
     ) -> None:
         if (timeline is None) == (scripts is None):
-            raise SecrunError("give a ScriptedWorld either a timeline or per-state scripts, not both")
+            raise SecrunError("give a ScriptedWorld exactly one of a timeline or per-state scripts")
         if not dt > 0:
             raise SecrunError(f"dt {dt!r}: must be a positive number of seconds")
         self._dt = dt

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -47,7 +48,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``secrun`` console script; returns the exit code."""
     args = list(sys.argv[1:] if argv is None else argv)
     if not args or args[0] in ("-h", "--help"):
-        print(_usage())
+        # Asked for, the usage is the output; missing arguments make it an error message.
+        print(_usage(), file=sys.stdout if args else sys.stderr)
         return 0 if args else 2
     command = args[0] if args[0] in COMMANDS else None
     parser = build_parser(command)
@@ -63,6 +65,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("secrun: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # The reader went away (`secrun lint actions/ | head`): nothing left to say, and no traceback.
+        # Point stdout at devnull so the interpreter's final flush does not fail again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
 
 
 def _usage() -> str:

@@ -10,12 +10,13 @@ Exit 0 success, 1 the action failed (when run), 2 bad input or usage.
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 from pathlib import Path
 
-from secrun.fsm import compile_file
+from secrun.fsm import compile_action
+from secrun.paths import default_scene_path
 from secrun.report.terminal import print_machine
+from secrun.spec import load_action
 
 #: ``--scene`` given without a value: use the action's default scene.
 DEFAULT_SCENE = "<default>"
@@ -55,14 +56,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--retry", type=_non_negative, default=None, help="re-runs of a state after a postcondition failure"
     )
-    parser.add_argument("--viewer", action="store_true", help="show the run in the MuJoCo viewer")
-    parser.add_argument("--record", metavar="OUT.mp4|gif", help="record a video of the run")
+    parser.add_argument(
+        "--viewer", action="store_true", help="show the run in the MuJoCo viewer (not available yet)"
+    )
+    parser.add_argument(
+        "--record", metavar="OUT.mp4|gif", help="record a video of the run (not available yet)"
+    )
     parser.add_argument(
         "--inject",
         action="append",
         default=[],
         metavar="FAULT[@STATE]",
-        help="inject a fault, optionally in one state (repeatable)",
+        help="inject a fault, optionally in one state (repeatable; not available yet)",
     )
 
 
@@ -75,7 +80,8 @@ def run(args: argparse.Namespace) -> int:
     path = Path(args.action)
     if not path.is_file():
         return _usage_error(f"{path}: no such action file")
-    machine = compile_file(path)
+    action = load_action(path)
+    machine = compile_action(action, source=path)
     if args.scene is None:
         given = [f"--{name}" for name in _RUN_OPTIONS if getattr(args, name) not in (None, False, [])]
         if given:
@@ -86,14 +92,11 @@ def run(args: argparse.Namespace) -> int:
     if args.record and Path(args.record).suffix.lower() not in _RECORD_SUFFIXES:
         return _usage_error(f"--record {args.record}: the video must end in .mp4 or .gif")
     if args.scene == DEFAULT_SCENE:
-        args.scene = str(path.parent / "scenes" / f"{path.stem}.yaml")
+        args.scene = str(default_scene_path(path))
     if not Path(args.scene).is_file():
         return _usage_error(f"--scene {args.scene}: no such scene file")
-    args.machine = machine
-    try:
-        runner = importlib.import_module("secrun.cli.run")
-    except ModuleNotFoundError as exc:
-        if exc.name != "secrun.cli.run":
-            return _usage_error(f"running in MuJoCo needs the module {exc.name}, which is not installed")
-        return _usage_error("running in MuJoCo is not available in this build (secrun.cli.run is missing)")
+    args.machine, args.action_model = machine, action
+    # Imported only for a run, so that showing a machine never loads MuJoCo, Pinocchio or mink.
+    from secrun.cli import run as runner
+
     return int(runner.run(args))

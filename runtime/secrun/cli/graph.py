@@ -24,14 +24,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     # Imported here so that the other commands never load matplotlib.
-    from secrun.report.graph import FORMATS, draw
+    from secrun.report.graph import draw
 
     out = Path(args.output)
-    if out.suffix.lower() not in FORMATS:
-        print(
-            f"secrun graph: error: -o {out}: unknown extension; choose {', '.join(FORMATS)}", file=sys.stderr
-        )
-        return 2
     if not out.parent.is_dir():
         print(f"secrun graph: error: -o {out}: the folder {out.parent} does not exist", file=sys.stderr)
         return 2

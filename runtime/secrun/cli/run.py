@@ -16,7 +16,6 @@ from secrun.report.live import LiveView, summary_table
 from secrun.report.trace import TraceWriter
 from secrun.sim.run import run_in_scene
 from secrun.sim.world import MujocoWorld
-from secrun.spec import load_action
 from secrun.spec.scene import load_scene_file
 
 #: Options the parser knows (DESIGN.md §6) that this build does not run yet.
@@ -28,7 +27,7 @@ def run(args: argparse.Namespace) -> int:
     if missing:
         print(f"secrun: error: {', '.join(missing)} not available yet; run without it", file=sys.stderr)
         return 2
-    action = load_action(args.action)
+    action = args.action_model
     scene = load_scene_file(args.scene)
     # soft_wrap: live lines stay whole when piped to a log, whatever the terminal width.
     console = Console(highlight=False, soft_wrap=True)

@@ -62,21 +62,22 @@ def draw(machine: Machine, path: str | Path) -> Path:
     """Write the machine's graph to ``path``; the extension chooses the format (see :data:`FORMATS`).
 
     Raises:
-        SecrunError: an extension secrun cannot write, naming the valid ones.
+        SecrunError: an extension secrun cannot write, naming the valid ones, or a path it cannot write.
     """
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in FORMATS:
-        raise SecrunError(
-            f"{path}: cannot write '{suffix or 'no extension'}'; choose one of {', '.join(FORMATS)}"
-        )
-    if suffix == ".dot":
-        path.write_text(to_dot(machine), encoding="utf-8")
-    else:
-        # No date and a fixed id salt keep SVG output byte-identical from run to run.
-        metadata = {"Date": None} if suffix == ".svg" else {}
-        with matplotlib.rc_context({"svg.hashsalt": f"secrun-{machine.name}"}):
-            figure(machine).savefig(path, format=suffix[1:], dpi=150, metadata=metadata)
+        raise SecrunError(f"{path}: cannot write '{suffix or 'no extension'}'; choose {', '.join(FORMATS)}")
+    try:
+        if suffix == ".dot":
+            path.write_text(to_dot(machine), encoding="utf-8")
+        else:
+            # No date and a fixed id salt keep SVG output byte-identical from run to run.
+            metadata = {"Date": None} if suffix == ".svg" else {}
+            with matplotlib.rc_context({"svg.hashsalt": f"secrun-{machine.name}"}):
+                figure(machine).savefig(path, format=suffix[1:], dpi=150, metadata=metadata)
+    except OSError as err:
+        raise SecrunError(f"{path}: cannot write: {err.strerror or err}") from err
     return path
 
 

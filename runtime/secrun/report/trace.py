@@ -16,22 +16,15 @@ from __future__ import annotations
 import json
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import IO, Any, Protocol
+from typing import IO, Any
 
 import numpy as np
 
+from secrun.exceptions import SecrunError
+from secrun.fsm import Event
+
 #: Decimals kept for times and poses: enough for 1 µs / 1 µm, short enough to read.
 DECIMALS = 6
-
-
-class TraceEvent(Protocol):
-    """What the fsm layer's events offer (secrun.fsm.events.Event)."""
-
-    kind: Any
-    time: float
-    state: Any
-    relations: Any
-    data: Any
 
 
 #: Returns the tool's working-point pose now: position [m] and quaternion (w, x, y, z).
@@ -74,12 +67,15 @@ class TraceWriter:
         """Opens (truncates) ``path``.
 
         Args:
-            path: the trace file.
+            path: the trace file (its folder is created).
             pose: where the tool is now, for each event line; None leaves poses out.
         """
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._file: IO[str] = self.path.open("w", encoding="utf-8")
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._file: IO[str] = self.path.open("w", encoding="utf-8")
+        except OSError as err:
+            raise SecrunError(f"cannot write the trace {self.path}: {err.strerror or err}") from err
         self._pose = pose
         self.lines = 0
 
@@ -89,7 +85,7 @@ class TraceWriter:
         self._file.flush()
         self.lines += 1
 
-    def __call__(self, event: TraceEvent) -> None:
+    def __call__(self, event: Event) -> None:
         record: dict[str, Any] = {
             "event": _plain(event.kind),
             "t": event.time,

@@ -14,8 +14,11 @@ from pathlib import Path
 import numpy as np
 
 from secrun.fsm import Event, Listener, Machine, Outcome, compile_action, execute
+from secrun.paths import default_scene_path
 from secrun.sim.scene import BuiltScene, build_scene
 from secrun.sim.world import MujocoWorld
+
+__all__ = ("RunResult", "default_scene_path", "prepare", "run_files", "run_in_scene")
 from secrun.spec import Action, load_action
 from secrun.spec.scene import Scene, load_scene_file
 
@@ -47,12 +50,6 @@ class RunResult:
     def real_time_factor(self) -> float:
         """Simulated seconds per wall-clock second of the execution."""
         return self.sim_time / self.wall_time if self.wall_time > 0 else float("inf")
-
-
-def default_scene_path(action_path: str | Path) -> Path:
-    """``scenes/<stem>.yaml`` beside the action file: the scene ``--scene`` without a value runs."""
-    path = Path(action_path)
-    return path.parent / "scenes" / f"{path.stem}.yaml"
 
 
 def prepare(action: Action, scene: Scene, seed: int | None = None) -> MujocoWorld:

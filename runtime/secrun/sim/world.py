@@ -18,6 +18,7 @@ from collections.abc import Sequence
 import mujoco
 import numpy as np
 
+from secrun.exceptions import SceneError
 from secrun.fsm.world import Progress, Relations
 from secrun.sim.controller import Controller
 from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build
@@ -48,7 +49,7 @@ class MujocoWorld:
             SpecError: the action's first column does not hold in the settled scene (located in its file).
         """
         if built.action is None:
-            raise ValueError("MujocoWorld needs a scene built for an action (build_scene(scene, action))")
+            raise SceneError("MujocoWorld needs a scene built for an action (build_scene(scene, action))")
         self.built = built
         self.model, self.data = built.model, built.data
         self.controller: Controller = settle(built, duration=settle_time)
