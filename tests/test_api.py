@@ -1,4 +1,4 @@
-"""secrun's public names resolve, and the spec layer stands alone (DESIGN.md §2)."""
+"""secrun's public names resolve, and each layer imports only the layers above it (DESIGN.md §2)."""
 
 from __future__ import annotations
 
@@ -26,6 +26,12 @@ FORBIDDEN_FOR_SPEC = (
     "pinocchio",
     "mink",
 )
+#: Modules that are no public API of names, so declare no ``__all__``, and why. Every other module must.
+WITHOUT_ALL = {
+    "secrun.exceptions": "its errors are the API of `secrun` itself, which re-exports them in its __all__",
+    "secrun.paths": "the project's folders, for the CLI and the tests; not a user-facing API",
+    "secrun.report": "a namespace: its submodules are imported on use, so reading a trace skips matplotlib",
+}
 
 
 @pytest.mark.parametrize("name", MODULES)
@@ -33,10 +39,15 @@ def test_public_names_resolve(name: str) -> None:
     module = importlib.import_module(name)
     public = getattr(module, "__all__", None)
     if public is None:
-        pytest.skip(f"{name} declares no __all__")
+        assert name in WITHOUT_ALL, f"{name} declares no __all__ (or add it to WITHOUT_ALL, saying why)"
+        return
     missing = [n for n in public if not hasattr(module, n)]
     assert missing == [], f"{name}.__all__ names that do not exist: {missing}"
     assert len(set(public)) == len(public), f"{name}.__all__ lists a name twice"
+
+
+def test_the_exemptions_from_all_are_real_modules() -> None:
+    assert set(WITHOUT_ALL) <= set(MODULES), set(WITHOUT_ALL) - set(MODULES)
 
 
 def test_the_spec_api() -> None:
@@ -80,11 +91,20 @@ def test_errors_are_secrun_errors() -> None:
         ("secrun.spec", FORBIDDEN_FOR_SPEC),
         # `secrun lint` runs in pre-commit hooks: it must not pay for loading the physics stack.
         ("secrun.cli.lint", tuple(m for m in FORBIDDEN_FOR_SPEC if m != "secrun.cli")),
+        # The simulated world is driven by the fsm layer; reporting and wiring sit below it.
+        ("secrun.sim", ("secrun.report", "secrun.cli")),
+        ("secrun.report", ("secrun.cli",)),
     ],
 )
 def test_layers_import_only_what_they_may(module: str, forbidden: tuple[str, ...]) -> None:
+    # A package is imported with every submodule (but a __main__), since a package's __init__ may load
+    # its parts lazily and so hide what they import.
     code = (
-        f"import sys, {module}\n"
+        "import importlib, pkgutil, sys\n"
+        f"top = importlib.import_module({module!r})\n"
+        "for info in pkgutil.walk_packages(getattr(top, '__path__', []), top.__name__ + '.'):\n"
+        "    if not info.name.endswith('.__main__'):\n"
+        "        importlib.import_module(info.name)\n"
         f"bad = sorted(m for m in sys.modules if any("
         f"m == f or m.startswith(f + '.') for f in {forbidden!r}))\n"
         "print(' '.join(bad))\n"
