@@ -8,7 +8,7 @@ import pytest
 
 from secrun.exceptions import SecrunError
 from secrun.fsm import FailureKind, Monitor, compile_file
-from secrun.spec import RelationValue
+from secrun.spec import RelationValue, Sensor
 from secrun.testing import column_with, relations
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
@@ -60,13 +60,24 @@ def test_violations_depend_on_the_state() -> None:
     assert monitor.violation(1, 0.0, None) is None
     # The same values in S1 are an unexpected change: R5 may not leave the table before the grasp.
     failure = monitor.violation(0, 1.5, "grasp")
-    assert failure.kind is FailureKind.UNEXPECTED_CHANGE and failure.mismatches[0].row == 4
-    assert failure.time == 1.5 and failure.primitive == "grasp" and failure.state == "S1"
-    # The bucket off the table is a constant violation anywhere.
+    assert failure.kind is FailureKind.UNEXPECTED_CHANGE and failure.state == "S1" and failure.index == 0
+    # Only R5 is at fault: R1 going T is the transition S1 -> S2 under way, which the chain allows.
+    [mismatch] = failure.mismatches
+    assert (mismatch.row, mismatch.label, mismatch.roles) == (4, "R5 r(obj1,place)", ("obj1", "place"))
+    assert mismatch.expected == (T,) and mismatch.observed is N and mismatch.sensor is Sensor.VISION
+    # The sentence names the state, the running primitive, the relation and its sensor, and the object by
+    # the name the monitor was given.
+    assert failure.sentence.startswith("In S1, while grasp ran, R5 r(obj1,place) became N (vision)")
+    assert "the chain expects T" in failure.sentence and "the cup" in failure.sentence
+    # The bucket off the table is a constant violation anywhere, and says so whatever runs.
     for _ in range(PUT_ON.debounce):
         monitor.observe(column_with(lifted, {5: N}))
     for state in range(PUT_ON.n_states):
-        assert monitor.violation(state, 0.0, None).kind is FailureKind.CONSTANT_VIOLATION
+        constant = monitor.violation(state, 0.0, None)
+        assert constant.kind is FailureKind.CONSTANT_VIOLATION and constant.state == PUT_ON.states[state]
+        assert [(m.row, m.expected, m.observed) for m in constant.mismatches] == [(5, (T,), N)]
+        assert constant.sentence.startswith(f"In {PUT_ON.states[state]}, R6 r(obj2,place) became N (vision)")
+        assert "must stay T" in constant.sentence and "while" not in constant.sentence
 
 
 def test_plain_letters_from_a_world_are_read_as_relations_and_junk_is_refused() -> None:
