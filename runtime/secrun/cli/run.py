@@ -61,14 +61,5 @@ def run(args: argparse.Namespace) -> int:
     finally:
         for writer in writers:
             writer.close()
-    console.print(
-        summary_table(
-            result.outcome,
-            action=str(args.action),
-            scene=str(Path(args.scene)),
-            seed=args.seed,
-            wall_time=result.wall_time,
-            setup_time=result.setup_time,
-        )
-    )
+    console.print(summary_table(result, action=str(args.action), scene=str(Path(args.scene))))
     return 0 if result.outcome.success else 1

@@ -12,7 +12,8 @@ from rich.console import Console
 from rich.table import Table
 from rich.text import Text
 
-from secrun.fsm import Event, EventKind, Machine, Outcome
+from secrun.fsm import Event, EventKind, Machine
+from secrun.sim.run import RunResult
 from secrun.spec import pair_label
 
 
@@ -70,16 +71,9 @@ class LiveView:
         self.console.print(line)
 
 
-def summary_table(
-    outcome: Outcome,
-    *,
-    action: str,
-    scene: str,
-    seed: int | None,
-    wall_time: float,
-    setup_time: float,
-) -> Table:
-    """The closing summary: result, sim time, wall time, real-time factor."""
+def summary_table(result: RunResult, *, action: str, scene: str) -> Table:
+    """The closing summary of a run: result, sim time, wall time, real-time factor."""
+    outcome, seed = result.outcome, result.seed
     table = Table(show_header=False, box=None, pad_edge=False)
     table.add_column(style="bold")
     table.add_column()
@@ -97,8 +91,9 @@ def summary_table(
     table.add_row(
         "states", " → ".join(outcome.visited) + (f"  ({outcome.retries} retries)" if outcome.retries else "")
     )
-    rtf = outcome.time / wall_time if wall_time > 0 else float("inf")
-    table.add_row("sim time", f"{outcome.time:.2f} s")
-    table.add_row("wall time", f"{wall_time:.2f} s (+{setup_time:.2f} s to build and settle the scene)")
-    table.add_row("real-time factor", f"{rtf:.1f}×")
+    table.add_row("sim time", f"{result.sim_time:.2f} s")
+    table.add_row(
+        "wall time", f"{result.wall_time:.2f} s (+{result.setup_time:.2f} s to build and settle the scene)"
+    )
+    table.add_row("real-time factor", f"{result.real_time_factor:.1f}×")
     return table

@@ -1,4 +1,4 @@
-"""The spec layer: the models of action, scene and task files, their loading, lint and schemas.
+"""The spec layer: the models of action and scene files, their loading, lint and schemas.
 
 Imports no other secrun layer and nothing of MuJoCo, Pinocchio or mink.
 """

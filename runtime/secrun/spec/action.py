@@ -18,7 +18,6 @@ from secrun.spec.vocabulary import PAIR_NAMES, Capability, RelationType, Relatio
 
 #: One SEC row as written: letters N, T or A separated by blanks, e.g. ``"N T T T N"``.
 ROW_PATTERN = r"^\s*[NTA](\s+[NTA])*\s*$"
-_ROW = re.compile(ROW_PATTERN)
 _NAME = r"^[a-z][a-z0-9_]*$"
 _STATE = re.compile(r"^S([1-9][0-9]*)$")
 
@@ -161,7 +160,3 @@ def state_index(name: str) -> int | None:
     """``"S3"`` -> 3; None when the name is not of the form S<n>."""
     match = _STATE.match(name)
     return int(match.group(1)) if match else None
-
-
-def sec_row_is_wellformed(text: str) -> bool:
-    return bool(_ROW.match(text))

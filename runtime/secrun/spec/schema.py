@@ -16,7 +16,7 @@ SCHEMAS: dict[str, type[BaseModel]] = {"action.schema.json": Action, "scene.sche
 
 
 def register(filename: str, model: type[BaseModel]) -> None:
-    """Add a model whose schema ``python -m secrun.spec`` writes (scene and task files register here)."""
+    """Add a model whose schema ``python -m secrun.spec`` writes (for a file kind beyond those in SCHEMAS)."""
     if filename in SCHEMAS and SCHEMAS[filename] is not model:
         raise ValueError(f"schema {filename} is already generated from {SCHEMAS[filename].__name__}")
     SCHEMAS[filename] = model
