@@ -23,6 +23,16 @@ class SpecError(SecrunError, ValueError):
         self.message = message
         super().__init__(f"{self.path}:{line}:{col}: {code}: {message}")
 
+    def as_dict(self) -> dict[str, str | int]:
+        """The finding for machines (``secrun lint --format json``)."""
+        return {
+            "path": self.path,
+            "line": self.line,
+            "col": self.col,
+            "code": self.code,
+            "message": self.message,
+        }
+
 
 class CompileError(SecrunError):
     """An action that validates but cannot be turned into a working machine."""

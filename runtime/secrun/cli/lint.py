@@ -8,11 +8,9 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from pathlib import Path
 
-from secrun.spec import lint_file
+from secrun.spec.lint import action_files, lint_file
 
-_SUFFIXES = (".yaml", ".yml")
 UNREADABLE = "unreadable"
 
 
@@ -23,39 +21,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--format", choices=("text", "json"), default="text", help="output format")
 
 
-def _files(paths: list[str]) -> tuple[list[Path], list[str]]:
-    files: list[Path] = []
-    missing: list[str] = []
-    for raw in paths:
-        path = Path(raw)
-        if path.is_dir():
-            # Scenes and tasks have their own models; `secrun lint actions/` checks the actions themselves.
-            files += sorted(
-                p
-                for p in path.rglob("*")
-                if p.suffix in _SUFFIXES
-                and p.is_file()
-                and not {"scenes", "tasks"} & set(p.relative_to(path).parts[:-1])
-            )
-        elif path.is_file():
-            files.append(path)
-        else:
-            missing.append(raw)
-    return files, missing
-
-
 def run(args: argparse.Namespace) -> int:
-    files, missing = _files(args.paths)
+    files, missing = action_files(args.paths)
     for raw in missing:
         print(f"secrun lint: error: {raw}: no such file or directory", file=sys.stderr)
     if missing:
         return 2
     findings = [f for path in files for f in lint_file(path)]
     if args.format == "json":
-        records = [
-            {"path": f.path, "line": f.line, "col": f.col, "code": f.code, "message": f.message}
-            for f in findings
-        ]
+        records = [f.as_dict() for f in findings]
         print(json.dumps({"files": len(files), "findings": records}, indent=2))
     else:
         for finding in findings:
