@@ -1,7 +1,8 @@
 """mink IK of the TCP: coverage of the table-top workspace, and misses that say why.
 
-Every solution is checked with Pinocchio (an independent FK), not with the solver's own residual. Run with
-``-s`` to see the coverage figure.
+Every solution is checked with Pinocchio (an independent FK), not with the solver's own residual. The coverage
+figure is the test's ``ik_coverage`` user property (in ``--junitxml`` output and on each report's
+``user_properties``) and part of the message when the coverage falls short.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import pytest
 
 from secrun.exceptions import PrimitiveError
 from secrun.sim import IK, Robot, load_scene, tcp_down
+from secrun.sim.controller import CONTROL_PERIOD
 from secrun.sim.ik import ANGLE_TOLERANCE, POSITION_TOLERANCE, describe_pose
 from secrun.sim.robot import TABLE_TOP_Z, WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
 
@@ -62,8 +64,11 @@ def _grid(robot: Robot, nx: int, ny: int, nz: int, yaws: tuple[float, ...]) -> l
     return [(np.array(p), yaw) for p in itertools.product(*axes) for yaw in yaws]
 
 
-def _coverage(robot: Robot, ik: IK, targets: list[tuple[np.ndarray, float]]) -> float:
-    """Solves every target; checks each hit with Pinocchio and each miss's message; prints the figure."""
+def _coverage(robot: Robot, ik: IK, targets: list[tuple[np.ndarray, float]]) -> tuple[float, str]:
+    """Solves every target; checks each hit with Pinocchio and each miss's message.
+
+    Returns the fraction reached and a summary: the figure and the misses counted by reason.
+    """
     kin = robot.kinematics
     hits, reasons = 0, Counter()
     for pos, yaw in targets:
@@ -85,21 +90,34 @@ def _coverage(robot: Robot, ik: IK, targets: list[tuple[np.ndarray, float]]) -> 
         assert np.arccos(np.clip((np.trace(r.T @ rot) - 1) / 2, -1, 1)) <= ANGLE_TOLERANCE
         hits += 1
     fraction = hits / len(targets)
-    print(f"\nIK coverage: {hits}/{len(targets)} = {100 * fraction:.1f}% of top-grasp poses (1 mm, 1 deg)")
-    for reason, n in reasons.most_common():
-        print(f"  {n} misses: {reason}")
-    return fraction
+    summary = f"IK coverage: {hits}/{len(targets)} = {100 * fraction:.1f}% of top-grasp poses (1 mm, 1 deg)"
+    misses = "".join(f"\n  {n} misses: {reason}" for reason, n in reasons.most_common())
+    return fraction, summary + misses
 
 
-def test_ik_reaches_95_percent_of_the_top_grasp_workspace(robot: Robot, ik: IK) -> None:
+def _record(request: pytest.FixtureRequest, fraction: float, summary: str) -> None:
+    """Keeps the figure with the test's report. (Not the record_property fixture: under --junitxml's default
+    xunit2 family it warns, and warnings are errors here.)"""
+    request.node.user_properties += [("ik_coverage", round(fraction, 4)), ("ik_coverage_summary", summary)]
+
+
+def test_ik_reaches_95_percent_of_the_top_grasp_workspace(
+    robot: Robot, ik: IK, request: pytest.FixtureRequest
+) -> None:
     targets = _grid(robot, nx=7, ny=8, nz=5, yaws=(0.0, np.pi / 2))
-    assert _coverage(robot, ik, targets) >= 0.95
+    fraction, summary = _coverage(robot, ik, targets)
+    _record(request, fraction, summary)
+    assert fraction >= 0.95, summary
 
 
 @pytest.mark.slow
-def test_ik_reaches_95_percent_of_a_dense_top_grasp_grid(robot: Robot, ik: IK) -> None:
+def test_ik_reaches_95_percent_of_a_dense_top_grasp_grid(
+    robot: Robot, ik: IK, request: pytest.FixtureRequest
+) -> None:
     targets = _grid(robot, nx=13, ny=15, nz=10, yaws=(-np.pi / 2, -np.pi / 4, 0.0, np.pi / 4, np.pi / 2))
-    assert _coverage(robot, ik, targets) >= 0.95
+    fraction, summary = _coverage(robot, ik, targets)
+    _record(request, fraction, summary)
+    assert fraction >= 0.95, summary
 
 
 def test_a_target_2_m_away_names_target_and_residual(ik: IK) -> None:
@@ -137,9 +155,9 @@ def test_a_target_behind_the_base_is_reached_over_the_shoulder(robot: Robot, ik:
 
 def test_ik_step_respects_velocity_limits_and_converges(robot: Robot, ik: IK) -> None:
     pos, rot = np.array([0.5, 0.2, 0.1]), tcp_down(0.3)
-    dt = 0.01
+    dt = CONTROL_PERIOD  # the runtime's tick: IK steps once per control period
     q = robot.home.copy()
-    for _ in range(300):
+    for _ in range(round(3.0 / dt)):  # 3 s of ticks
         q_next = ik.step(q, pos, rot, dt)
         assert np.all(np.abs(q_next - q) <= robot.limits.velocity * dt * (1 + 1e-6))
         assert not robot.limits.violations(q_next)
@@ -152,7 +170,7 @@ def test_ik_step_from_outside_the_limits_is_a_primitive_error(robot: Robot, ik: 
     q = robot.home.copy()
     q[1] = np.radians(130)
     with pytest.raises(PrimitiveError, match=r"no IK step toward TCP \("):
-        ik.step(q, np.array([0.5, 0.0, 0.1]), tcp_down(), 0.01)
+        ik.step(q, np.array([0.5, 0.0, 0.1]), tcp_down(), CONTROL_PERIOD)
 
 
 def test_a_start_outside_the_limits_still_gives_a_solution_inside(robot: Robot, ik: IK) -> None:
