@@ -102,7 +102,7 @@ def test_holding_an_object_never_flickers() -> None:
     _move_tcp(built, ctl, at + [0, 0, 0.05])
     sensing = Sensing(built, hidden_every=1)
     seen = set()
-    for _ in range(100):  # 1 s at the control rate, ray casts every tick
+    for _ in range(round(1.0 / ctl.control_period)):  # 1 s at the control rate, ray casts every tick
         ctl.tick()
         seen.add(sensing.sense())
     assert seen == {(T, N, N, N, N, T)}
