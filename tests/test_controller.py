@@ -66,8 +66,8 @@ def test_controller_settles_a_joint_step() -> None:
             settled_at = None
         elif settled_at is None:
             settled_at = (tick + 1) * controller.control_period
-    print(f"\n{STEP} rad step on all joints: within {SETTLE_TOLERANCE * 1e3:.0f} mrad after {settled_at} s")
-    assert settled_at is not None and settled_at <= SETTLE_TIME
+    settling = f"{STEP} rad step on all joints: within {SETTLE_TOLERANCE * 1e3:.0f} mrad after {settled_at} s"
+    assert settled_at is not None and settled_at <= SETTLE_TIME, settling
     # No steady-state error: the gravity feed-forward is exact at rest.
     assert error < 1e-5
     assert _no_warnings(data)

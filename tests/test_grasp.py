@@ -131,16 +131,16 @@ def test_gripper_lifts_and_holds_a_box_by_friction(scene: Path) -> None:
     # Friction alone: the only equality is the finger coupling, a joint constraint; nothing welds the box.
     assert [cell.model.eq(i).type for i in range(cell.model.neq)] == [mujoco.mjtEq.mjEQ_JOINT]
     run = cell.pick_lift_hold_open()
-    print(
-        f"\nlifted {run.lift_height * 1e3:.1f} mm; {HOLD} s hold: slip {run.hold_slip * 1e3:.2f} mm, "
+    measured = (
+        f"lifted {run.lift_height * 1e3:.1f} mm; {HOLD} s hold: slip {run.hold_slip * 1e3:.2f} mm, "
         f"weakest pad {run.hold_min_touch:.1f} N; after opening {run.touch_after_open} N"
     )
     assert run.touch_before_close == (0.0, 0.0), "the open pads touched the box before closing"
-    assert run.lift_height == pytest.approx(LIFT, abs=0.01)
-    assert run.hold_slip < MAX_SLIP
-    assert run.hold_min_touch > MIN_TOUCH
+    assert run.lift_height == pytest.approx(LIFT, abs=0.01), measured
+    assert run.hold_slip < MAX_SLIP, measured
+    assert run.hold_min_touch > MIN_TOUCH, measured
     assert run.hold_box_contacts == {"left_pad", "right_pad"}, "something besides the pads holds the box"
-    assert run.touch_after_open == (0.0, 0.0)
+    assert run.touch_after_open == (0.0, 0.0), measured
     assert run.warnings == 0
 
 
