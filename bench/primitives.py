@@ -111,7 +111,8 @@ def main() -> None:
     def hz(period: float) -> str:
         return f"IK {1 / (tracking.ticks_per(period, tick) * tick):.0f} Hz"
 
-    workloads: dict[str, tuple[str, Callable[[PrimitiveContext], list[list[SimPrimitive]]], int]] = {
+    # workload -> (scene, plan, time between IK waypoints of a move [s])
+    workloads: dict[str, tuple[str, Plan, float]] = {
         f"4 line moves, {hz(tick)} (every tick)": ("put_on", line_moves, tick),
         f"4 line moves, {hz(default)} (default)": ("put_on", line_moves, default),
         f"4 line moves, {hz(2 * default)}": ("put_on", line_moves, 2 * default),
@@ -126,8 +127,8 @@ def main() -> None:
     }
     samples: dict[str, list[Sample]] = {key: [] for key in workloads}
     for _ in range(args.repeats):
-        for key, (scene, plan, ik_every) in workloads.items():
-            samples[key].append(measure(scene, plan, ik_every))
+        for key, (scene, plan, ik_period) in workloads.items():
+            samples[key].append(measure(scene, plan, ik_period))
     tracking.PATH_IK_PERIOD = default
     print(f"median of {args.repeats} interleaved runs; bare = mj_step of the same model at rest, same steps")
     print("task physics = the mj_step calls inside the run; python = everything else (IK, primitives, g(q))")

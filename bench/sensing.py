@@ -3,12 +3,14 @@
 For each scene in actions/scenes/, settled at home, measured side by side in one run with batches
 interleaved so machine noise hits both alike:
 
-* ``sense()``: the six relations (contact sensors, distances where needed, ray casts every 10th call);
+* ``sense()``: the six relations (contact sensors, distances where needed, ray casts every
+  ``hidden_every``-th call: every 5th by default, 100 ms at the 20 ms tick);
 * ``mj_step``: one physics step of the very same model and state.
 
-A control tick is 20 physics steps (20 ms) and one ``sense()``, so the last column, sense / (20 × mj_step),
-is what sensing adds to the physics of a run. One extra row puts the open hand around put_on's cup (the
-pads 2 mm from it: the exact-distance path), and one row shows a ray check alone (``hidden_every=1``).
+A control tick is ``Controller.steps_per_tick`` physics steps (20 of 1 ms) and one ``sense()``, so the last
+column, sense / (steps per tick × mj_step), is what sensing adds to the physics of a run. One extra row puts
+the open hand around put_on's cup (the pads 2 mm from it: the exact-distance path), and one row shows a ray
+check alone (``hidden_every=1``).
 
     python bench/sensing.py [--batch 200] [--repeat 15]
 """
@@ -26,14 +28,10 @@ from rich.console import Console
 from rich.table import Table
 
 from secrun.paths import SCENES
-from secrun.sim.controller import CONTROL_PERIOD
 from secrun.sim.ik import tcp_down
 from secrun.sim.scene import BuiltScene, build_scene, scene_action, settle
 from secrun.sim.sensing import Sensing
 from secrun.spec import Role, load_scene_file
-
-#: Physics steps per control tick (one sense() per tick), at the scenes' 1 ms timestep.
-TICK = round(CONTROL_PERIOD / 0.001)
 
 
 def _per_call(fn: Callable[[], object], batch: int) -> float:
@@ -59,8 +57,12 @@ def _side_by_side(
     return statistics.median(senses), statistics.median(steps)
 
 
-def _around_cup(built: BuiltScene) -> None:
-    """Move the open hand down around put_on's cup (pads not touching it), by IK and the controller."""
+def _around_cup(built: BuiltScene) -> int:
+    """Move the open hand down around put_on's cup (pads not touching it), by IK and the controller.
+
+    Returns:
+        The controller's physics steps per tick.
+    """
     controller = settle(built, duration=0.0)
     cup = built.objects[Role.OBJ1]
     at = cup.position(built.data)
@@ -71,6 +73,7 @@ def _around_cup(built: BuiltScene) -> None:
         controller.set_reference(q0 + (0.5 - 0.5 * np.cos(np.pi * i / 100)) * (q1 - q0))
         controller.tick()
     controller.run(0.3)
+    return controller.steps_per_tick
 
 
 def main() -> None:
@@ -79,24 +82,33 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=15, help="interleaved batches per figure (median)")
     args = parser.parse_args()
     table = Table(title="sense() beside mj_step, same model and state (medians)")
-    columns = ("scene", "ncon", "sense µs", "mj_step µs", "sense / mj_step", f"sense / ({TICK} × mj_step)")
+    columns = (
+        "scene",
+        "ncon",
+        "sense µs",
+        "mj_step µs",
+        "sense / mj_step",
+        "steps / tick",
+        "sense / (steps × mj_step)",
+    )
     for column in columns:
         table.add_column(column, justify="left" if column == "scene" else "right")
-    rows: list[tuple[str, BuiltScene, Callable[[], object]]] = []
+    # (name, scene, sense, physics steps per control tick: the controller's, from the model's timestep)
+    rows: list[tuple[str, BuiltScene, Callable[[], object], int]] = []
     for path in sorted(SCENES.glob("*.yaml")):
         scene = load_scene_file(path)
         built = build_scene(scene, scene_action(scene))
-        settle(built)
-        rows.append((path.stem, built, Sensing(built).sense))
+        steps = settle(built).steps_per_tick
+        rows.append((path.stem, built, Sensing(built).sense, steps))
     scene = load_scene_file(SCENES / "put_on.yaml")
     built = build_scene(scene, scene_action(scene))
     settle(built)
-    _around_cup(built)
-    rows.append(("put_on, open hand around the cup", built, Sensing(built).sense))
+    steps = _around_cup(built)
+    rows.append(("put_on, open hand around the cup", built, Sensing(built).sense, steps))
     built = build_scene(scene, scene_action(scene))
-    settle(built)
-    rows.append(("put_on, ray check every call", built, Sensing(built, hidden_every=1).sense))
-    for name, built, sense in rows:
+    steps = settle(built).steps_per_tick
+    rows.append(("put_on, ray check every call", built, Sensing(built, hidden_every=1).sense, steps))
+    for name, built, sense, steps in rows:
         t_sense, t_step = _side_by_side(sense, built, args.batch, args.repeat)
         table.add_row(
             name,
@@ -104,7 +116,8 @@ def main() -> None:
             f"{t_sense * 1e6:.1f}",
             f"{t_step * 1e6:.1f}",
             f"{t_sense / t_step:.2f}",
-            f"{t_sense / (TICK * t_step):.3f}",
+            str(steps),
+            f"{t_sense / (steps * t_step):.3f}",
         )
     Console().print(table)
 

@@ -16,13 +16,15 @@ Contact parameters, and why:
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import mujoco
 import numpy as np
 
-from secrun.exceptions import SceneError
+from secrun.exceptions import SceneError, SecrunError
 from secrun.paths import ACTIONS
 from secrun.sim.controller import Controller
 from secrun.sim.ik import IK, tcp_down
@@ -84,6 +86,10 @@ class BuiltScene:
         camera: id of the camera that decides what is hidden.
         placements: each placed object's drawn pose (after randomisation).
         gripper_opening: the pad opening [m] the controller commands from the start (0: squeeze a held tool).
+        contact_sensors: ``data.sensordata`` index of each contact sensor "first touches second"
+            (:data:`CONTACT_SENSOR`, data "found"), keyed ``(first, second)``: ``first`` a role name
+            (``tool``, ``obj1``, ...) or ``left_pad`` / ``right_pad``. A pair without a sensor (an unbound
+            role, content, which never collides, or the pads of a held tool) is not a key.
     """
 
     scene: Scene
@@ -99,14 +105,6 @@ class BuiltScene:
     placements: dict[Role, Placement] = field(default_factory=dict)
     gripper_opening: float = 0.09
     contact_sensors: dict[tuple[str, Role], int] = field(default_factory=dict)
-
-    def contact_found(self, first: str, second: Role) -> int | None:
-        """``data.sensordata`` index of the contact sensor "first touches second" (:data:`CONTACT_SENSOR`).
-
-        ``first`` is a role name (``tool``, ``obj1``, ...) or ``left_pad`` / ``right_pad``; None when the
-        scene has no such sensor (an unbound role, content, which never collides, or pads of a held tool).
-        """
-        return self.contact_sensors.get((first, second))
 
     def held_tool(self) -> SceneObject | None:
         """The tool that starts in the hand, if any."""
@@ -128,7 +126,8 @@ def build_scene(
         The built scene at the ``home`` keyframe; call :func:`settle` before running.
 
     Raises:
-        SpecError: a located problem (unbound role, missing capability, out of reach, too small a cover).
+        SpecError: a located problem (unbound role, missing capability, an object named like a part of the
+            robot scene, out of reach, too small a cover).
         SceneError: MuJoCo rejects the scene (the message says why).
     """
     if action is not None:
@@ -139,15 +138,13 @@ def build_scene(
                 f"action: this scene serves {scene.action!r}, not {action.name!r}",
             )
         _check_roles(scene, action)
+    spec = scene_spec()
+    bound = scene.objects.bound()
+    _check_names(scene, spec, bound)
     placements = _draw(scene, rng)
     goal = _draw_goal(scene, rng)
-    spec = scene_spec()
-    _place_robot(spec, scene)
-    table = _prepare_table(spec)
-    bound = scene.objects.bound()
     sizes = {role: _scaled(spec_, placements.get(role)) for role, spec_ in bound.items()}
     rests = _rest_heights(scene, sizes)
-    tcp = _home_tcp(spec) if any(s.held for s in bound.values()) else None
     for role, obj in bound.items():
         if obj.held and _half_extents(obj, sizes[role])[1] * 2 >= GRIPPER_MAX_OPENING:
             raise scene.error(
@@ -156,24 +153,25 @@ def build_scene(
                 f"objects.{role.value}: {obj.name} is {2 * _half_extents(obj, sizes[role])[1]:.3f} m across "
                 f"the fingers; the gripper opens {GRIPPER_MAX_OPENING} m",
             )
-    for role, obj in bound.items():
-        if obj.shape in BUILTIN_SHAPES or obj.shape is ObjectShape.CONTENT:
-            continue
-        if obj.held:
-            assert tcp is not None
-            _add_held_tool(spec, obj, sizes[role], tcp)
-        else:
-            _add_object(spec, obj, sizes[role], placements[role], rests[role])
-    for obj in bound.values():
-        if obj.shape is ObjectShape.CONTENT:
-            assert obj.inside is not None
-            _add_content(spec, obj, bound[obj.inside], sizes[obj.inside])
-    camera_name = _add_camera(spec, scene)
-    _add_contact_sensors(spec, bound)
-    try:
+    with _mujoco_rejects(scene):
+        _place_robot(spec, scene)
+        table = _prepare_table(spec)
+        tcp = _home_tcp(spec) if any(s.held for s in bound.values()) else None
+        for role, obj in bound.items():
+            if obj.shape in BUILTIN_SHAPES or obj.shape is ObjectShape.CONTENT:
+                continue
+            if obj.held:
+                assert tcp is not None
+                _add_held_tool(spec, obj, sizes[role], tcp)
+            else:
+                _add_object(spec, obj, sizes[role], placements[role], rests[role])
+        for obj in bound.values():
+            if obj.shape is ObjectShape.CONTENT:
+                assert obj.inside is not None
+                _add_content(spec, obj, bound[obj.inside], sizes[obj.inside])
+        camera_name = _add_camera(spec, scene)
+        _add_contact_sensors(spec, bound)
         model = spec.compile()
-    except ValueError as err:
-        raise SceneError(f"MuJoCo cannot compile the scene of {scene.action}: {err}") from err
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, HOME_KEY))
     robot = Robot(model)
@@ -315,6 +313,106 @@ def _check_roles(scene: Scene, action: Action) -> None:
                 f"objects.{role.value}: {obj.name} offers {', '.join(c.value for c in offers) or 'nothing'}"
                 f"; {action.name} needs its {role.value} to be {', '.join(missing)}",
             )
+
+
+#: Body, geom, site and joint names of the robot scene a scene object must not take (MuJoCo names must be
+#: unique, and secrun finds the gripper, the pads, the table top, ... by name).
+_ROBOT_KINDS = {"bodies": "body", "geoms": "geom", "sites": "site", "joints": "joint"}
+#: Names the builder gives elements of its own, by kind: the scene file's camera, and the prefix of the
+#: contact sensors (:data:`CONTACT_SENSOR`).
+_BUILDER_NAMES = {"camera": (SCENE_FILE_CAMERA,)}
+_BUILDER_PREFIX = "secrun_"
+
+
+def _check_names(scene: Scene, spec: mujoco.MjSpec, bound: dict[Role, ObjectSpec]) -> None:
+    """Every name the scene's objects give MuJoCo elements is free (checked before anything is added).
+
+    An object named like a robot body (``gripper``, ``link_3``, ``table``), or whose free joint or wall
+    geoms would be (``cup_free``, ``cup_wall_0``, ...), would otherwise make ``MjSpec`` raise a bare
+    ``repeated name`` error, or quietly change what secrun finds by name.
+
+    Raises:
+        SpecError: ``reserved-name`` (a robot scene's or the builder's name) or ``duplicate-name`` (a name
+            another object's parts take), located at ``objects.<role>.name``.
+    """
+    taken: dict[str, str] = {}  # name -> what has it, in words
+    for kinds, kind in _ROBOT_KINDS.items():
+        for element in getattr(spec, kinds):
+            if element.name:
+                taken.setdefault(element.name, f"the robot scene's {kind} {element.name!r}")
+    for kind, names in _BUILDER_NAMES.items():
+        for name in names:
+            taken.setdefault(name, f"the scene builder's {kind} {name!r}")
+    mine: dict[str, str] = {}  # name -> the object part that has it, in words
+    for role, obj in bound.items():
+        parts = _created_names(obj)
+        for part, name in parts.items():
+            if name in taken:
+                code, clash = "reserved-name", f"already {taken[name]}"
+            elif name.startswith(_BUILDER_PREFIX):
+                code, clash = (
+                    "reserved-name",
+                    f"in the builder's own namespace {_BUILDER_PREFIX}* (its sensors)",
+                )
+            elif name in mine:
+                code, clash = "duplicate-name", f"already {mine[name]}"
+            else:
+                continue
+            head = f"{obj.name!r} is" if name == obj.name else f"{obj.name!r} would name its {part} {name!r},"
+            why = "MuJoCo names must be unique" + (
+                ", and secrun finds the robot's parts by name" if code == "reserved-name" else ""
+            )
+            raise scene.error(
+                ("objects", role.value, "name"),
+                code,
+                f"objects.{role.value}.name: {head} {clash} ({why}); call it something else, e.g. "
+                f"{_free_name(obj, role, taken, mine)!r}",
+            )
+        mine |= {name: f"the {part} of {obj.name} ({role.value})" for part, name in parts.items()}
+
+
+def _created_names(obj: ObjectSpec) -> dict[str, str]:
+    """The MuJoCo names building ``obj`` gives, by part in words (the same names the ``_add_*`` use)."""
+    if obj.shape in BUILTIN_SHAPES:
+        return {}  # the hand and the table are the robot scene's own
+    name = obj.name
+    out = {"body": name}
+    if obj.shape is ObjectShape.CONTENT:
+        return out | {"geom": name}
+    if obj.held or not obj.fixed:
+        out["free joint"] = _free_joint(name)
+    if obj.shape in (ObjectShape.COVER, ObjectShape.CONTAINER):
+        cap, *walls = _shell_names(name, closed_top=obj.shape is ObjectShape.COVER)
+        out["top geom" if obj.shape is ObjectShape.COVER else "floor geom"] = cap
+        out |= {f"wall geom {i}": wall for i, wall in enumerate(walls)}
+    else:
+        out["geom"] = name
+    return out
+
+
+def _free_name(obj: ObjectSpec, role: Role, taken: dict[str, str], mine: dict[str, str]) -> str:
+    """A name for ``obj`` whose parts are all free, to suggest (``obj1_gripper``, ``obj1_gripper_2``...)."""
+    base = f"{role.value}_{obj.name}"
+    for i in range(1, 100):
+        candidate = base if i == 1 else f"{base}_{i}"
+        names = _created_names(obj.model_copy(update={"name": candidate})).values()
+        if not any(n in taken or n in mine for n in names):
+            return candidate
+    return base
+
+
+@contextmanager
+def _mujoco_rejects(scene: Scene) -> Iterator[None]:
+    """Turns MjSpec's own ValueError (a repeated name, a value it refuses) into a SceneError.
+
+    A SpecError is a ValueError too, and is already located: it passes unchanged.
+    """
+    try:
+        yield
+    except SecrunError:
+        raise
+    except ValueError as err:
+        raise SceneError(f"MuJoCo cannot build the scene of {scene.action}: {err}") from err
 
 
 def _check_reach(built: BuiltScene, randomised: bool) -> None:
@@ -492,6 +590,16 @@ def _geom_kwargs(obj: ObjectSpec) -> dict:
     return kwargs
 
 
+def _free_joint(name: str) -> str:
+    """The name of a movable object's free joint."""
+    return f"{name}_free"
+
+
+def _shell_names(name: str, closed_top: bool) -> list[str]:
+    """The geom names of a cover's or container's shell: its top (or floor), then its wall segments."""
+    return [f"{name}_{'top' if closed_top else 'floor'}"] + [f"{name}_wall_{i}" for i in range(WALL_SEGMENTS)]
+
+
 def _shell(
     body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...], closed_top: bool
 ) -> list[mujoco.MjsGeom]:
@@ -499,9 +607,10 @@ def _shell(
     radius, half_h, wall = size[0] / 2, size[1] / 2, obj.wall
     kwargs = _geom_kwargs(obj)
     cap_z = half_h - wall / 2 if closed_top else -half_h + wall / 2
+    cap_name, *wall_names = _shell_names(obj.name, closed_top)
     geoms = [
         body.add_geom(
-            name=f"{obj.name}_{'top' if closed_top else 'floor'}",
+            name=cap_name,
             type=GEOM.mjGEOM_CYLINDER,
             size=[radius, wall / 2, 0],
             pos=[0, 0, cap_z],
@@ -511,12 +620,12 @@ def _shell(
     wall_half_h = half_h - wall / 2
     wall_z = -wall / 2 if closed_top else wall / 2
     half_width = radius * np.tan(np.pi / WALL_SEGMENTS)
-    for i in range(WALL_SEGMENTS):
+    for i, wall_name in enumerate(wall_names):
         angle = 2 * np.pi * i / WALL_SEGMENTS
         r = radius - wall / 2
         geoms.append(
             body.add_geom(
-                name=f"{obj.name}_wall_{i}",
+                name=wall_name,
                 type=GEOM.mjGEOM_BOX,
                 size=[wall / 2, half_width, wall_half_h],
                 pos=[r * np.cos(angle), r * np.sin(angle), wall_z],
@@ -565,7 +674,7 @@ def _add_object(
     half = _half_extents(obj, size)
     body = spec.worldbody.add_body(name=obj.name, pos=[at.x, at.y, rest_z + half[2]], quat=_yaw_quat(at.yaw))
     if not obj.fixed:
-        body.add_freejoint(name=f"{obj.name}_free")
+        body.add_freejoint(name=_free_joint(obj.name))
     _fill(body, obj, size)
 
 
@@ -582,7 +691,7 @@ def _add_held_tool(
     quat = np.zeros(4)
     mujoco.mju_mat2Quat(quat, frame.flatten())
     body = spec.worldbody.add_body(name=obj.name, pos=list(centre), quat=list(quat))
-    body.add_freejoint(name=f"{obj.name}_free")
+    body.add_freejoint(name=_free_joint(obj.name))
     _fill(body, obj, size)
 
 

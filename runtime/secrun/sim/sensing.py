@@ -54,6 +54,10 @@ VISIBLE_FRACTION = 0.5
 #: Low-pass time constant of the wrist force [s], and the fraction of ``force`` below which a push ends.
 FORCE_TIME_CONSTANT = 0.02
 FORCE_RELEASE = 0.5
+#: The force filter forgets its state after this long without a read [s]: five time constants leave
+#: under 1 % of it, so a restart is then exact. It only matters when ``sense()`` is called sporadically
+#: (tests, a paused run); once per control tick (20 ms) the filter runs on while the previous call read.
+FORCE_MEMORY = 5 * FORCE_TIME_CONSTANT
 #: Fraction of the half extents at which an object's sample points sit (inside, so rays meet its surface).
 SAMPLE_SCALE = 0.7
 
@@ -78,7 +82,8 @@ class Sensing:
         hidden: per role, True when the last ray check found it hidden from the camera.
         ray_owner, ray_blocked: per ray of the last check, the role it looks at and whether it was blocked
             (out of view, or another object's geom first).
-        hidden_every: ticks between ray checks.
+        hidden_every: ticks (``sense()`` calls) between ray checks; :meth:`reset_rays` brings the next one
+            forward.
     """
 
     def __init__(
@@ -95,7 +100,7 @@ class Sensing:
             thresholds: default: the scene's action's, else the defaults.
             sensors: the sensor of each relation R1..R6; default: the scene's action's (vision without one).
             hidden_every: ray-cast period in ticks (1: every call); 5 ticks of 20 ms check ten times a
-                second, faster than a person lifts a cover, at a tenth of the cost of checking every tick.
+                second, faster than a person lifts a cover, at a fifth of the cost of checking every tick.
         """
         action = built.action
         self.built = built
@@ -210,8 +215,10 @@ class Sensing:
         aspect = model.vis.global_.offwidth / max(1, model.vis.global_.offheight)
         half_fovy = np.radians(model.cam_fovy[self._camera]) / 2
         self._tan_fov = np.array([np.tan(half_fovy) * aspect, np.tan(half_fovy)])
-        self._ticks = 0
-        self._force: dict[int, tuple[float, float, bool]] = {}  # role -> (time, filtered push, pushing)
+        self._ticks = 0  # sense() calls so far (never reset: it keys the per-tick caches)
+        self._next_rays = 0  # the call that casts the rays next
+        # role -> (the call that read it, time, filtered push, pushing)
+        self._force: dict[int, tuple[int, float, float, bool]] = {}
         self.hidden = np.zeros(4, dtype=bool)
         self._hidden_flags = [False] * 4
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
@@ -235,12 +242,18 @@ class Sensing:
 
     # --- one tick -------------------------------------------------------------------------------------
 
+    def reset_rays(self) -> None:
+        """Makes the next :meth:`sense` cast the rays, whatever the period: it judges hiddenness afresh
+        (the start of a run must be checked on the scene as it is now, not on a ray check of earlier)."""
+        self._next_rays = self._ticks
+
     def sense(self, data: mujoco.MjData | None = None) -> tuple[RelationValue, ...]:
         """The six relations R1..R6 now, undebounced (the monitor debounces)."""
         data = self.built.data if data is None else data
-        if self._ticks % self.hidden_every == 0:
+        if self._ticks >= self._next_rays:
             self.hidden = self._hidden(data)
             self._hidden_flags = self.hidden.tolist()
+            self._next_rays = self._ticks + self.hidden_every
         self._ticks += 1
         hidden = self._hidden_flags
         contact, pad_contact = self._contacts(data)
@@ -346,17 +359,20 @@ class Sensing:
 
         An impedance-controlled hand striking a rigid object bounces for a few tens of milliseconds; the raw
         wrist force then dips under the threshold although the hand never left the object. The filter
-        state restarts whenever the force was not read on the previous call (the tool had left the object).
+        state restarts whenever the force was not read on the previous ``sense()`` call (it is read only
+        while the tool touches the object, so the tool had left it), whatever the tick, or when more than
+        FORCE_MEMORY has passed since (the filter has forgotten it anyway).
         """
+        call = self._ticks  # this sense() call (counted before the relations are read)
         last = self._force.get(role)
-        if last is None or not 0.0 < now - last[0] <= 0.05:
+        if last is None or last[0] != call - 1 or not 0.0 < now - last[1] <= FORCE_MEMORY:
             filtered, on = push, False
         else:
-            alpha = 1.0 - np.exp(-(now - last[0]) / FORCE_TIME_CONSTANT)
-            filtered, on = last[1] + alpha * (push - last[1]), last[2]
+            alpha = 1.0 - np.exp(-(now - last[1]) / FORCE_TIME_CONSTANT)
+            filtered, on = last[2] + alpha * (push - last[2]), last[3]
         threshold = self.thresholds.force * (FORCE_RELEASE if on else 1.0)
         on = filtered > threshold
-        self._force[role] = (now, filtered, on)
+        self._force[role] = (call, now, filtered, on)
         return on
 
     def _working_point(self, data: mujoco.MjData) -> np.ndarray:
@@ -462,7 +478,7 @@ def check_first_column(built: BuiltScene, sensing: Sensing | None = None) -> tup
     if action is None:
         raise SecrunError("check_first_column needs a scene built for an action")
     sensing = sensing or Sensing(built)
-    sensing._ticks = 0  # a fresh ray check: the start must be judged on the scene as it is now
+    sensing.reset_rays()  # the start must be judged on the scene as it is now
     sensed = sensing.sense(built.data)
     expected = action.sec.columns()[0]
     wrong = [

@@ -43,8 +43,9 @@ MAX_APPROACH = 0.3
 FORCE_TIME_CONSTANT = 0.15
 #: The reference may go at most this far past the contact point into the surface, or back from it [m].
 MAX_PRESS_DEPTH = 0.04
-#: Low-pass weight of each new wrist force sample (once per control tick).
-FORCE_FILTER = 0.3
+#: Low-pass time constant of the measured wrist force [s] (the weight of each tick's sample follows from
+#: the control tick: 0.3 at 10 ms, 0.51 at 20 ms), so the filter smooths alike at any tick rate.
+FORCE_FILTER_TIME = 0.028
 GRIPPER_BODY = "gripper"
 WRIST_SITE = "wrist_ft"
 
@@ -76,6 +77,7 @@ class ExertPrimitive(SimPrimitive):
         self._motion = np.zeros((1, 3))
         self._tick = 0
         self._mass = 0.0
+        self._alpha = 1.0
         self._empty_hand = True
         self._site = mujoco.mj_name2id(ctx.model, mujoco.mjtObj.mjOBJ_SITE, WRIST_SITE)
 
@@ -106,9 +108,12 @@ class ExertPrimitive(SimPrimitive):
             offsets = motion_offsets(self.spec.motion, self.spec.duration, ctx.dt)
             # Only the free directions move: the force direction is the integrator's.
             self._motion = offsets - np.outer(offsets @ self.direction, self.direction)
+        self._alpha = 1.0 - float(np.exp(-ctx.dt / FORCE_FILTER_TIME))
         self._measure(alpha=1.0)
 
-    def _measure(self, alpha: float = FORCE_FILTER) -> None:
+    def _measure(self, alpha: float | None = None) -> None:
+        """Updates :attr:`force` from the wrist sensor, low-passed (``alpha``: the new sample's weight)."""
+        alpha = self._alpha if alpha is None else alpha
         f_sensor, _ = self.ctx.robot.wrist_wrench(self.ctx.data)
         r_site = self.ctx.data.site_xmat[self._site].reshape(3, 3)
         f_env = -r_site @ f_sensor - self._mass * self.ctx.model.opt.gravity

@@ -17,9 +17,11 @@ from secrun.spec import Close, Grasp, Open, Ungrasp
 CLOSING_SPEED = 0.1
 #: The opening counts as reached within this [m].
 OPENING_TOLERANCE = 0.001
-#: Fingers count as stalled (blocked) when the opening changes less than this per tick [m].
-STALL_STEP = 5e-5
-#: Ticks a condition must hold before a hand primitive counts it (pad forces ring for a few ms at contact).
+#: Fingers count as stalled (blocked) when the opening changes slower than this [m/s] (a twentieth of
+#: CLOSING_SPEED); a speed, so the judgement does not depend on the control tick.
+STALL_SPEED = 0.005
+#: How long [s] a condition must hold before a hand primitive counts it (pad forces ring for a few ms at
+#: contact).
 HOLD_TIME = 0.05
 #: The longest a hand primitive runs [s] (fully open to closed takes about 1 s at CLOSING_SPEED).
 HAND_TIMEOUT = 2.0
@@ -30,7 +32,7 @@ RELEASE_MARGIN = 0.02
 
 
 class HandPrimitive(SimPrimitive):
-    """A hand primitive: commands the opening each tick, counts the ticks a finishing condition holds."""
+    """A hand primitive: commands the opening each tick, times how long a finishing condition holds."""
 
     def __init__(self, ctx: PrimitiveContext, label: str) -> None:
         super().__init__(ctx)
@@ -71,7 +73,7 @@ class HandPrimitive(SimPrimitive):
 
     def _stalled(self) -> bool:
         opening = self.opening
-        stalled = abs(opening - self._last_opening) < STALL_STEP
+        stalled = abs(opening - self._last_opening) < STALL_SPEED * self.ctx.dt
         self._last_opening = opening
         return stalled
 

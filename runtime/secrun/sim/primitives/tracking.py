@@ -1,4 +1,4 @@
-"""The joint reference a primitive drives: one differential-IK step per control tick toward a Cartesian pose.
+"""The joint reference a primitive drives toward a Cartesian pose: sent every control tick, IK every 40 ms.
 
 Why a velocity feed-forward: the controller's law τ = K(q_ref − q) − D q̇ + g damps the *absolute* joint
 velocity, so a moving reference is followed with a lag of (D/K) q̇ (0.06–0.1 s on the LWR: 2–3 cm at
