@@ -186,3 +186,52 @@ def test_robot_base_pose_moves_the_robot_and_its_reach() -> None:
     turned = scene.model_copy(update={"robot": type(scene.robot)(pos=(0.0, 0.0, 0.0), yaw=90.0)})
     with pytest.raises(SecrunError, match="out-of-reach"):
         build_scene(turned, action)
+
+
+def _build_put_on(**objects: dict) -> BuiltScene:
+    """put_on's default scene with some objects' entries changed, written in code (no file: the errors are
+    SceneErrors naming the key path), built for put_on."""
+    scene = load_scene_file(SCENES / "put_on.yaml")
+    data = scene.model_dump(by_alias=True, exclude_none=True)
+    for role, update in objects.items():
+        data["objects"][role] = {**data["objects"][role], **update}
+    return build_scene(type(scene).model_validate(data), scene_action(scene))
+
+
+def test_every_name_of_the_robot_scene_is_reserved_for_objects() -> None:
+    from secrun.exceptions import SceneError
+    from secrun.sim.robot import scene_spec
+
+    spec = scene_spec()
+    names = sorted(
+        {e.name for kind in ("bodies", "geoms", "sites", "joints") for e in getattr(spec, kind)} - {""}
+    )
+    assert {"gripper", "base", "link_3", "left_pad", "table", "table_top", "tcp", "joint_a1"} <= set(names)
+    for name in names:
+        with pytest.raises(
+            SceneError, match=r"objects\.obj1\.name: reserved-name: .*call it something else"
+        ) as e:
+            _build_put_on(obj1={"name": name})
+        assert f"{name!r} is already the robot scene's" in str(e.value)
+    # The hand and the table are the robot scene's own: their names add nothing to it.
+    _build_put_on(place={"name": "table_top"}, tool={"name": "gripper"})
+
+
+def test_names_an_objects_parts_take_are_taken() -> None:
+    from secrun.exceptions import SceneError
+
+    # A container's floor geom is <name>_floor: another object cannot be called that.
+    with pytest.raises(
+        SceneError,
+        match=r"objects\.obj2\.name: duplicate-name: .*'cup_floor' is already the floor geom of cup \(obj1\)"
+        r".*e\.g\. 'obj2_cup_floor'",
+    ):
+        _build_put_on(obj1={"shape": "container"}, obj2={"name": "cup_floor"})
+    # The builder's own namespace (its contact sensors) and camera.
+    for name in ("secrun_contact_tool_obj1", "scene_file_camera"):
+        with pytest.raises(SceneError, match="reserved-name"):
+            _build_put_on(obj2={"name": name})
+    # A free joint is <name>_free; a fixed object has none, so the name is free again.
+    with pytest.raises(SceneError, match="'cup_free' is already the free joint of cup"):
+        _build_put_on(obj2={"name": "cup_free"})
+    _build_put_on(obj1={"fixed": True}, obj2={"name": "cup_free"})
