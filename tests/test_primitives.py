@@ -12,6 +12,7 @@ import pytest
 from secrun.exceptions import PrimitiveError
 from secrun.paths import ACTIONS, SCENES
 from secrun.sim import IK, Controller, Robot, scene_spec
+from secrun.sim.controller import CONTROL_PERIOD
 from secrun.sim.ik import tcp_down
 from secrun.sim.objects import SceneObject
 from secrun.sim.primitives import (
@@ -27,7 +28,8 @@ from secrun.sim.primitives.cartesian import ANGULAR_LIMITS, LINEAR_LIMITS, Carte
 from secrun.sim.primitives.move import POSITION_TOLERANCE
 from secrun.sim.primitives.positions import FINGER_HALF_THICKNESS, GRASP_DEPTH, yaw_of
 from secrun.sim.primitives.shapes import period_dmp, rollout, template
-from secrun.sim.scene import build_scene, settle
+from secrun.sim.scene import BuiltScene, build_scene, settle
+from secrun.sim.sensing import Sensing
 from secrun.spec import (
     PRIMITIVE_NAMES,
     Action,
@@ -315,7 +317,7 @@ def test_line_move_is_jerk_limited_and_reaches_the_target() -> None:
 def test_orientation_is_interpolated_with_the_position() -> None:
     start_pos, start_rot = np.array([0.5, 0.0, 0.2]), tcp_down(0.0)
     goal_pos, goal_rot = np.array([0.5, 0.1, 0.2]), tcp_down(np.radians(60))
-    line = CartesianLine(start_pos, start_rot, goal_pos, goal_rot, 0.01)
+    line = CartesianLine(start_pos, start_rot, goal_pos, goal_rot, CONTROL_PERIOD)
     progress, angles = [], []
     while not line.finished:
         pos, rot = line.step()
@@ -324,7 +326,7 @@ def test_orientation_is_interpolated_with_the_position() -> None:
         assert rot[:, 2] == pytest.approx([0, 0, -1], abs=1e-9)
     assert angles[-1] == pytest.approx(1.0, abs=1e-6)
     assert np.array(angles) == pytest.approx(np.array(progress), abs=0.02), "time-synchronised: in step"
-    assert np.abs(np.diff(angles)).max() * np.radians(60) / 0.01 <= ANGULAR_LIMITS[0] * 1.001
+    assert np.abs(np.diff(angles)).max() * np.radians(60) / CONTROL_PERIOD <= ANGULAR_LIMITS[0] * 1.001
 
 
 def test_unreachable_target_fails_before_motion() -> None:
@@ -402,7 +404,11 @@ def test_exert_on_the_table_reaches_the_force(force: float) -> None:
 
     run_primitives([exert], world.ctx.controller, 10.0, sample)
     assert exert.contact_point is not None  # type: ignore[attr-defined]
-    assert np.mean(measured) == pytest.approx(force, rel=0.2)
+    assert len(measured) >= round(0.4 / world.ctx.dt), "pressed for the last 0.5 s of the 1.5 s"
+    # Measured: the mean is 0.2-0.5 % under the command (3-20 N) and no sample strays more than 0.8 %; the
+    # bounds leave a few times that for other poses and numerics.
+    assert np.mean(measured) == pytest.approx(force, rel=0.02)
+    assert np.abs(np.array(measured) - force).max() <= 0.05 * force, "a steady press, not swings averaged"
 
 
 def test_exert_with_a_saw_motion_strokes_along_x() -> None:
@@ -412,8 +418,14 @@ def test_exert_with_a_saw_motion_strokes_along_x() -> None:
     world.log.clear()
     world.run(world.build(Exert(force=8.0, duration=2.0, motion=motion)))
     tcp = np.array([e["tcp"] for e in world.log])
-    assert np.ptp(tcp[:, 0]) == pytest.approx(0.04, abs=0.01)
-    assert np.ptp(tcp[:, 1]) < 0.005
+    reference = np.array([e["reference"] for e in world.log])
+    # The commanded stroke is the amplitude (the learnt period's peak-to-peak is 39.8 mm).
+    assert np.ptp(reference[:, 0]) == pytest.approx(0.04, abs=0.001)
+    # The TCP overshoots each reversal by 2-4 mm (measured 45.8 mm for the 40 mm stroke): at the turn the
+    # joint-space controller lags the reference while the pads drag on the table, so the bound above is
+    # loose on purpose. It never falls short of the stroke.
+    assert 0.04 - 0.002 <= np.ptp(tcp[:, 0]) <= 0.04 + 0.008
+    assert np.ptp(tcp[:, 1]) < 0.003, "a stroke along x only (measured 1.8 mm sideways)"
 
 
 def test_exert_without_contact_fails() -> None:
@@ -428,7 +440,7 @@ def test_exert_without_contact_fails() -> None:
 
 @pytest.mark.parametrize("shape", [Shape.CIRCLE, Shape.SAW, Shape.CHOP])
 def test_learnt_shape_reproduces_its_template(shape: Shape) -> None:
-    dt, duration, amplitude = 0.01, 1.5, 0.04
+    dt, duration, amplitude = CONTROL_PERIOD, 1.5, 0.04
     dmp = period_dmp(shape, amplitude, duration, dt)
     _, raw = dmp.open_loop()
     assert raw[0] == pytest.approx(raw[-1], abs=1e-3), "the learnt period ends where it starts by itself"
@@ -472,23 +484,40 @@ def test_shaped_move_checks_its_path_before_motion() -> None:
 SCENED = [p for p in ACTION_FILES if (SCENES / p.name).is_file()]
 
 
-def scene_context(name: str, seed: int | None = None) -> tuple[Action, PrimitiveContext]:
+def scene_built(name: str, seed: int | None = None) -> tuple[Action, BuiltScene, PrimitiveContext]:
+    """An action, its scene (randomised variant ``seed``, or the nominal one) built and settled, and the
+    primitives' context in it."""
     action = load_action(ACTIONS / f"{name}.yaml")
     rng = None if seed is None else np.random.default_rng(seed)
     built = build_scene(load_scene_file(SCENES / f"{name}.yaml"), action, rng)
-    return action, PrimitiveContext.for_scene(built, settle(built), action)
+    return action, built, PrimitiveContext.for_scene(built, settle(built), action)
 
 
-def run_outputs(action: Action, ctx: PrimitiveContext) -> None:
-    for items in action.states.values():
+def scene_context(name: str, seed: int | None = None) -> tuple[Action, PrimitiveContext]:
+    action, _, ctx = scene_built(name, seed)
+    return action, ctx
+
+
+def run_outputs(action: Action, ctx: PrimitiveContext, built: BuiltScene | None = None) -> None:
+    """Runs each state's outputs in turn. Given the scene, checks after each state that the sensors read the
+    chain's next column: the outputs made the change the state exists for."""
+    sensing = None if built is None else Sensing(built, hidden_every=1)  # every read casts its rays
+    columns = action.sec.columns()
+    for i, (state, items) in enumerate(action.states.items()):
         run_primitives([build(primitive_of(item), ctx) for item in items], ctx.controller, 60.0)
+        if sensing is not None:
+            sensed = sensing.sense()
+            assert sensed == columns[i + 1], (
+                f"after {state}'s outputs the relations are {' '.join(v.value for v in sensed)}, "
+                f"the chain's column {i + 2} is {' '.join(v.value for v in columns[i + 1])}"
+            )
     assert [w.number for w in ctx.data.warning] == [0] * len(ctx.data.warning), "MuJoCo warned"
 
 
 @pytest.mark.parametrize("path", SCENED, ids=[p.stem for p in SCENED])
 def test_every_action_runs_its_outputs_in_its_default_scene(path: Path) -> None:
-    action, ctx = scene_context(path.stem)
-    run_outputs(action, ctx)
+    action, built, ctx = scene_built(path.stem)
+    run_outputs(action, ctx, built)
     assert np.linalg.norm(ctx.robot.tcp_pose(ctx.data)[0] - ctx.home_tcp[:3, 3]) < POSITION_TOLERANCE
 
 
@@ -496,8 +525,9 @@ def test_every_action_runs_its_outputs_in_its_default_scene(path: Path) -> None:
 @pytest.mark.parametrize("seed", range(5))
 @pytest.mark.parametrize("path", SCENED, ids=[p.stem for p in SCENED])
 def test_every_action_runs_its_outputs_in_randomised_scenes(path: Path, seed: int) -> None:
-    action, ctx = scene_context(path.stem, seed)
-    run_outputs(action, ctx)
+    action, built, ctx = scene_built(path.stem, seed)
+    run_outputs(action, ctx, built)
+    assert np.linalg.norm(ctx.robot.tcp_pose(ctx.data)[0] - ctx.home_tcp[:3, 3]) < POSITION_TOLERANCE
 
 
 def test_put_on_puts_the_cup_on_the_bucket() -> None:
@@ -574,7 +604,7 @@ def test_public_names_resolve() -> None:
 
 def test_a_dmp_from_free_weights_closes_so_repetitions_chain() -> None:
     weights = ((0.0,) * 5 + (300.0,) * 5, (0.0,) * 10, (50.0, -50.0) * 5)
-    path = rollout(period_dmp(Shape.DMP, 0.0, 1.0, 0.01, weights), 3)
+    path = rollout(period_dmp(Shape.DMP, 0.0, 1.0, CONTROL_PERIOD, weights), 3)
     assert path[0] == pytest.approx(path[-1], abs=1e-12)
     assert np.linalg.norm(np.diff(path, axis=0), axis=1).max() < 0.01, "no jump between repetitions"
     assert np.ptp(path[:, 0]) > 0.01, "the weights shape the path"
