@@ -270,3 +270,60 @@ def test_position_sensor_is_proprioception() -> None:
     assert sensing.sense()[R1] is N
     _grasp(built, ctl)
     assert sensing.sense()[R1] is T, "the TCP lies between the open pads, inside the cup's box"
+
+
+def test_a_force_read_every_tick_ends_at_half_its_threshold_and_restarts_after_a_pause() -> None:
+    from secrun.sim.sensing import FORCE_MEMORY, FORCE_RELEASE
+
+    built, ctl = _scene_built("poke")
+    sensing = Sensing(built)
+    threshold = built.action.thresholds.force
+    box = built.objects[Role.OBJ1]
+    gripper = built.model.body("gripper")
+    ctl.set_gripper(0.0)
+    ctl.run(0.3)
+    top = box.position(built.data)
+    top[2] = box.top_z(built.data) + 0.02  # the fingertips are 2 cm below the TCP
+    _move_tcp(built, ctl, top + [0, 0, 0.05])
+    _move_tcp(built, ctl, top + [0, 0, 0.003], duration=0.8)
+    _move_tcp(built, ctl, top - [0, 0, 0.001], duration=0.5)  # about 6 N: pressing
+
+    def push() -> float:
+        """The box's push up on the hand [N], from the wrist sensor without the gripper's weight."""
+        force, _ = built.robot.wrist_wrench(built.data)
+        rot = built.data.site("wrist_ft").xmat.reshape(3, 3)
+        return float((-rot @ force - gripper.subtreemass[0] * built.model.opt.gravity)[2])
+
+    assert sensing.sense()[R1] is T and push() > 2 * threshold
+    # Ease off slowly, sensing every tick, until the box pushes back with 3/4 of the threshold.
+    q0 = ctl.q_ref.copy()
+    q1 = built.ik.solve(top, tcp_down(), q_init=q0)
+    n = round(1.0 / ctl.control_period)
+    for i in range(1, n + 1):
+        ctl.set_reference(q0 + i / n * (q1 - q0))
+        ctl.tick()
+        assert sensing.sense()[R1] is T, f"released at {push():.2f} N, above half the {threshold} N threshold"
+        if push() < 0.75 * threshold:
+            break
+    assert FORCE_RELEASE * threshold < push() < 0.75 * threshold
+    for _ in range(round(0.2 / ctl.control_period)):  # held there, read every tick: the push goes on
+        ctl.tick()
+        assert sensing.sense()[R1] is T
+    assert Sensing(built).sense()[R1] is N, "a push starting now must reach the threshold"
+    ctl.run(2 * FORCE_MEMORY)  # no reads for a while: the filter forgets, the push starts afresh
+    assert FORCE_RELEASE * threshold < push() < threshold
+    assert sensing.sense()[R1] is N
+
+
+def test_reset_rays_brings_the_next_ray_check_forward() -> None:
+    built, ctl = _scene_built("uncover")
+    sensing = Sensing(built, hidden_every=10**6)  # one ray check, on the first call, then none
+    assert sensing.sense()[R6] is A and sensing.hidden[2], "the block under the cover"
+    at = _grasp(built, ctl)
+    ctl.set_gripper(0.0)
+    ctl.run(0.5)
+    _move_tcp(built, ctl, at + [0, 0, 0.10])
+    assert sensing.sense()[R6] is A, "no ray check since the cover was lifted"
+    sensing.reset_rays()
+    assert sensing.sense()[R6] is T and not sensing.hidden[2], "seen again, on the table"
+    assert sensing.sense()[R6] is T
