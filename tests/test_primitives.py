@@ -608,3 +608,31 @@ def test_a_dmp_from_free_weights_closes_so_repetitions_chain() -> None:
     assert path[0] == pytest.approx(path[-1], abs=1e-12)
     assert np.linalg.norm(np.diff(path, axis=0), axis=1).max() < 0.01, "no jump between repetitions"
     assert np.ptp(path[:, 0]) > 0.01, "the weights shape the path"
+
+
+@pytest.mark.parametrize("period", [0.01, CONTROL_PERIOD])
+def test_hand_and_exert_do_not_depend_on_the_control_tick(period: float) -> None:
+    """Stall speed, hold times and the exert force filter are in seconds: a 10 ms tick behaves as 20 ms."""
+    world = make_world(cube())
+    ctx = world.ctx
+    ctx.controller, ctx.dt = Controller(ctx.robot, ctx.data, control_period=period), period
+    world.run(world.build(Open(), Move(to=Position(at="obj1"))))
+    # The pads close on the 4 cm box and stop: stalled, not timed out (measured 0.11 s at 10 ms, 0.14 s
+    # at 20 ms; the rest is HOLD_TIME rounded up to whole ticks).
+    closing = world.run(world.build(Close()))
+    assert ctx.robot.opening(ctx.data) == pytest.approx(2 * BOX_HALF[1], abs=0.001)
+    assert closing <= 0.2, f"the close took {closing:.2f} s: the stall was not seen"
+    world.run(world.build(Open(), Move(to=Position(at="obj1", height=0.08)), Close()))
+    world.run(world.build(Move(to=Position(over="goal", height=0.06))))
+    exert = build(Exert(force=10.0, duration=1.5, approach_speed=0.03), ctx)
+    mass = float(ctx.model.body("gripper").subtreemass[0])
+    measured: list[float] = []
+
+    def sample(prim: SimPrimitive) -> None:
+        if isinstance(prim, ExertPrimitive) and prim.pressing_time > 1.0:
+            measured.append(float(wrist_force(ctx, mass)[2]))
+
+    run_primitives([exert], ctx.controller, 10.0, sample)
+    assert len(measured) >= round(0.4 / period)
+    assert np.mean(measured) == pytest.approx(10.0, rel=0.02)
+    assert np.abs(np.array(measured) - 10.0).max() <= 0.5, "a steady press at either tick"
