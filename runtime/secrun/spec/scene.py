@@ -15,6 +15,10 @@ height]``, a sphere ``[diameter]``); positions are world ``[x, y]`` on the table
 named by ``rests_on``; angles are in degrees. Objects stand upright on whatever is below them, so no height is
 written. The checks a schema cannot express (a size with the wrong number of values for its shape, a
 ``held`` object that is not the tool, ...) are :func:`check_scene`'s, each located in the file.
+
+An object's ``name`` names its MuJoCo body and geoms (and ``<name>_free``, ``<name>_wall_0``, ...), so it
+must not be a name the robot scene already uses (``gripper``, ``base``, ``link_3``, ``table``, ...): the
+scene builder, which knows the robot's model, rejects one with a located ``reserved-name`` error.
 """
 
 from __future__ import annotations
