@@ -8,9 +8,9 @@ interleaved so machine noise hits both alike:
 * ``mj_step``: one physics step of the very same model and state.
 
 A control tick is ``Controller.steps_per_tick`` physics steps (20 of 1 ms) and one ``sense()``, so the last
-column, sense / (steps per tick × mj_step), is what sensing adds to the physics of a run. One extra row puts
-the open hand around put_on's cup (the pads 2 mm from it: the exact-distance path), and one row shows a ray
-check alone (``hidden_every=1``).
+column, sense / tick physics = sense / (steps per tick × mj_step), is what sensing adds to the physics of a
+run. One extra row puts the open hand around put_on's cup (the pads 2 mm from it: the exact-distance path),
+and one row shows a ray check alone (``hidden_every=1``).
 
     python bench/sensing.py [--batch 200] [--repeat 15]
 """
@@ -89,7 +89,7 @@ def main() -> None:
         "mj_step µs",
         "sense / mj_step",
         "steps / tick",
-        "sense / (steps × mj_step)",
+        "sense / tick physics",
     )
     for column in columns:
         table.add_column(column, justify="left" if column == "scene" else "right")
