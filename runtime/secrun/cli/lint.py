@@ -9,7 +9,8 @@ import argparse
 import json
 import sys
 
-from secrun.spec.lint import action_files, lint_file
+from secrun.spec import lint_file
+from secrun.spec.library import action_files
 
 UNREADABLE = "unreadable"
 
