@@ -24,7 +24,8 @@ unbound read A.
 Cost: touching flags come from MuJoCo contact sensors the scene builder adds (one per role pair and pad ×
 role, evaluated in C inside ``mj_step``), read as one slice of ``sensordata``; no Python loop over
 ``data.contact``. Exact distances (``mj_geomDistance``) only for pairs whose bounding boxes come within the
-margin without touching; the ray casts that decide hiddenness run every ``hidden_every`` ticks.
+margin without touching; the ray casts that decide hiddenness (:mod:`secrun.sim.visibility`) run every
+``hidden_every`` ticks.
 """
 
 from __future__ import annotations
@@ -37,7 +38,8 @@ import numpy as np
 from secrun.exceptions import SecrunError
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import GRIPPER_MAX_OPENING, LEFT_TOUCH, RIGHT_TOUCH
-from secrun.sim.scene import CONTENT_GROUP, OBJECT_GROUP, BuiltScene
+from secrun.sim.scene import BuiltScene
+from secrun.sim.visibility import Visibility
 from secrun.spec import PAIRS, RelationType, RelationValue, Role, Sensor, Thresholds, pair_label
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
@@ -45,12 +47,6 @@ ROLES: tuple[Role, ...] = (Role.TOOL, Role.OBJ1, Role.OBJ2, Role.PLACE)
 _INDEX = {role: i for i, role in enumerate(ROLES)}
 #: Role indices of the six pairs, row order R1..R6.
 PAIR_INDEX = np.array([(_INDEX[a], _INDEX[b]) for a, b in PAIRS])
-#: What rays see: objects and content (groups 0, 1); not the robot (groups 2, 3), whose own pose the
-#: robot knows, so its arm passing in front of an object does not make the object absent.
-RAY_GROUPS = np.array([int(g in (OBJECT_GROUP, CONTENT_GROUP)) for g in range(6)], dtype=np.uint8)
-#: An object is seen when at least this fraction of its sample rays reach it. A glimpse under the rim of a
-#: cover being lifted is not yet seeing the object (the uncovering is not done until the rim clears it).
-VISIBLE_FRACTION = 0.5
 #: Low-pass time constant of the wrist force [s], and the fraction of ``force`` below which a push ends.
 FORCE_TIME_CONSTANT = 0.02
 FORCE_RELEASE = 0.5
@@ -58,8 +54,6 @@ FORCE_RELEASE = 0.5
 #: under 1 % of it, so a restart is then exact. It only matters when ``sense()`` is called sporadically
 #: (tests, a paused run); once per control tick (20 ms) the filter runs on while the previous call read.
 FORCE_MEMORY = 5 * FORCE_TIME_CONSTANT
-#: Fraction of the half extents at which an object's sample points sit (inside, so rays meet its surface).
-SAMPLE_SCALE = 0.7
 
 
 class _How(Enum):
@@ -84,6 +78,8 @@ class Sensing:
             (out of view, or another object's geom first).
         hidden_every: ticks (``sense()`` calls) between ray checks; :meth:`reset_rays` brings the next one
             forward.
+        visibility: the ray casts behind ``hidden``, ``ray_owner``, ``ray_blocked`` and ``hidden_every``
+            (:class:`secrun.sim.visibility.Visibility`).
     """
 
     def __init__(
@@ -109,7 +105,6 @@ class Sensing:
         if sensors is None:
             sensors = tuple(s.sensor for s in action.relations.rows()) if action else (Sensor.VISION,) * 6
         self.sensors = sensors
-        self.hidden_every = max(1, hidden_every)
         model = self.model
         used = [role in built.objects and (action is None or action.roles.used(role)) for role in ROLES]
         self.present = np.array(used)
@@ -189,38 +184,11 @@ class Sensing:
         self._gripper = model.body("gripper").id
         self._gripper_mass = float(model.body_subtreemass[self._gripper])
         self._ft_site = model.site("wrist_ft").id
-        # Ray casts: sample points of obj1 and obj2 (the hand, a held tool and the place are the robot's own
-        # or fixed, never absent), which role each ray belongs to, and which role each visible geom shows.
-        # Content is seen exactly when its container is: its surface shows through the container's opening.
-        seen = [
-            (i, self._sample_points(o))
-            for i, o in enumerate(self.objects)
-            if i in (1, 2) and o is not None and o.kind != "content"
-        ]
-        containers = [j for j, c in enumerate(self.objects) if c is not None and c.kind == "container"]
-        self._content_in = {i: containers[0] for i in self.content if containers}
-        self.ray_owner = np.concatenate([np.full(len(p), i) for i, p in seen]) if seen else np.zeros(0, int)
-        self._ray_samples = np.vstack([p for _, p in seen]) if seen else np.zeros((0, 3))
-        self._ray_geom = np.zeros(len(self.ray_owner), dtype=np.int32)
-        self._ray_dist = np.zeros(len(self.ray_owner))
-        self.ray_blocked = np.zeros(len(self.ray_owner), dtype=bool)
-        # A held tool is the robot's, like its arm: it never hides an object (a spoon in the soup).
-        self._ray_exclude = int(tool.body) if tool is not None and self.held else -1
-        self._visual_role = np.full(model.ngeom, -1, dtype=np.int64)
-        for i, obj in enumerate(self.objects):
-            if obj is not None:
-                # A ray meeting the content has reached the inside of its container.
-                self._visual_role[list(obj.visual_geoms)] = self._content_in.get(i, i)
-        self._camera = built.camera
-        aspect = model.vis.global_.offwidth / max(1, model.vis.global_.offheight)
-        half_fovy = np.radians(model.cam_fovy[self._camera]) / 2
-        self._tan_fov = np.array([np.tan(half_fovy) * aspect, np.tan(half_fovy)])
+        # What the camera sees, checked every hidden_every ticks.
+        self.visibility = Visibility(model, built.camera, self.objects, hidden_every)
         self._ticks = 0  # sense() calls so far (never reset: it keys the per-tick caches)
-        self._next_rays = 0  # the call that casts the rays next
         # role -> (the call that read it, time, filtered push, pushing)
         self._force: dict[int, tuple[int, float, float, bool]] = {}
-        self.hidden = np.zeros(4, dtype=bool)
-        self._hidden_flags = [False] * 4
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
 
     def _how(self, row: int, a: int, b: int) -> tuple[_How, int, int]:
@@ -240,22 +208,40 @@ class Sensing:
             how = _How.VISION
         return how, a, b
 
-    # --- one tick -------------------------------------------------------------------------------------
+    # --- what the camera sees (secrun.sim.visibility) ---------------------------------------------------
+
+    @property
+    def hidden(self) -> np.ndarray:
+        return self.visibility.hidden
+
+    @property
+    def ray_owner(self) -> np.ndarray:
+        return self.visibility.ray_owner
+
+    @property
+    def ray_blocked(self) -> np.ndarray:
+        return self.visibility.ray_blocked
+
+    @property
+    def hidden_every(self) -> int:
+        return self.visibility.every
+
+    @hidden_every.setter
+    def hidden_every(self, ticks: int) -> None:
+        self.visibility.every = max(1, ticks)
 
     def reset_rays(self) -> None:
         """Makes the next :meth:`sense` cast the rays, whatever the period: it judges hiddenness afresh
         (the start of a run must be checked on the scene as it is now, not on a ray check of earlier)."""
-        self._next_rays = self._ticks
+        self.visibility.reset()
+
+    # --- one tick -------------------------------------------------------------------------------------
 
     def sense(self, data: mujoco.MjData | None = None) -> tuple[RelationValue, ...]:
         """The six relations R1..R6 now, undebounced (the monitor debounces)."""
         data = self.built.data if data is None else data
-        if self._ticks >= self._next_rays:
-            self.hidden = self._hidden(data)
-            self._hidden_flags = self.hidden.tolist()
-            self._next_rays = self._ticks + self.hidden_every
+        hidden = self.visibility.update(data)
         self._ticks += 1
-        hidden = self._hidden_flags
         contact, pad_contact = self._contacts(data)
         far: np.ndarray | None = None
         out = []
@@ -406,62 +392,6 @@ class Sensing:
             local = data.xmat[obj.body].reshape(3, 3).T @ (data.xpos[volume.body] - data.xpos[obj.body])
             return bool(np.hypot(local[0], local[1]) < obj.inner_radius and abs(local[2]) < obj.half_size[2])
         return False
-
-    # --- hiddenness -----------------------------------------------------------------------------------
-
-    @staticmethod
-    def _sample_points(obj: SceneObject) -> np.ndarray:
-        """Points inside the object, body frame: its centre and 8 points toward its corners / rim."""
-        h = obj.half_size * SAMPLE_SCALE
-        signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)
-        if obj.shape != "box":
-            signs[:, :2] /= np.sqrt(2.0)  # on a circle of the radius, not the bounding box's corners
-        return np.vstack([np.zeros(3), signs * h])
-
-    def _hidden(self, data: mujoco.MjData) -> np.ndarray:
-        """Per role: fewer than VISIBLE_FRACTION of its sample points are in view and not behind another
-        object's geom (one multi-ray for all)."""
-        hidden = np.zeros(4, dtype=bool)
-        if not len(self.ray_owner):
-            return hidden
-        cam_pos = data.cam_xpos[self._camera]
-        cam_rot = data.cam_xmat[self._camera].reshape(3, 3)
-        bodies = self._body[self.ray_owner]
-        points = data.xpos[bodies] + np.einsum(
-            "kij,kj->ki", data.xmat[bodies].reshape(-1, 3, 3), self._ray_samples
-        )
-        rays = points - cam_pos
-        length = np.linalg.norm(rays, axis=1)
-        local = rays @ cam_rot
-        depth = -local[:, 2]
-        in_view = (depth > 0) & (
-            np.abs(local[:, :2]) <= self._tan_fov * np.maximum(depth, 1e-9)[:, None]
-        ).all(1)
-        n = len(points)
-        mujoco.mj_multiRay(
-            self.model,
-            data,
-            cam_pos,
-            (rays / length[:, None]).ravel(),
-            RAY_GROUPS,
-            1,
-            self._ray_exclude,
-            self._ray_geom,
-            self._ray_dist,
-            None,
-            n,
-            float(length.max() + 1.0),
-        )
-        hit = self._ray_geom
-        owner = np.where(hit >= 0, self._visual_role[hit], -1)
-        blocked = (hit >= 0) & (owner != self.ray_owner) & (self._ray_dist < length - 1e-6)
-        self.ray_blocked = ~in_view | blocked
-        for role in (1, 2):
-            mine = self.ray_owner == role
-            hidden[role] = bool(mine.any() and (~self.ray_blocked[mine]).mean() < VISIBLE_FRACTION)
-        for content, container in self._content_in.items():
-            hidden[content] = hidden[container]
-        return hidden
 
 
 def check_first_column(built: BuiltScene, sensing: Sensing | None = None) -> tuple[RelationValue, ...]:
