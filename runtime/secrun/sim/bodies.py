@@ -1,0 +1,373 @@
+"""Building a scene's objects into the robot's ``MjSpec``, and reading them back as SceneObjects.
+
+Solids, thin-walled covers and containers, a held tool between the pads, non-colliding content, the scene
+file's camera, and MuJoCo contact sensors for every pair of roles; after compiling, each bound role becomes
+a :class:`~secrun.sim.objects.SceneObject` (its body, geoms and bounding box).
+
+Contact parameters, and why:
+- Object geoms have ``priority 0``, the pads ``1`` (robot model) and the table top ``-1``: a grasp uses the
+  pad's friction, stiffness and torsional friction (condim 4), and an object sliding on the table uses the
+  object's friction, as written in the scene file (MuJoCo otherwise takes the element-wise maximum).
+- Every object body's origin is the centre of its bounding box, so ``SceneObject.position`` / ``top_z``
+  mean what the primitives take them to mean, also for covers, containers and the table top.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from secrun.sim.layout import Placement, half_extents
+from secrun.sim.objects import SceneObject
+from secrun.sim.robot import BASE_BODY, CAMERA, HOME_KEY
+from secrun.spec import Role
+from secrun.spec.scene import ObjectShape, ObjectSpec, Scene
+
+GEOM = mujoco.mjtGeom
+#: The table's body and top geom in the robot scene.
+TABLE_BODY, TABLE_TOP = "table", "table_top"
+#: Name of the camera a scene file defines (the robot scene's own is ``scene_camera``).
+SCENE_FILE_CAMERA = "scene_file_camera"
+#: Wall segments of a cover or container (a 12-gon is round enough for a pad or a spoon).
+WALL_SEGMENTS = 12
+#: Geom group of objects (what the camera's ray casts see; the robot's geoms are in groups 2 and 3).
+OBJECT_GROUP = 0
+#: Content volumes are drawn but never collide.
+CONTENT_GROUP = 1
+#: Contact parameters of a held tool: the pads' (robots/kuka_lwr4/lwr4.xml, class "pad").
+HELD_SOLREF = (0.004, 1.0)
+HELD_SOLIMP = (0.95, 0.99, 0.001, 0.5, 2.0)
+
+
+def _yaw_quat(yaw: float) -> list[float]:
+    return [float(np.cos(yaw / 2)), 0.0, 0.0, float(np.sin(yaw / 2))]
+
+
+def place_robot(spec: mujoco.MjSpec, scene: Scene) -> None:
+    base = spec.body(BASE_BODY)
+    base.pos = list(scene.robot.pos)
+    base.quat = _yaw_quat(np.radians(scene.robot.yaw))
+
+
+def prepare_table(spec: mujoco.MjSpec) -> np.ndarray:
+    """Move the table body's origin to the centre of its top (geoms kept in place); returns its half size."""
+    table = spec.body(TABLE_BODY)
+    top = spec.geom(TABLE_TOP)
+    centre = np.array(top.pos, dtype=float)
+    table.pos = list(np.array(table.pos) + centre)
+    for geom in table.geoms:
+        geom.pos = list(np.array(geom.pos) - centre)
+    top.priority = -1  # objects' own friction governs how they slide on it
+    return np.array(top.size, dtype=float)
+
+
+def home_tcp(spec: mujoco.MjSpec) -> tuple[np.ndarray, np.ndarray]:
+    """The TCP pose at ``home`` of the robot as placed in ``spec`` (compiled on a copy)."""
+    model = spec.copy().compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, HOME_KEY))
+    mujoco.mj_kinematics(model, data)
+    site = model.site("tcp").id
+    return data.site_xpos[site].copy(), data.site_xmat[site].reshape(3, 3).copy()
+
+
+def _geom_kwargs(obj: ObjectSpec) -> dict:
+    kwargs = {
+        "group": OBJECT_GROUP,
+        "priority": 0,
+        "friction": [obj.friction, 0.005, 0.0001],
+        "rgba": list(obj.rgba),
+    }
+    if obj.held:
+        # A held tool ties with the pads (priority 1) and shares their stiff contact, so the grip keeps the
+        # pad's friction and stiffness, while against objects its own (low) friction wins: a knife slides.
+        kwargs.update(priority=1, condim=4, solref=list(HELD_SOLREF), solimp=list(HELD_SOLIMP))
+    return kwargs
+
+
+def free_joint(name: str) -> str:
+    """The name of a movable object's free joint."""
+    return f"{name}_free"
+
+
+def shell_names(name: str, closed_top: bool) -> list[str]:
+    """The geom names of a cover's or container's shell: its top (or floor), then its wall segments."""
+    return [f"{name}_{'top' if closed_top else 'floor'}"] + [f"{name}_wall_{i}" for i in range(WALL_SEGMENTS)]
+
+
+def _shell(
+    body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...], closed_top: bool
+) -> list[mujoco.MjsGeom]:
+    """A thin-walled cylinder (cover: closed top, container: closed bottom) centred on the body origin."""
+    radius, half_h, wall = size[0] / 2, size[1] / 2, obj.wall
+    kwargs = _geom_kwargs(obj)
+    cap_z = half_h - wall / 2 if closed_top else -half_h + wall / 2
+    cap_name, *wall_names = shell_names(obj.name, closed_top)
+    geoms = [
+        body.add_geom(
+            name=cap_name,
+            type=GEOM.mjGEOM_CYLINDER,
+            size=[radius, wall / 2, 0],
+            pos=[0, 0, cap_z],
+            **kwargs,
+        )
+    ]
+    wall_half_h = half_h - wall / 2
+    wall_z = -wall / 2 if closed_top else wall / 2
+    half_width = radius * np.tan(np.pi / WALL_SEGMENTS)
+    for i, wall_name in enumerate(wall_names):
+        angle = 2 * np.pi * i / WALL_SEGMENTS
+        r = radius - wall / 2
+        geoms.append(
+            body.add_geom(
+                name=wall_name,
+                type=GEOM.mjGEOM_BOX,
+                size=[wall / 2, half_width, wall_half_h],
+                pos=[r * np.cos(angle), r * np.sin(angle), wall_z],
+                quat=_yaw_quat(angle),
+                **kwargs,
+            )
+        )
+    return geoms
+
+
+def _volume(geom: mujoco.MjsGeom) -> float:
+    s = geom.size
+    if geom.type == GEOM.mjGEOM_BOX:
+        return 8 * s[0] * s[1] * s[2]
+    if geom.type == GEOM.mjGEOM_CYLINDER:
+        return np.pi * s[0] ** 2 * 2 * s[1]
+    return 4 / 3 * np.pi * s[0] ** 3
+
+
+def _solid(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> list[mujoco.MjsGeom]:
+    kwargs = _geom_kwargs(obj)
+    if obj.shape is ObjectShape.BOX:
+        return [body.add_geom(name=obj.name, type=GEOM.mjGEOM_BOX, size=[v / 2 for v in size], **kwargs)]
+    if obj.shape is ObjectShape.CYLINDER:
+        return [
+            body.add_geom(
+                name=obj.name, type=GEOM.mjGEOM_CYLINDER, size=[size[0] / 2, size[1] / 2, 0], **kwargs
+            )
+        ]
+    if obj.shape is ObjectShape.SPHERE:
+        return [body.add_geom(name=obj.name, type=GEOM.mjGEOM_SPHERE, size=[size[0] / 2, 0, 0], **kwargs)]
+    return _shell(body, obj, size, closed_top=obj.shape is ObjectShape.COVER)
+
+
+def _fill(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> None:
+    geoms = _solid(body, obj, size)
+    # The scene file gives the mass; spread it over the geoms by volume (exact for non-overlapping walls).
+    density = obj.mass / sum(_volume(g) for g in geoms)
+    for geom in geoms:
+        geom.density = density
+
+
+def add_object(
+    spec: mujoco.MjSpec, obj: ObjectSpec, size: tuple[float, ...], at: Placement, rest_z: float
+) -> None:
+    half = half_extents(obj, size)
+    body = spec.worldbody.add_body(name=obj.name, pos=[at.x, at.y, rest_z + half[2]], quat=_yaw_quat(at.yaw))
+    if not obj.fixed:
+        body.add_freejoint(name=free_joint(obj.name))
+    _fill(body, obj, size)
+
+
+def add_held_tool(
+    spec: mujoco.MjSpec, obj: ObjectSpec, size: tuple[float, ...], tcp: tuple[np.ndarray, np.ndarray]
+) -> None:
+    """The tool upright between the pads: its top ``grip`` above the TCP, along the approach axis."""
+    half = half_extents(obj, size)
+    pos, rot = tcp
+    approach = rot[:, 2]
+    centre = pos + approach * (half[2] - obj.grip)
+    # Tool axes: x along the TCP's x, y along the finger stroke, z up (against the approach).
+    frame = np.column_stack((rot[:, 0], -rot[:, 1], -approach))
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, frame.flatten())
+    body = spec.worldbody.add_body(name=obj.name, pos=list(centre), quat=list(quat))
+    body.add_freejoint(name=free_joint(obj.name))
+    _fill(body, obj, size)
+
+
+def add_content(spec: mujoco.MjSpec, obj: ObjectSpec, container: ObjectSpec, size: tuple[float, ...]) -> None:
+    """A non-colliding cylinder filling the container's inside to ``fill`` of its depth, moving with it."""
+    radius = size[0] / 2 - container.wall - 0.001
+    depth = size[1] - container.wall
+    height = obj.fill * depth
+    floor_z = -size[1] / 2 + container.wall
+    body = spec.body(container.name).add_body(name=obj.name, pos=[0, 0, floor_z + height / 2])
+    geom = body.add_geom(
+        name=obj.name,
+        type=GEOM.mjGEOM_CYLINDER,
+        size=[radius, height / 2, 0],
+        contype=0,
+        conaffinity=0,
+        group=CONTENT_GROUP,
+        rgba=list(obj.rgba),
+    )
+    geom.density = obj.mass / _volume(geom)
+
+
+#: Name of the contact sensor that counts contacts between a role's object (or a pad) and another role's.
+CONTACT_SENSOR = "secrun_contact_{first}_{second}"
+
+
+def _contact_sides(
+    bound: dict[Role, ObjectSpec],
+) -> list[tuple[str, Role, mujoco.mjtObj, str, mujoco.mjtObj, str]]:
+    """(first, second, objtype 1, name 1, objtype 2, name 2) of every sensed contact pair."""
+    obj = mujoco.mjtObj
+    sides: dict[Role, tuple[mujoco.mjtObj, str]] = {}
+    for role, spec_ in bound.items():
+        if spec_.shape is ObjectShape.HAND:
+            sides[role] = (obj.mjOBJ_XBODY, "gripper")  # the gripper's subtree: palm, fingers and pads
+        elif spec_.shape is ObjectShape.TABLE:
+            sides[role] = (obj.mjOBJ_BODY, TABLE_BODY)
+        elif spec_.shape is not ObjectShape.CONTENT:
+            sides[role] = (obj.mjOBJ_BODY, spec_.name)
+    out = []
+    roles = list(sides)
+    for i, a in enumerate(roles):
+        for b in roles[i + 1 :]:
+            out.append((a.value, b, *sides[a], *sides[b]))
+    hand = bound.get(Role.TOOL)
+    if hand is not None and hand.shape is ObjectShape.HAND:
+        for pad in ("left_pad", "right_pad"):
+            out += [(pad, b, obj.mjOBJ_GEOM, pad, *sides[b]) for b in roles if b is not Role.TOOL]
+    return out
+
+
+def add_contact_sensors(spec: mujoco.MjSpec, bound: dict[Role, ObjectSpec]) -> None:
+    """MuJoCo contact sensors (data "found") for every pair of roles and every pad × role.
+
+    They are evaluated in C inside ``mj_step``, so sensing reads touching flags from ``sensordata`` instead
+    of scanning ``data.contact`` in Python.
+    """
+    for first, second, type1, name1, type2, name2 in _contact_sides(bound):
+        sensor = spec.add_sensor(
+            name=CONTACT_SENSOR.format(first=first, second=second.value), type=mujoco.mjtSensor.mjSENS_CONTACT
+        )
+        sensor.objtype, sensor.objname, sensor.reftype, sensor.refname = type1, name1, type2, name2
+        sensor.intprm = [1, 0, 1]  # data = found, no reduction, one slot: the number of matching contacts
+
+
+def contact_sensor_addresses(
+    model: mujoco.MjModel, bound: dict[Role, ObjectSpec]
+) -> dict[tuple[str, Role], int]:
+    out = {}
+    for first, second, *_ in _contact_sides(bound):
+        sensor = model.sensor(CONTACT_SENSOR.format(first=first, second=second.value))
+        out[(first, second)] = int(model.sensor_adr[sensor.id])
+    return out
+
+
+def add_camera(spec: mujoco.MjSpec, scene: Scene) -> str:
+    if scene.camera is None:
+        return CAMERA
+    pos, lookat = np.array(scene.camera.pos), np.array(scene.camera.lookat)
+    back = pos - lookat
+    if np.linalg.norm(back) < 1e-6:
+        raise scene.error(
+            ("camera", "lookat"), "bad-value", "camera.lookat: the camera cannot look at itself"
+        )
+    z = back / np.linalg.norm(back)
+    x = np.cross([0.0, 0.0, 1.0], z)
+    if np.linalg.norm(x) < 1e-6:
+        x = np.array([0.0, 1.0, 0.0])  # looking straight down: image x along world y
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, np.column_stack((x, y, z)).flatten())
+    spec.worldbody.add_camera(name=SCENE_FILE_CAMERA, pos=list(pos), quat=list(quat), fovy=scene.camera.fovy)
+    return SCENE_FILE_CAMERA
+
+
+def scene_object(
+    model: mujoco.MjModel, role: Role, obj: ObjectSpec, size: tuple[float, ...], table_half: np.ndarray
+) -> SceneObject:
+    caps = obj.offers()
+    if obj.shape is ObjectShape.HAND:
+        body = model.body("gripper").id
+        geoms = _subtree_geoms(model, body, colliding=True)
+        return SceneObject(
+            role,
+            obj.name,
+            body,
+            geoms,
+            "box",
+            np.array([0.03, 0.075, 0.075]),
+            caps,
+            visual_geoms=_subtree_geoms(model, body, colliding=False),
+            kind=obj.shape.value,
+        )
+    if obj.shape is ObjectShape.TABLE:
+        body = model.body(TABLE_BODY).id
+        top = (model.geom(TABLE_TOP).id,)
+        return SceneObject(
+            role, obj.name, body, top, "box", table_half.copy(), caps, visual_geoms=top, kind=obj.shape.value
+        )
+    body = model.body(obj.name).id
+    own = tuple(int(g) for g in np.flatnonzero(model.geom_bodyid == body))
+    if obj.shape is ObjectShape.CONTENT:
+        half = np.array([model.geom_size[own[0], 0]] * 2 + [model.geom_size[own[0], 1]])
+        return SceneObject(
+            role, obj.name, body, (), "cylinder", half, caps, visual_geoms=own, kind=obj.shape.value
+        )
+    shape = (
+        "box" if obj.shape is ObjectShape.BOX else "sphere" if obj.shape is ObjectShape.SPHERE else "cylinder"
+    )
+    return SceneObject(
+        role,
+        obj.name,
+        body,
+        own,
+        shape,
+        half_extents(obj, size),
+        caps,
+        inner_radius=(size[0] / 2 - obj.wall) if obj.inner_radius is not None else None,
+        held=obj.held,
+        visual_geoms=own,
+        kind=obj.shape.value,
+    )
+
+
+def _subtree_geoms(model: mujoco.MjModel, root: int, colliding: bool) -> tuple[int, ...]:
+    bodies = [b for b in range(model.nbody) if _descends(model, b, root)]
+    mask = np.isin(model.geom_bodyid, bodies)
+    collide = (model.geom_contype != 0) | (model.geom_conaffinity != 0)
+    mask &= collide if colliding else ~collide
+    return tuple(int(g) for g in np.flatnonzero(mask))
+
+
+def _descends(model: mujoco.MjModel, body: int, root: int) -> bool:
+    while body > 0:
+        if body == root:
+            return True
+        body = int(model.body_parentid[body])
+    return body == root
+
+
+__all__ = (
+    "CONTACT_SENSOR",
+    "CONTENT_GROUP",
+    "HELD_SOLIMP",
+    "HELD_SOLREF",
+    "OBJECT_GROUP",
+    "SCENE_FILE_CAMERA",
+    "TABLE_BODY",
+    "TABLE_TOP",
+    "WALL_SEGMENTS",
+    "add_camera",
+    "add_contact_sensors",
+    "add_content",
+    "add_held_tool",
+    "add_object",
+    "contact_sensor_addresses",
+    "free_joint",
+    "home_tcp",
+    "place_robot",
+    "prepare_table",
+    "scene_object",
+    "shell_names",
+)

@@ -1,0 +1,119 @@
+"""Where a scene's objects go: each one's drawn pose and scale, the goal, and the height it rests at.
+
+The scene file gives nominal poses; a ``randomize`` range, drawn with the run's generator, offsets them.
+An object that ``rests_on`` another takes its offsets from the one below and stands on its top, except a
+cover, which stands over it on the same surface.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from secrun.sim.robot import TABLE_TOP_Z
+from secrun.spec import Role
+from secrun.spec.scene import ObjectShape, ObjectSpec, Scene, Variation
+
+#: Clearance a cover needs around the object it stands over [m].
+COVER_CLEARANCE = 0.002
+
+
+@dataclass(frozen=True)
+class Placement:
+    """An object's drawn pose and scale: the scene file's pose plus the randomised offsets."""
+
+    x: float
+    y: float
+    yaw: float  # [rad]
+    scale: float
+
+
+def _uniform(rng: np.random.Generator | None, bounds: tuple[float, float] | None, default: float) -> float:
+    if rng is None or bounds is None:
+        return default
+    return float(rng.uniform(bounds[0], bounds[1]))
+
+
+def draw(scene: Scene, rng: np.random.Generator | None) -> dict[Role, Placement]:
+    """The pose and scale of each placed object (nominal without ``rng``), in a fixed draw order."""
+    out = {}
+    for role, obj in scene.objects.bound().items():
+        variation = scene.randomize.of(role.value) or Variation()
+        dx = _uniform(rng, variation.x, 0.0)
+        dy = _uniform(rng, variation.y, 0.0)
+        dyaw = _uniform(rng, variation.yaw, 0.0)
+        scale = _uniform(rng, variation.size, 1.0)
+        pose = obj.pose
+        x, y, yaw = (pose.pos[0], pose.pos[1], pose.yaw) if pose is not None else (0.0, 0.0, 0.0)
+        out[role] = Placement(x + dx, y + dy, np.radians(yaw + dyaw), scale)
+    for role, obj in scene.objects.bound().items():
+        if obj.pose is not None and obj.pose.rests_on is not None:  # offsets from the object below
+            below, own = out[obj.pose.rests_on], out[role]
+            out[role] = Placement(below.x + own.x, below.y + own.y, own.yaw, own.scale)
+    return out
+
+
+def draw_goal(scene: Scene, rng: np.random.Generator | None) -> np.ndarray | None:
+    if scene.goal is None:
+        return None
+    variation = scene.randomize.goal or Variation()
+    return np.array(
+        [
+            scene.goal[0] + _uniform(rng, variation.x, 0.0),
+            scene.goal[1] + _uniform(rng, variation.y, 0.0),
+            TABLE_TOP_Z,
+        ]
+    )
+
+
+def scaled(obj: ObjectSpec, placement: Placement | None) -> tuple[float, ...]:
+    scale = placement.scale if placement is not None else 1.0
+    return tuple(v * scale for v in obj.size) if obj.size else ()
+
+
+def half_extents(obj: ObjectSpec, size: tuple[float, ...]) -> np.ndarray:
+    """Half extents of the bounding box in the body frame [m]."""
+    if obj.shape is ObjectShape.BOX:
+        return np.array(size) / 2
+    if obj.shape is ObjectShape.SPHERE:
+        return np.full(3, size[0] / 2)
+    return np.array([size[0] / 2, size[0] / 2, size[1] / 2])
+
+
+def rest_heights(scene: Scene, sizes: dict[Role, tuple[float, ...]]) -> dict[Role, float]:
+    """World z of each placed object's bottom: the table, or the top of what it rests on."""
+    bound = scene.objects.bound()
+    out: dict[Role, float] = {}
+    for role, obj in bound.items():
+        if obj.pose is None:
+            continue
+        below = obj.pose.rests_on
+        if below is None:
+            out[role] = TABLE_TOP_Z
+            continue
+        under = half_extents(bound[below], sizes[below])
+        if obj.shape is ObjectShape.COVER:
+            # A cover stands over the object, on the same surface, and must clear it all round.
+            inner = sizes[role][0] / 2 - obj.wall
+            inner_height = sizes[role][1] - obj.wall
+            reach = (
+                float(np.hypot(under[0], under[1]))
+                if bound[below].shape is ObjectShape.BOX
+                else float(under[0])
+            )
+            if inner < reach + COVER_CLEARANCE or inner_height < 2 * under[2] + COVER_CLEARANCE:
+                raise scene.error(
+                    ("objects", role.value, "size"),
+                    "cover-too-small",
+                    f"objects.{role.value}: {obj.name} (inside {2 * inner:.3f} m wide, {inner_height:.3f} m "
+                    f"high) cannot stand over {bound[below].name} ({2 * reach:.3f} m across, "
+                    f"{2 * under[2]:.3f} m high)",
+                )
+            out[role] = TABLE_TOP_Z
+        else:
+            out[role] = TABLE_TOP_Z + 2 * float(under[2])
+    return out
+
+
+__all__ = ("COVER_CLEARANCE", "Placement", "draw", "draw_goal", "half_extents", "rest_heights", "scaled")

@@ -1,0 +1,206 @@
+"""The checks that a scene can serve its action, run before the physics starts.
+
+Every needed role is bound, with the capabilities the action asks for; no object takes a name the robot
+scene, the builder or another object uses; a held tool fits between the open pads; MuJoCo's own refusals
+become a SceneError; every object and the goal lie within the arm's reach. Each is a located error naming
+the scene file's key.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import TYPE_CHECKING
+
+import mujoco
+import numpy as np
+
+from secrun.exceptions import SceneError, SecrunError
+from secrun.sim.bodies import SCENE_FILE_CAMERA, free_joint, shell_names
+from secrun.sim.ik import tcp_down
+from secrun.sim.layout import half_extents
+from secrun.sim.robot import BASE_BODY, GRIPPER_MAX_OPENING, WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
+from secrun.spec import Action, Capability, Role
+from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
+
+if TYPE_CHECKING:
+    from secrun.sim.scene import BuiltScene
+
+
+def check_roles(scene: Scene, action: Action) -> None:
+    bound = scene.objects.bound()
+    for role in Role:
+        if not action.roles.used(role):
+            continue
+        obj = bound.get(role)
+        needs = action.roles.of(role)
+        if obj is None:
+            raise scene.error(
+                ("objects",),
+                "unbound-role",
+                f"objects: {action.name} needs {role.value} ({', '.join(c.value for c in needs)}), "
+                f"but the scene binds only {', '.join(r.value for r in bound) or 'nothing'}",
+                key=True,
+            )
+        offers = obj.offers()
+        missing = [c.value for c in needs if c not in offers and c is not Capability.OBJECT]
+        if missing:
+            raise scene.error(
+                ("objects", role.value),
+                "missing-capability",
+                f"objects.{role.value}: {obj.name} offers {', '.join(c.value for c in offers) or 'nothing'}"
+                f"; {action.name} needs its {role.value} to be {', '.join(missing)}",
+            )
+
+
+#: Body, geom, site and joint names of the robot scene a scene object must not take (MuJoCo names must be
+#: unique, and secrun finds the gripper, the pads, the table top, ... by name).
+_ROBOT_KINDS = {"bodies": "body", "geoms": "geom", "sites": "site", "joints": "joint"}
+#: Names the builder gives elements of its own, by kind: the scene file's camera, and the prefix of the
+#: contact sensors (:data:`CONTACT_SENSOR`).
+_BUILDER_NAMES = {"camera": (SCENE_FILE_CAMERA,)}
+_BUILDER_PREFIX = "secrun_"
+
+
+def check_names(scene: Scene, spec: mujoco.MjSpec, bound: dict[Role, ObjectSpec]) -> None:
+    """Every name the scene's objects give MuJoCo elements is free (checked before anything is added).
+
+    An object named like a robot body (``gripper``, ``link_3``, ``table``), or whose free joint or wall
+    geoms would be (``cup_free``, ``cup_wall_0``, ...), would otherwise make ``MjSpec`` raise a bare
+    ``repeated name`` error, or quietly change what secrun finds by name.
+
+    Raises:
+        SpecError: ``reserved-name`` (a robot scene's or the builder's name) or ``duplicate-name`` (a name
+            another object's parts take), located at ``objects.<role>.name``.
+    """
+    taken: dict[str, str] = {}  # name -> what has it, in words
+    for kinds, kind in _ROBOT_KINDS.items():
+        for element in getattr(spec, kinds):
+            if element.name:
+                taken.setdefault(element.name, f"the robot scene's {kind} {element.name!r}")
+    for kind, names in _BUILDER_NAMES.items():
+        for name in names:
+            taken.setdefault(name, f"the scene builder's {kind} {name!r}")
+    mine: dict[str, str] = {}  # name -> the object part that has it, in words
+    for role, obj in bound.items():
+        parts = _created_names(obj)
+        for part, name in parts.items():
+            if name in taken:
+                code, clash = "reserved-name", f"already {taken[name]}"
+            elif name.startswith(_BUILDER_PREFIX):
+                code, clash = (
+                    "reserved-name",
+                    f"in the builder's own namespace {_BUILDER_PREFIX}* (its sensors)",
+                )
+            elif name in mine:
+                code, clash = "duplicate-name", f"already {mine[name]}"
+            else:
+                continue
+            head = f"{obj.name!r} is" if name == obj.name else f"{obj.name!r} would name its {part} {name!r},"
+            why = "MuJoCo names must be unique" + (
+                ", and secrun finds the robot's parts by name" if code == "reserved-name" else ""
+            )
+            raise scene.error(
+                ("objects", role.value, "name"),
+                code,
+                f"objects.{role.value}.name: {head} {clash} ({why}); call it something else, e.g. "
+                f"{_free_name(obj, role, taken, mine)!r}",
+            )
+        mine |= {name: f"the {part} of {obj.name} ({role.value})" for part, name in parts.items()}
+
+
+def _created_names(obj: ObjectSpec) -> dict[str, str]:
+    """The MuJoCo names building ``obj`` gives, by part in words (as bodies.py names them)."""
+    if obj.shape in BUILTIN_SHAPES:
+        return {}  # the hand and the table are the robot scene's own
+    name = obj.name
+    out = {"body": name}
+    if obj.shape is ObjectShape.CONTENT:
+        return out | {"geom": name}
+    if obj.held or not obj.fixed:
+        out["free joint"] = free_joint(name)
+    if obj.shape in (ObjectShape.COVER, ObjectShape.CONTAINER):
+        cap, *walls = shell_names(name, closed_top=obj.shape is ObjectShape.COVER)
+        out["top geom" if obj.shape is ObjectShape.COVER else "floor geom"] = cap
+        out |= {f"wall geom {i}": wall for i, wall in enumerate(walls)}
+    else:
+        out["geom"] = name
+    return out
+
+
+def _free_name(obj: ObjectSpec, role: Role, taken: dict[str, str], mine: dict[str, str]) -> str:
+    """A name for ``obj`` whose parts are all free, to suggest (``obj1_gripper``, ``obj1_gripper_2``...)."""
+    base = f"{role.value}_{obj.name}"
+    for i in range(1, 100):
+        candidate = base if i == 1 else f"{base}_{i}"
+        names = _created_names(obj.model_copy(update={"name": candidate})).values()
+        if not any(n in taken or n in mine for n in names):
+            return candidate
+    return base
+
+
+def check_held_fits(
+    scene: Scene, bound: dict[Role, ObjectSpec], sizes: dict[Role, tuple[float, ...]]
+) -> None:
+    """A held tool (at its drawn scale) is narrower across the fingers than the gripper opens."""
+    for role, obj in bound.items():
+        if obj.held and half_extents(obj, sizes[role])[1] * 2 >= GRIPPER_MAX_OPENING:
+            raise scene.error(
+                ("objects", role.value, "size"),
+                "too-wide",
+                f"objects.{role.value}: {obj.name} is {2 * half_extents(obj, sizes[role])[1]:.3f} m across "
+                f"the fingers; the gripper opens {GRIPPER_MAX_OPENING} m",
+            )
+
+
+@contextmanager
+def mujoco_rejects(scene: Scene) -> Iterator[None]:
+    """Turns MjSpec's own ValueError (a repeated name, a value it refuses) into a SceneError.
+
+    A SpecError is a ValueError too, and is already located: it passes unchanged.
+    """
+    try:
+        yield
+    except SecrunError:
+        raise
+    except ValueError as err:
+        raise SceneError(f"MuJoCo cannot build the scene of {scene.action}: {err}") from err
+
+
+def check_reach(built: BuiltScene, randomised: bool) -> None:
+    """Every placed object and the goal lie in the table workspace and a top grasp of them is reachable.
+
+    A randomised variant that leaves the workspace is blamed on the ``randomize`` range, not the pose.
+    """
+    scene, data = built.scene, built.data
+    base = built.model.body(BASE_BODY).id
+    base_pos, base_rot = data.xpos[base], data.xmat[base].reshape(3, 3)
+    points: list[tuple[tuple, str, np.ndarray]] = []
+    for role, obj in built.objects.items():
+        if obj.kind in (ObjectShape.HAND.value, ObjectShape.TABLE.value) or obj.held:
+            continue
+        varied = randomised and scene.randomize.of(role.value) is not None
+        where = ("randomize", role.value) if varied else ("objects", role.value, "pose")
+        top = obj.position(data)
+        top[2] = obj.top_z(data)
+        points.append((where, f"{obj.name} ({role.value})", top))
+    if built.goal is not None:
+        varied = randomised and scene.randomize.goal is not None
+        points.append((("randomize", "goal") if varied else ("goal",), "the goal", built.goal))
+    for where, what, point in points:
+        local = base_rot.T @ (point - base_pos)
+        inside = WORKSPACE_X[0] <= local[0] <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= local[1] <= WORKSPACE_Y[1]
+        if not inside or local[2] > WORKSPACE_MAX_HEIGHT:
+            raise scene.error(
+                where,
+                "out-of-reach",
+                f"{what} at ({local[0]:.3f}, {local[1]:.3f}, {local[2]:.3f}) m from the robot base "
+                f"is outside the workspace x {list(WORKSPACE_X)}, y {list(WORKSPACE_Y)}, "
+                f"height <= {WORKSPACE_MAX_HEIGHT} m",
+            )
+        why = built.ik.why_unreachable(point + np.array([0.0, 0.0, 0.1]), tcp_down())
+        if why is not None:
+            raise scene.error(where, "out-of-reach", f"{what}: the hand cannot reach above it: {why}")
+
+
+__all__ = ("check_held_fits", "check_names", "check_reach", "check_roles", "mujoco_rejects")
