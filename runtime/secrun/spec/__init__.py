@@ -34,9 +34,9 @@ from secrun.spec.scene import (
     RobotBase,
     Scene,
     Variation,
-    check_scene,
     load_scene_file,
 )
+from secrun.spec.scene_checks import check_scene
 from secrun.spec.source import Document, load_file, load_text
 from secrun.spec.validate import validate
 from secrun.spec.vocabulary import (

@@ -14,7 +14,8 @@ Sizes are full extents in metres (a box ``[x, y, z]``, a cylinder, cover or cont
 height]``, a sphere ``[diameter]``); positions are world ``[x, y]`` on the table, or offsets from the object
 named by ``rests_on``; angles are in degrees. Objects stand upright on whatever is below them, so no height is
 written. The checks a schema cannot express (a size with the wrong number of values for its shape, a
-``held`` object that is not the tool, ...) are :func:`check_scene`'s, each located in the file.
+``held`` object that is not the tool, ...) are :func:`secrun.spec.scene_checks.check_scene`'s, each located
+in the file.
 
 An object's ``name`` names its MuJoCo body and geoms (and ``<name>_free``, ``<name>_wall_0``, ...), so it
 must not be a name the robot scene already uses (``gripper``, ``base``, ``link_3``, ``table``, ...): the
@@ -220,221 +221,15 @@ class Scene(Model):
         return SceneError(f"scene {dotted(path)}: {code}: {message}")
 
 
-def check_scene(scene: Scene) -> list[SecrunError]:
-    """What the schema cannot say: sizes per shape, poses, ``rests_on`` / ``in`` / ``held`` references."""
-    out: list[SecrunError] = []
-    bound = scene.objects.bound()
-    names: dict[str, Role] = {}
-    for role, spec in bound.items():
-        at = ("objects", role.value)
-        if spec.name in names:
-            out.append(
-                scene.error(
-                    (*at, "name"),
-                    "duplicate-name",
-                    f"{role.value} and {names[spec.name].value} are both named {spec.name!r}",
-                )
-            )
-        names.setdefault(spec.name, role)
-        out += _check_object(scene, role, spec, at, bound)
-    for role in bound:
-        variation = scene.randomize.of(role.value)
-        spec = bound[role]
-        if variation is not None and (spec.shape in BUILTIN_SHAPES or spec.held):
-            out.append(
-                scene.error(
-                    ("randomize", role.value),
-                    "not-randomisable",
-                    f"randomize.{role.value}: {spec.name} ({'held' if spec.held else spec.shape.value}) "
-                    "has no pose of its own to vary",
-                )
-            )
-    for role in Role:
-        if scene.randomize.of(role.value) is not None and role not in bound:
-            out.append(
-                scene.error(
-                    ("randomize", role.value),
-                    "unbound-role",
-                    f"randomize.{role.value}: no object is bound to {role.value}",
-                    key=True,
-                )
-            )
-    if scene.randomize.goal is not None and scene.goal is None:
-        out.append(
-            scene.error(("randomize", "goal"), "no-goal", "randomize.goal: the scene has no goal", key=True)
-        )
-    out += _check_ranges(scene)
-    return sorted(out, key=lambda e: (getattr(e, "line", 0), getattr(e, "col", 0)))
-
-
-def _check_object(
-    scene: Scene, role: Role, spec: ObjectSpec, at: KeyPath, bound: dict[Role, ObjectSpec]
-) -> list[SecrunError]:
-    out: list[SecrunError] = []
-    where = dotted(at)
-    shape = spec.shape
-    if shape in BUILTIN_SHAPES or shape is ObjectShape.CONTENT:
-        for key in ("size", "pose"):
-            if getattr(spec, key) is not None:
-                out.append(
-                    scene.error(
-                        (*at, key),
-                        "not-applicable",
-                        f"{where}.{key}: a {shape.value} takes no {key}",
-                        key=True,
-                    )
-                )
-    else:
-        expected = SIZE_VALUES[shape]
-        if spec.size is None:
-            out.append(
-                scene.error(at, "missing-key", f"{where}: a {shape.value} needs size {SIZE_WORDS[shape]}")
-            )
-        elif len(spec.size) != expected:
-            out.append(
-                scene.error(
-                    (*at, "size"),
-                    "bad-length",
-                    f"{where}.size: a {shape.value} takes {expected} value(s) "
-                    f"{SIZE_WORDS[shape]}, got {len(spec.size)}",
-                )
-            )
-        if spec.pose is None and not spec.held:
-            out.append(
-                scene.error(
-                    at,
-                    "missing-key",
-                    f"{where}: required key 'pose' is missing "
-                    "(only the hand, the table, content and a held tool have none)",
-                )
-            )
-    if shape is ObjectShape.HAND and role is not Role.TOOL:
-        out.append(scene.error((*at, "shape"), "bad-role", f"{where}: the hand can only play the tool"))
-    if shape is ObjectShape.TABLE and role is not Role.PLACE:
-        out.append(scene.error((*at, "shape"), "bad-role", f"{where}: the table can only play the place"))
-    if spec.held:
-        if role is not Role.TOOL:
-            out.append(
-                scene.error((*at, "held"), "bad-role", f"{where}.held: only the tool can start in the hand")
-            )
-        if shape not in (ObjectShape.BOX, ObjectShape.CYLINDER):
-            out.append(
-                scene.error(
-                    (*at, "shape"),
-                    "bad-shape",
-                    f"{where}: a held tool is a box or cylinder the pads grip, not a {shape.value}",
-                )
-            )
-        if spec.pose is not None:
-            out.append(
-                scene.error(
-                    (*at, "pose"),
-                    "not-applicable",
-                    f"{where}.pose: a held tool starts in the hand; it has no pose",
-                    key=True,
-                )
-            )
-    if shape is ObjectShape.CONTENT:
-        container = bound.get(spec.inside) if spec.inside else None
-        if spec.inside is None:
-            out.append(
-                scene.error(at, "missing-key", f"{where}: content needs 'in': the container role it fills")
-            )
-        elif container is None or container.shape is not ObjectShape.CONTAINER:
-            what = "is unbound" if container is None else f"is a {container.shape.value}"
-            out.append(
-                scene.error(
-                    (*at, "in"),
-                    "bad-container",
-                    f"{where}.in: {spec.inside.value} {what}; content fills a container",
-                )
-            )
-    elif spec.inside is not None:
-        out.append(
-            scene.error(
-                (*at, "in"), "not-applicable", f"{where}.in: only content lies in a container", key=True
-            )
-        )
-    if spec.pose is not None and spec.pose.rests_on is not None:
-        below = bound.get(spec.pose.rests_on)
-        if spec.pose.rests_on is role:
-            out.append(
-                scene.error(
-                    (*at, "pose", "rests_on"),
-                    "bad-value",
-                    f"{where}.pose.rests_on: an object cannot rest on itself",
-                )
-            )
-        elif (
-            below is None or below.shape in BUILTIN_SHAPES or below.shape is ObjectShape.CONTENT or below.held
-        ):
-            what = "is unbound" if below is None else f"is {below.name}, which has no top to rest on"
-            out.append(
-                scene.error(
-                    (*at, "pose", "rests_on"),
-                    "bad-support",
-                    f"{where}.pose.rests_on: {spec.pose.rests_on.value} {what}",
-                )
-            )
-        elif below.pose is not None and below.pose.rests_on is not None:
-            out.append(
-                scene.error(
-                    (*at, "pose", "rests_on"),
-                    "bad-support",
-                    f"{where}.pose.rests_on: {spec.pose.rests_on.value} itself rests on another object; "
-                    "stack at most two high",
-                )
-            )
-    if spec.inner_radius is not None and spec.inner_radius <= 0.0:
-        out.append(
-            scene.error(
-                (*at, "wall"),
-                "bad-value",
-                f"{where}.wall: {spec.wall} m walls leave no inside in a {spec.size[0]} m diameter",
-            )
-        )
-    return out
-
-
-def _check_ranges(scene: Scene) -> list[SecrunError]:
-    out: list[SecrunError] = []
-    for target in ("tool", "obj1", "obj2", "place", "goal"):
-        variation = scene.randomize.of(target)
-        if variation is None:
-            continue
-        for key in ("x", "y", "yaw", "size"):
-            bounds = getattr(variation, key)
-            if bounds is not None and bounds[0] > bounds[1]:
-                out.append(
-                    scene.error(
-                        ("randomize", target, key),
-                        "bad-range",
-                        f"randomize.{target}.{key}: [{bounds[0]}, {bounds[1]}] has low > high",
-                    )
-                )
-        if variation.size is not None and variation.size[0] <= 0.0:
-            out.append(
-                scene.error(
-                    ("randomize", target, "size"),
-                    "bad-range",
-                    f"randomize.{target}.size: factors must be > 0, got {variation.size[0]}",
-                )
-            )
-        if target == "goal" and (variation.yaw is not None or variation.size is not None):
-            out.append(
-                scene.error(
-                    ("randomize", "goal"), "not-applicable", "randomize.goal: a point varies only in x and y"
-                )
-            )
-    return out
-
-
 def load_scene_file(path: str | Path) -> Scene:
-    """Load and validate a scene file, with the checks of :func:`check_scene`.
+    """Load and validate a scene file, with the checks of :func:`secrun.spec.scene_checks.check_scene`.
 
     Raises:
         SpecError: the first problem found, located in the file (``file:line:col: code: message``).
     """
+    # Imported here: the checks read this module's models, so a module-level import would be a cycle.
+    from secrun.spec.scene_checks import check_scene
+
     doc = load_file(path)
     scene = validate(doc, Scene)
     scene._source = doc
@@ -454,6 +249,5 @@ __all__ = (
     "RobotBase",
     "Scene",
     "Variation",
-    "check_scene",
     "load_scene_file",
 )
