@@ -18,8 +18,9 @@ import yaml
 
 from secrun.exceptions import SecrunError, SpecError
 from secrun.paths import ACTIONS, SCENES, SCHEMAS
+from secrun.sim.precondition import check_first_column
 from secrun.sim.scene import BuiltScene, build_scene, scene_action, settle
-from secrun.sim.sensing import Sensing, check_first_column
+from secrun.sim.sensing import Sensing
 from secrun.spec import RelationValue, Role, load_scene_file, schema
 
 SCENE_FILES = sorted(SCENES.glob("*.yaml"))

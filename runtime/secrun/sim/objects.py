@@ -60,3 +60,18 @@ class SceneObject:
     def bottom_z(self, data: mujoco.MjData) -> float:
         """World height of its bottom [m]."""
         return float(data.xpos[self.body][2] - self.half_size[2])
+
+    def tip(self, data: mujoco.MjData) -> np.ndarray:
+        """The bottom centre in its own frame, in world coordinates [m]: a held tool's tip (it hangs
+        upright from the pads)."""
+        down = np.array([0.0, 0.0, -self.half_size[2]])
+        return data.xpos[self.body] + data.xmat[self.body].reshape(3, 3) @ down
+
+    def contains(self, data: mujoco.MjData, point: np.ndarray, grow: float = 0.0) -> bool:
+        """``point`` (world) lies inside its box, or its upright cylinder for any other shape, grown by
+        ``grow`` [m] on every side."""
+        local = data.xmat[self.body].reshape(3, 3).T @ (point - data.xpos[self.body])
+        if self.shape == "box":
+            return bool((np.abs(local) <= self.half_size + grow).all())
+        radial = np.hypot(local[0], local[1])
+        return bool(radial <= self.half_size[0] + grow and abs(local[2]) <= self.half_size[2] + grow)

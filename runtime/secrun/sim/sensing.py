@@ -35,12 +35,11 @@ from enum import Enum
 import mujoco
 import numpy as np
 
-from secrun.exceptions import SecrunError
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import GRIPPER_MAX_OPENING, LEFT_TOUCH, RIGHT_TOUCH
 from secrun.sim.scene import BuiltScene
 from secrun.sim.visibility import Visibility
-from secrun.spec import PAIRS, RelationType, RelationValue, Role, Sensor, Thresholds, pair_label
+from secrun.spec import PAIRS, RelationValue, Role, Sensor, Thresholds
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
 ROLES: tuple[Role, ...] = (Role.TOOL, Role.OBJ1, Role.OBJ2, Role.PLACE)
@@ -257,9 +256,8 @@ class Sensing:
             elif how is _How.CONTENT:
                 value = self._content_relation(data, a, b)
             elif how is _How.POSITION:
-                value = self._inside(
-                    data, self.objects[b], self._working_point(data), self.thresholds.contact_margin
-                )
+                obj, margin = self.objects[b], self.thresholds.contact_margin
+                value = obj is not None and obj.contains(data, self.working_point(data), margin)
             else:  # vision, or force gated by vision
                 value = bool(contact[a, b])
                 if not value and a in self._members and b in self._members:
@@ -335,7 +333,7 @@ class Sensing:
         else:
             obj = self.objects[role]
             assert obj is not None
-            axis = self._working_point(data) - obj.position(data)
+            axis = self.working_point(data) - obj.position(data)
             norm = np.linalg.norm(axis)
             axis = axis / norm if norm > 1e-9 else np.array([0.0, 0.0, 1.0])
         return self._latch(role, data.time, float(f_env @ axis))
@@ -361,80 +359,23 @@ class Sensing:
         self._force[role] = (call, now, filtered, on)
         return on
 
-    def _working_point(self, data: mujoco.MjData) -> np.ndarray:
-        """The TCP, or a held tool's tip (the bottom centre of the tool upright in the hand)."""
+    def working_point(self, data: mujoco.MjData) -> np.ndarray:
+        """The TCP, or a held tool's tip: what the position relation and the traces follow [m]."""
         tool = self.objects[0]
         if tool is not None and self.held:
-            return data.xpos[tool.body] + data.xmat[tool.body].reshape(3, 3) @ np.array(
-                [0, 0, -tool.half_size[2]]
-            )
+            return tool.tip(data)
         return data.site_xpos[self.robot.tcp_site].copy()
-
-    @staticmethod
-    def _inside(data: mujoco.MjData, obj: SceneObject | None, point: np.ndarray, grow: float = 0.0) -> bool:
-        if obj is None:
-            return False
-        local = data.xmat[obj.body].reshape(3, 3).T @ (point - data.xpos[obj.body])
-        if obj.shape == "box":
-            return bool((np.abs(local) <= obj.half_size + grow).all())
-        return bool(
-            np.hypot(local[0], local[1]) <= obj.half_size[0] + grow
-            and abs(local[2]) <= obj.half_size[2] + grow
-        )
 
     def _content_relation(self, data: mujoco.MjData, a: int, b: int) -> bool:
         content, other = (a, b) if a in self.content else (b, a)
         volume, obj = self.objects[content], self.objects[other]
         assert volume is not None and obj is not None
         if other == 0:
-            return self._inside(data, volume, self._working_point(data))
+            return volume.contains(data, self.working_point(data))
         if obj.kind == "container" and obj.inner_radius is not None:
             local = data.xmat[obj.body].reshape(3, 3).T @ (data.xpos[volume.body] - data.xpos[obj.body])
             return bool(np.hypot(local[0], local[1]) < obj.inner_radius and abs(local[2]) < obj.half_size[2])
         return False
 
 
-def check_first_column(built: BuiltScene, sensing: Sensing | None = None) -> tuple[RelationValue, ...]:
-    """Sense once (after :func:`secrun.sim.scene.settle`) and check the action's first column holds.
-
-    Returns:
-        The sensed relations.
-
-    Raises:
-        SpecError: located at the scene file's object entry, naming each watched relation that differs.
-        SecrunError: the scene was built without an action.
-    """
-    action = built.action
-    if action is None:
-        raise SecrunError("check_first_column needs a scene built for an action")
-    sensing = sensing or Sensing(built)
-    sensing.reset_rays()  # the start must be judged on the scene as it is now
-    sensed = sensing.sense(built.data)
-    expected = action.sec.columns()[0]
-    wrong = [
-        row
-        for row, spec in enumerate(action.relations.rows())
-        if spec.type is not RelationType.DONT_CARE and sensed[row] is not expected[row]
-    ]
-    if wrong:
-        row = wrong[0]
-        roles = [r for r in PAIRS[row] if r is not Role.TOOL and r is not Role.PLACE] or [PAIRS[row][0]]
-        words = "; ".join(
-            f"{pair_label(r)} reads {sensed[r].value}, S1 expects {expected[r].value} ({_names(built, r)})"
-            for r in wrong
-        )
-        raise built.scene.error(
-            ("objects", roles[0].value),
-            "precondition",
-            f"the scene does not match the first column of {action.name}: {words}",
-        )
-    return sensed
-
-
-def _names(built: BuiltScene, row: int) -> str:
-    a, b = PAIRS[row]
-    name = {role: obj.name for role, obj in built.objects.items()}
-    return f"{name.get(a, 'unbound')} and {name.get(b, 'unbound')}"
-
-
-__all__ = ("PAIR_INDEX", "ROLES", "Sensing", "check_first_column")
+__all__ = ("PAIR_INDEX", "ROLES", "Sensing")

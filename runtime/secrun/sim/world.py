@@ -21,10 +21,10 @@ import numpy as np
 from secrun.exceptions import SceneError
 from secrun.fsm.world import Progress, Relations
 from secrun.sim.controller import Controller
+from secrun.sim.precondition import check_first_column
 from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build
-from secrun.sim.primitives.positions import held_tool, tool_tip_offset
 from secrun.sim.scene import BuiltScene, settle
-from secrun.sim.sensing import Sensing, check_first_column
+from secrun.sim.sensing import Sensing
 from secrun.spec import Primitive
 
 
@@ -113,12 +113,10 @@ class MujocoWorld:
 
     def tool_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """The working point now: position [m] and quaternion (w, x, y, z) — the TCP, or a held tool's tip."""
-        pos, rot = self.built.robot.tcp_pose(self.data)
-        tool = held_tool(self.ctx)
-        if tool is not None:
-            pos = pos + rot @ tool_tip_offset(self.ctx, tool)
+        # The very point the position relation follows, in the TCP's orientation (a held tool hangs in it).
+        _, rot = self.built.robot.tcp_pose(self.data)
         mujoco.mju_mat2Quat(self._quat, rot.reshape(9))
-        return pos, self._quat.copy()
+        return self.sensing.working_point(self.data), self._quat.copy()
 
     def _start_next(self) -> None:
         self._running = None
