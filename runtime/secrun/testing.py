@@ -136,11 +136,11 @@ class ScriptedWorld:
         scripts: per-state scripts, ``{state_index: [segments of attempt 1, of attempt 2, ...]}``; the
             segments' clock starts when the state's outputs are started.
         initial: the relations before any script plays (per-state mode; default: the first column).
-        chain: the outputs of each state, to tell which state a ``start`` is for (per-state mode).
         durations: seconds per primitive: one number, or a mapping by label (``"move(lifted)"``) or by
             kind (``"move"``); unlisted primitives take :data:`DEFAULT_DURATION`.
         failing: primitive labels that raise :class:`PrimitiveError` when they begin, with the message.
         dt: the control period [s].
+        names: noun phrases for the roles in failure sentences (``{"obj1": "the cup"}``).
     """
 
     def __init__(
@@ -149,10 +149,10 @@ class ScriptedWorld:
         *,
         scripts: Mapping[int, Sequence[Sequence[Segment]]] | None = None,
         initial: RelationsLike | None = None,
-        chain: Sequence[Sequence[Primitive]] = (),
         durations: float | Mapping[str, float] = DEFAULT_DURATION,
         failing: Mapping[str, str] | None = None,
         dt: float = DEFAULT_DT,
+        names: Mapping[str, str] | None = None,
     ) -> None:
         if (timeline is None) == (scripts is None):
             raise SecrunError("give a ScriptedWorld exactly one of a timeline or per-state scripts")
@@ -162,13 +162,12 @@ class ScriptedWorld:
         self._ticks = 0
         self._timeline = _Clip(timeline) if timeline is not None else None
         self._scripts = {i: [_Clip(a) for a in attempts] for i, attempts in (scripts or {}).items()}
-        self._chain = [tuple(c) for c in chain]
+        self._names = dict(names or {})
         self._durations = durations
         self._failing = dict(failing or {})
         self._shown: Relations | None = relations(initial) if initial is not None else None
         self._clip: _Clip | None = None
         self._clip_t0 = 0.0
-        self._state = -1
         self._attempts: dict[int, int] = {}
         self._queue: list[tuple[str, int]] = []  # (label, ticks) of the outputs being run
         self._index = 0
@@ -188,6 +187,7 @@ class ScriptedWorld:
         durations: float | Mapping[str, float] = DEFAULT_DURATION,
         failing: Mapping[str, str] | None = None,
         dt: float = DEFAULT_DT,
+        names: Mapping[str, str] | None = None,
     ) -> ScriptedWorld:
         """A world that follows the SEC: when Y(i) finishes, the relations become column i+1.
 
@@ -201,10 +201,10 @@ class ScriptedWorld:
         return cls(
             scripts={**nominal, **(scripts or {})},
             initial=initial if initial is not None else cols[0],
-            chain=machine.outputs,
             durations=durations,
             failing=failing,
             dt=dt,
+            names=names,
         )
 
     @classmethod
@@ -255,19 +255,21 @@ class ScriptedWorld:
             )
         return self._shown
 
-    def start(self, outputs: Sequence[Primitive]) -> None:
+    @property
+    def names(self) -> Mapping[str, str]:
+        return self._names
+
+    def start(self, outputs: Sequence[Primitive], state: int | None = None) -> None:
         outputs = tuple(outputs)
         self._queue = [(p.label, _ticks(p, self._durations, self._dt)) for p in outputs]
         self._index = 0
         self._elapsed = 0
-        state = self._state_of(outputs) if outputs else None
         self.starts.append((self.time, state, tuple(label for label, _ in self._queue)))
         if state is None or self._timeline is not None:
             return
         self.sense()  # freeze what the previous script showed, for states without a script
         attempt = self._attempts.get(state, 0)
         self._attempts[state] = attempt + 1
-        self._state = state
         clips = self._scripts.get(state)
         self._clip = clips[min(attempt, len(clips) - 1)] if clips else None
         self._clip_t0 = self.time
@@ -284,11 +286,3 @@ class ScriptedWorld:
                 self._elapsed = 0
         running = self._queue[self._index][0] if self._index < len(self._queue) else None
         return Progress(running, self._index)
-
-    def _state_of(self, outputs: tuple[Primitive, ...]) -> int | None:
-        """Which state these outputs belong to: the same object first, else equal outputs nearest ahead."""
-        for i, chain in enumerate(self._chain):
-            if chain is outputs:
-                return i
-        ahead = [self._state + 1, self._state] + list(range(len(self._chain)))
-        return next((i for i in ahead if 0 <= i < len(self._chain) and self._chain[i] == outputs), None)

@@ -7,6 +7,7 @@ Runs against the :class:`World` protocol, so the same machine drives MuJoCo (``s
 from secrun.fsm.events import Event, EventKind, Listener
 from secrun.fsm.executor import Outcome, execute
 from secrun.fsm.failure import Failure, FailureKind, Mismatch
+from secrun.fsm.hooks import Execution, Hook, ListenerHook
 from secrun.fsm.machine import Machine, check_machine, compile_action, compile_file
 from secrun.fsm.monitor import Monitor
 from secrun.fsm.world import Progress, Relations, World
@@ -14,9 +15,12 @@ from secrun.fsm.world import Progress, Relations, World
 __all__ = (
     "Event",
     "EventKind",
+    "Execution",
     "Failure",
     "FailureKind",
+    "Hook",
     "Listener",
+    "ListenerHook",
     "Machine",
     "Mismatch",
     "Monitor",

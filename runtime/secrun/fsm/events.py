@@ -14,17 +14,22 @@ class EventKind(str, Enum):
     """What happened."""
 
     START = "start"
-    """The execution began; ``data`` holds the action's name and its state names."""
+    """The execution began; ``data`` holds the action's name, its state names and its chain (``columns``:
+    one six-letter string per state, ``types`` and ``sensors`` per row)."""
     RELATIONS = "relations"
     """A debounced relation changed; ``data["rows"]`` lists the rows that changed."""
     TRANSITION = "transition"
     """The machine moved on; ``data`` holds ``from`` and ``to`` state names and the rows that changed."""
     PRIMITIVE_START = "primitive_start"
-    """A primitive began; ``data["primitive"]`` is its label."""
+    """A primitive began; ``data["primitive"]`` is its label, ``data["index"]`` its place in the state's
+    outputs (0-based)."""
     PRIMITIVE_END = "primitive_end"
     """A primitive ended (finished, or was cut short by a transition); ``data["primitive"]``."""
     RETRY = "retry"
     """After a postcondition failure the state's outputs run again; ``data["attempt"]`` counts from 1."""
+    FAULT = "fault"
+    """A fault injected on purpose began (``data["phase"]`` ``onset``) or ended (``clear``); ``data`` holds
+    its ``name``, ``params``, ``target`` in words and the ``onset`` time [s]."""
     FAILURE = "failure"
     """The execution failed; ``data`` is the failure's ``as_dict()``."""
     END = "end"

@@ -14,21 +14,27 @@ on entering a state, ``world.start(f2(state))`` → ``world.step()``. The lifecy
 3. **Finish.** Reaching the final state is success. With ``finish=True`` (the default) the outputs still
    running when it is reached (``move(home)`` after the ``ungrasp`` that made the transition) play to
    their end while the monitor keeps watching: undoing the final column then is still a failure.
+
+Hooks (:mod:`secrun.fsm.hooks`) see this lifecycle: S1 is entered at the start, before its precondition
+is checked, so a fault at the very start breaks the precondition (a ``precondition`` failure), while one
+a moment later breaks the chain.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 from secrun.exceptions import PrimitiveError
 from secrun.fsm.events import Event, EventKind, Listener
 from secrun.fsm.failure import Failure
+from secrun.fsm.hooks import Hook, as_hooks
 from secrun.fsm.machine import Machine
 from secrun.fsm.monitor import Monitor
 from secrun.fsm.world import World
+from secrun.spec import RelationValue
 
 
 @dataclass(frozen=True)
@@ -69,56 +75,89 @@ class Outcome:
 
 
 class _Run:
-    """The state of one execution; :func:`execute` is its only user."""
+    """The state of one execution (an :class:`~secrun.fsm.hooks.Execution` for hooks); :func:`execute` is
+    its only user."""
 
     def __init__(
         self,
         machine: Machine,
         world: World,
-        listener: Listener | None,
+        hooks: tuple[Hook, ...],
         retry: int,
         max_time: float | None,
         names: Mapping[str, str] | None,
         finish: bool,
     ) -> None:
-        self.machine, self.world, self.listener = machine, world, listener
+        self.machine, self.world, self.hooks = machine, world, hooks
         self.retry, self.finish = retry, finish
-        self.monitor = Monitor(machine, names)
+        self.monitor = Monitor(machine, {**(getattr(world, "names", None) or {}), **(names or {})})
         self.t0 = world.time
         self.deadline = self.t0 + max_time if max_time is not None else math.inf
         self.state = 0
         self.visited = [machine.states[0]]
         self.events = 0
         self.retries = 0
+        self.raw: tuple[RelationValue, ...] | None = None
         self.primitive: str | None = None  # running now
         self.last_primitive: str | None = None  # the last one that ran in this state
 
+    # -- what hooks read (secrun.fsm.hooks.Execution) -------------------------------------------------
+
+    @property
+    def time(self) -> float:
+        return self.world.time
+
+    @property
+    def relations(self) -> tuple[RelationValue | None, ...]:
+        return self.monitor.values
+
     def emit(self, kind: EventKind, data: dict[str, Any]) -> None:
         self.events += 1
-        if self.listener is not None:
-            self.listener(
-                Event(kind, self.world.time, self.machine.states[self.state], self.monitor.values, data)
-            )
+        if self.hooks:
+            event = Event(kind, self.world.time, self.machine.states[self.state], self.monitor.values, data)
+            for hook in self.hooks:
+                hook.on_event(event)
+
+    # -- the loop's parts -----------------------------------------------------------------------------
+
+    def enter(self, state: int, attempt: int = 0) -> None:
+        """The machine is in ``state`` now: the hooks hear it before its outputs start."""
+        self.state = state
+        for hook in self.hooks:
+            hook.on_state(state, self.machine.states[state], attempt)
 
     def sense(self) -> tuple[int, ...]:
-        changed = self.monitor.observe(self.world.sense())
+        self.raw = raw = self.world.sense()
+        changed = self.monitor.observe(raw)
         if changed:
             self.emit(EventKind.RELATIONS, {"rows": list(changed)})
         return changed
 
-    def start(self, outputs: tuple) -> None:
+    def start(self, state: int) -> None:
         self.end_primitive()
         self.last_primitive = None
-        self.world.start(outputs)
+        self.world.start(self.machine.f2(state), state)
+
+    def tick(self) -> Any:
+        """One world step between the hooks' before_tick and after_tick; returns the world's progress."""
+        hooks = self.hooks
+        for hook in hooks:
+            hook.before_tick()
+        progress = self.world.step()
+        for hook in hooks:
+            hook.after_tick()
+        return progress
 
     def step(self) -> bool:
         """One world tick; True when the outputs of the last ``start`` have all finished."""
-        progress = self.world.step()
+        progress = self.tick()
         if progress.primitive != self.primitive:
             self.end_primitive()
             if progress.primitive is not None:
                 self.primitive = self.last_primitive = progress.primitive
-                self.emit(EventKind.PRIMITIVE_START, {"primitive": progress.primitive})
+                self.emit(
+                    EventKind.PRIMITIVE_START, {"primitive": progress.primitive, "index": progress.index}
+                )
         return progress.primitive is None
 
     def end_primitive(self) -> None:
@@ -142,6 +181,8 @@ class _Run:
             self.retries,
         )
         self.emit(EventKind.END, result.as_dict())
+        for hook in self.hooks:
+            hook.on_end(result)
         return result
 
     def precondition(self) -> Failure | None:
@@ -149,18 +190,21 @@ class _Run:
         machine, monitor, world = self.machine, self.monitor, self.world
         # Long enough for the debounce to settle, and for objects to come to rest (the settle window).
         window = max(machine.settle, (machine.debounce + 1) * world.dt)
-        world.start(())
+        world.start((), None)
         while True:
             self.sense()
             if monitor.ready and machine.matches(0, monitor.values):
                 return None
             if world.time - self.t0 >= window:
                 return monitor.precondition(world.time)
-            world.step()
+            self.tick()
 
     def run(self) -> Outcome:
         machine, monitor, world = self.machine, self.monitor, self.world
-        self.emit(EventKind.START, {"action": machine.name, "states": list(machine.states)})
+        self.emit(EventKind.START, _start_data(machine))
+        for hook in self.hooks:
+            hook.on_start(self)
+        self.enter(0)
         try:
             failure = self.precondition()
             if failure is None:
@@ -172,7 +216,7 @@ class _Run:
     def chain(self) -> Failure | None:
         machine, monitor, world = self.machine, self.monitor, self.world
         last, settle, timeouts = machine.last, machine.settle, machine.timeouts
-        self.start(machine.f2(0))
+        self.start(0)
         entered = world.time
         finished_at: float | None = None
         attempts = 0
@@ -193,16 +237,16 @@ class _Run:
                             "rows": list(machine.changes(state)),
                         },
                     )
-                    self.state = nxt
                     self.visited.append(machine.states[nxt])
+                    self.enter(nxt)
                     entered, finished_at, attempts = world.time, None, 0
                     if nxt == last:
                         if not self.finish or self.primitive is None:
-                            self.start(machine.f2(nxt))
+                            self.start(nxt)
                             return None
                         finishing = True
                     else:
-                        self.start(machine.f2(nxt))
+                        self.start(nxt)
             now = world.time
             state = self.state
             if finished_at is not None and now - finished_at > settle:
@@ -211,7 +255,8 @@ class _Run:
                 attempts += 1
                 self.retries += 1
                 self.emit(EventKind.RETRY, {"attempt": attempts, "primitive": self.last_primitive})
-                self.start(machine.f2(state))
+                self.enter(state, attempts)
+                self.start(state)
                 finished_at = None
             if now - entered > timeouts[state]:
                 return monitor.timeout(state, now, self.primitive, timeouts[state])
@@ -224,11 +269,23 @@ class _Run:
                     finished_at = world.time
 
 
+def _start_data(machine: Machine) -> dict[str, Any]:
+    """The START event's data: the action and its chain, so a trace can be read without the action file."""
+    return {
+        "action": machine.name,
+        "states": list(machine.states),
+        "columns": ["".join(v.value for v in column) for column in machine.columns],
+        "types": [t.value for t in machine.types],
+        "sensors": [s.value for s in machine.sensors],
+    }
+
+
 def execute(
     machine: Machine,
     world: World,
     *,
     listener: Listener | None = None,
+    hooks: Sequence[Hook] = (),
     retry: int | None = None,
     max_time: float | None = None,
     names: Mapping[str, str] | None = None,
@@ -240,14 +297,25 @@ def execute(
         machine: the compiled action (:func:`secrun.fsm.compile_action`).
         world: anything with the :class:`secrun.fsm.World` protocol.
         listener: called with every :class:`Event`, in order (traces, live views).
+        hooks: lifecycle participants (:class:`secrun.fsm.hooks.Hook`: fault injectors, viewers), called
+            after the listener.
         retry: re-runs of a state's outputs after a postcondition failure; default the action's ``retry``.
         max_time: stop with a timeout after this much world time [s]; default no limit beyond the
             per-state timeouts.
-        names: noun phrases for the roles in failure sentences, e.g. ``{"obj1": "the cup"}``.
+        names: noun phrases for the roles in failure sentences, e.g. ``{"obj1": "the cup"}``, over the
+            world's own ``names``.
         finish: let the outputs still running when the final state is reached play to their end.
 
     Returns:
         The outcome; a failure is a value, not an exception (only a world's own bugs raise).
     """
-    run = _Run(machine, world, listener, machine.retry if retry is None else retry, max_time, names, finish)
+    run = _Run(
+        machine,
+        world,
+        as_hooks(listener, hooks),
+        machine.retry if retry is None else retry,
+        max_time,
+        names,
+        finish,
+    )
     return run.run()

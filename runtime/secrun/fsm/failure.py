@@ -188,12 +188,13 @@ def describe(
             "set the scene up as column S1 describes."
         )
     if kind in (FailureKind.CONSTANT_VIOLATION, FailureKind.UNEXPECTED_CHANGE):
-        m = mismatches[0]
         what = "must stay" if kind is FailureKind.CONSTANT_VIOLATION else "the chain expects"
-        return (
-            f"{during}{m.label} became {m.observed_text} ({m.sensor.value}) but {what} "
-            f"{m.expected_text}: {likely_cause(m, names)}."
+        changes = " and ".join(
+            f"{m.label} became {m.observed_text} ({m.sensor.value}) but {what} {m.expected_text}"
+            for m in mismatches
         )
+        causes = "; ".join(dict.fromkeys(likely_cause(m, names) for m in mismatches))
+        return f"{during}{changes}: {causes}."
     if kind is FailureKind.POSTCONDITION:
         after = f"after {primitive} finished" if primitive else "after the outputs finished"
         causes = "; ".join(stall_cause(m, names) for m in mismatches)

@@ -103,20 +103,27 @@ class Monitor:
     # -- the failures found from the relations alone -------------------------------------------------------
 
     def violation(self, state: int, time: float, primitive: str | None) -> Failure | None:
-        """A constant violation or unexpected change in ``state`` given the current values, or None."""
+        """A constant violation or unexpected change in ``state`` given the current values, or None.
+
+        Every row at fault at this moment is named: all the broken constant rows (a constant violation),
+        else all the variable rows outside column i and column i+1 (an unexpected change).
+        """
         values = self._values
-        for r, value in self._constants:
-            if values[r] is not None and values[r] is not value:
-                return self._failure(
-                    FailureKind.CONSTANT_VIOLATION, state, time, primitive, (self._mismatch(r, (value,)),)
-                )
-        for r, allowed in self._allowed[state]:
-            if values[r] is not None and values[r] not in allowed:
-                cols = self.machine.columns
-                expected = (cols[state][r], cols[min(state + 1, self.machine.last)][r])
-                return self._failure(
-                    FailureKind.UNEXPECTED_CHANGE, state, time, primitive, (self._mismatch(r, expected),)
-                )
+        broken = tuple(
+            self._mismatch(r, (value,))
+            for r, value in self._constants
+            if values[r] is not None and values[r] is not value
+        )
+        if broken:
+            return self._failure(FailureKind.CONSTANT_VIOLATION, state, time, primitive, broken)
+        cols, last = self.machine.columns, self.machine.last
+        unexpected = tuple(
+            self._mismatch(r, (cols[state][r], cols[min(state + 1, last)][r]))
+            for r, allowed in self._allowed[state]
+            if values[r] is not None and values[r] not in allowed
+        )
+        if unexpected:
+            return self._failure(FailureKind.UNEXPECTED_CHANGE, state, time, primitive, unexpected)
         return None
 
     # -- the failures whose timing the executor decides ----------------------------------------------------

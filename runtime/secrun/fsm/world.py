@@ -4,8 +4,12 @@ The executor loop (DESIGN.md §2) is::
 
     relations = world.sense()      # the six relations R1..R6 now, undebounced
     ... monitor + f1 decide the state ...
-    world.start(outputs)           # on entering a state (or retrying it): begin Y(i), in order
+    world.start(outputs, state)    # on entering state i (or retrying it): begin Y(i), in order
     progress = world.step()        # advance one control tick
+
+``start(outputs, None)`` holds still (the precondition's wait, before any state's outputs run). A world's
+``names`` are the noun phrases failure sentences use for its roles ("the cup"), so every caller of the
+executor words a failure alike.
 
 A world raises :class:`secrun.exceptions.PrimitiveError` from ``start`` or ``step`` when a primitive cannot
 run (unreachable target, joint limit); the executor reports it as a failure of kind ``primitive``.
@@ -13,7 +17,7 @@ run (unreachable target, joint limit); the executor reports it as a failure of k
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
@@ -58,8 +62,9 @@ class World(Protocol):
         """The six relations as the sensors see them now (raw: the monitor debounces)."""
         ...
 
-    def start(self, outputs: Sequence[Primitive]) -> None:
-        """Begin running a state's outputs Y(i), in order, replacing whatever ran before."""
+    def start(self, outputs: Sequence[Primitive], state: int | None = None) -> None:
+        """Begin running the outputs Y(state) of 0-based ``state``, in order, replacing whatever ran before;
+        ``state`` None with no outputs: hold still."""
         ...
 
     def step(self) -> Progress:
@@ -69,4 +74,9 @@ class World(Protocol):
     @property
     def done(self) -> bool:
         """True when the outputs given to the last ``start`` have all finished."""
+        ...
+
+    @property
+    def names(self) -> Mapping[str, str]:
+        """Noun phrases for the roles this world binds, ``{"obj1": "the cup"}`` (may be empty)."""
         ...
