@@ -362,7 +362,8 @@ def test_pick_lifts_the_box_by_friction_and_ungrasp_puts_it_down() -> None:
     assert world.pos(Role.OBJ1)[2] - z0 == pytest.approx(0.15, abs=0.01), "lifted with the hand"
     left, right = ctx.robot.touch(ctx.data)
     assert left > 1.0 and right > 1.0
-    assert ctx.model.neq == 1, "no weld: the finger coupling is the only equality"
+    active = [ctx.model.equality(i).name for i in range(ctx.model.neq) if ctx.data.eq_active[i]]
+    assert active == ["finger_coupling"], "no weld: the finger coupling is the only active equality"
     world.run(world.build(Move(to=Position(onto="goal")), Ungrasp()))
     assert ctx.robot.touch(ctx.data) == (0.0, 0.0)
     world.run(world.build(Move(to=Position(over="goal", height=0.1))))
@@ -371,11 +372,17 @@ def test_pick_lifts_the_box_by_friction_and_ungrasp_puts_it_down() -> None:
     assert box[2] == pytest.approx(BOX_HALF[2], abs=0.002), "standing on the table"
 
 
-def test_grasp_on_nothing_fails() -> None:
+def test_grasp_on_nothing_ends_and_says_so() -> None:
+    """Closing on nothing is not the primitive's error: the grasp ends (quickly), the pads feel nothing,
+    and the tactile relation left at N is the monitor's postcondition failure (seed 002 §III case 2)."""
     world = make_world(cube())
-    prims = world.build(Open(), Move(to=Position(over="goal", height=0.05)), Grasp())
-    with pytest.raises(PrimitiveError, match=r"grasp: closed on nothing: .* no pad touches"):
-        world.run(prims)
+    *moves, grasp = world.build(Open(), Move(to=Position(over="goal", height=0.05)), Grasp())
+    world.run(moves)
+    took = world.run([grasp])
+    assert took < 2.0, f"the grasp gave up after {took:.2f} s"
+    assert grasp.missed.startswith("closed on nothing: the fingers stopped at"), grasp.missed  # type: ignore[attr-defined]
+    assert "no pad touches" in grasp.missed  # type: ignore[attr-defined]
+    assert world.ctx.robot.touch(world.ctx.data) == (0.0, 0.0)
 
 
 @pytest.mark.parametrize("width", [None, 0.06])
@@ -428,11 +435,17 @@ def test_exert_with_a_saw_motion_strokes_along_x() -> None:
     assert np.ptp(tcp[:, 1]) < 0.003, "a stroke along x only (measured 1.8 mm sideways)"
 
 
-def test_exert_without_contact_fails() -> None:
+def test_exert_without_contact_ends_after_its_approach() -> None:
+    """An approach that meets nothing ends after MAX_APPROACH; the monitor judges the relation it missed."""
     world = make_world(cube())
     world.run(world.build(Move(to=Position(over="goal", height=0.1))))
-    with pytest.raises(PrimitiveError, match=r"no contact within 0\.30 m up"):
-        world.run(world.build(Exert(force=5.0, direction="up", approach_speed=0.1)))
+    (exert,) = world.build(Exert(force=5.0, direction="up", approach_speed=0.1))
+    start = world.ctx.robot.tcp_pose(world.ctx.data)[0]
+    world.run([exert])
+    assert exert.missed.startswith("no contact within 0.30 m up"), exert.missed  # type: ignore[attr-defined]
+    assert exert.contact_point is None  # type: ignore[attr-defined]
+    rise = world.ctx.robot.tcp_pose(world.ctx.data)[0][2] - start[2]
+    assert rise == pytest.approx(0.30, abs=0.02), "it went its whole approach, then stopped"
 
 
 # --- shapes -------------------------------------------------------------------------------------------

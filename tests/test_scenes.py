@@ -128,7 +128,8 @@ def test_same_seed_same_scene(path: Path) -> None:
 
 def test_held_tool_is_gripped_by_friction_not_welded() -> None:
     built = _build(SCENES / "stir.yaml")
-    assert built.model.neq == 1, "only the finger coupling: no weld holds the spoon"
+    active = [built.model.equality(i).name for i in range(built.model.neq) if built.data.eq_active[i]]
+    assert active == ["finger_coupling"], "only the finger coupling: no weld holds the spoon"
     settle(built)
     left, right = built.robot.touch(built.data)
     assert left > 5.0 and right > 5.0

@@ -98,7 +98,12 @@ def shell_names(name: str, closed_top: bool) -> list[str]:
 def _shell(
     body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...], closed_top: bool
 ) -> list[mujoco.MjsGeom]:
-    """A thin-walled cylinder (cover: closed top, container: closed bottom) centred on the body origin."""
+    """A thin-walled cylinder (cover: closed top, container: closed bottom) centred on the body origin.
+
+    The walls run the full height; the top (or floor) is a disc inside them, flush with their ends. A disc
+    as wide as the walls would stand out past their flat faces at the polygon's corners, and a pad gripping
+    the wall would then hang the object on that lip instead of holding it by friction.
+    """
     radius, half_h, wall = size[0] / 2, size[1] / 2, obj.wall
     kwargs = _geom_kwargs(obj)
     cap_z = half_h - wall / 2 if closed_top else -half_h + wall / 2
@@ -107,13 +112,11 @@ def _shell(
         body.add_geom(
             name=cap_name,
             type=GEOM.mjGEOM_CYLINDER,
-            size=[radius, wall / 2, 0],
+            size=[radius - wall, wall / 2, 0],
             pos=[0, 0, cap_z],
             **kwargs,
         )
     ]
-    wall_half_h = half_h - wall / 2
-    wall_z = -wall / 2 if closed_top else wall / 2
     half_width = radius * np.tan(np.pi / WALL_SEGMENTS)
     for i, wall_name in enumerate(wall_names):
         angle = 2 * np.pi * i / WALL_SEGMENTS
@@ -122,8 +125,8 @@ def _shell(
             body.add_geom(
                 name=wall_name,
                 type=GEOM.mjGEOM_BOX,
-                size=[wall / 2, half_width, wall_half_h],
-                pos=[r * np.cos(angle), r * np.sin(angle), wall_z],
+                size=[wall / 2, half_width, half_h],
+                pos=[r * np.cos(angle), r * np.sin(angle), 0.0],
                 quat=_yaw_quat(angle),
                 **kwargs,
             )

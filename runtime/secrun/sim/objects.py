@@ -14,6 +14,17 @@ import numpy as np
 from secrun.spec import Capability, Role
 
 
+def geom_boxes(
+    model: mujoco.MjModel, data: mujoco.MjData, geoms: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """World axis-aligned boxes of some geoms: low and high corners, one row per geom [m]."""
+    rot = data.geom_xmat[geoms].reshape(-1, 3, 3)
+    aabb = model.geom_aabb[geoms]
+    centre = data.geom_xpos[geoms] + np.einsum("gij,gj->gi", rot, aabb[:, :3])
+    half = np.einsum("gij,gj->gi", np.abs(rot), aabb[:, 3:])
+    return centre - half, centre + half
+
+
 @dataclass
 class SceneObject:
     """A real object bound to a role.
@@ -66,6 +77,11 @@ class SceneObject:
         upright from the pads)."""
         down = np.array([0.0, 0.0, -self.half_size[2]])
         return data.xpos[self.body] + data.xmat[self.body].reshape(3, 3) @ down
+
+    def box(self, model: mujoco.MjModel, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """The world axis-aligned box around its colliding geoms now: low and high corners [m]."""
+        lo, hi = geom_boxes(model, data, np.array(self.geoms, dtype=int))
+        return lo.min(0), hi.max(0)
 
     def contains(self, data: mujoco.MjData, point: np.ndarray, grow: float = 0.0) -> bool:
         """``point`` (world) lies inside its box, or its upright cylinder for any other shape, grown by

@@ -37,6 +37,7 @@ from secrun.sim.bodies import (
     scene_object,
 )
 from secrun.sim.controller import Controller
+from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
 from secrun.sim.layout import Placement, draw, draw_goal, rest_heights, scaled
 from secrun.sim.objects import SceneObject
@@ -63,6 +64,7 @@ class BuiltScene:
             (:data:`CONTACT_SENSOR`, data "found"), keyed ``(first, second)``: ``first`` a role name
             (``tool``, ``obj1``, ...) or ``left_pad`` / ``right_pad``. A pair without a sensor (an unbound
             role, content, which never collides, or the pads of a held tool) is not a key.
+        fixtures: the inactive pins, joint locks and obstacle faults switch on (:mod:`secrun.sim.fixtures`).
     """
 
     scene: Scene
@@ -78,6 +80,7 @@ class BuiltScene:
     placements: dict[Role, Placement] = field(default_factory=dict)
     gripper_opening: float = 0.09
     contact_sensors: dict[tuple[str, Role], int] = field(default_factory=dict)
+    fixtures: Fixtures | None = None
 
     def held_tool(self) -> SceneObject | None:
         """The tool that starts in the hand, if any."""
@@ -137,6 +140,12 @@ def build_scene(
                 add_content(spec, obj, bound[obj.inside], sizes[obj.inside])
         camera_name = add_camera(spec, scene)
         add_contact_sensors(spec, bound)
+        movable = [
+            obj.name
+            for obj in bound.values()
+            if obj.shape not in BUILTIN_SHAPES and obj.shape is not ObjectShape.CONTENT and not obj.fixed
+        ]
+        add_fixtures(spec, movable)
         model = spec.compile()
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, HOME_KEY))
@@ -157,6 +166,7 @@ def build_scene(
         placements,
         opening,
         contact_sensor_addresses(model, bound),
+        Fixtures.of(model, data),
     )
     tool = built.held_tool()
     if tool is not None:

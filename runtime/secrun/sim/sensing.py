@@ -6,8 +6,9 @@ Each relation is decided by the sensor its action file names:
   role's object. A held tool has no touch sensor of its own (the pads always touch it), so for a held tool
   tactile means its own geoms are in contact.
 - **vision**: the two objects are in contact or closer than ``contact_margin``; **A** when either is hidden
-  from the scene camera: rays from the camera to nine points inside the object (its centre and eight toward
-  its corners or rim) find fewer than half of them in view and not behind another object's geom. The
+  from the scene camera (only vision reads A for a hidden object; touch, force and proprioception do
+  not): rays from the camera to nine points inside the object (its centre and eight toward its corners or
+  rim) find fewer than half of them in view and not behind another object's geom. The
   robot's own geoms and a held tool never block a ray: the robot knows where its arm is, and a grasp must
   not make the grasped object absent. Content is seen exactly when its container is.
 - **force**: the wrist force, with the gripper's own weight removed, pushes back along the pair's axis (up
@@ -35,7 +36,7 @@ from enum import Enum
 import mujoco
 import numpy as np
 
-from secrun.sim.objects import SceneObject
+from secrun.sim.objects import SceneObject, geom_boxes
 from secrun.sim.robot import GRIPPER_MAX_OPENING, LEFT_TOUCH, RIGHT_TOUCH
 from secrun.sim.scene import BuiltScene
 from secrun.sim.visibility import Visibility
@@ -172,7 +173,7 @@ class Sensing:
         place = self.objects[3]
         self._place_box = None
         if place is not None and place.geoms and model.body_dofnum[place.body] == 0 and place.shape == "box":
-            lo, hi = self._boxes(data, self._members[3])
+            lo, hi = geom_boxes(model, data, self._members[3])
             self._place_box = (lo.min(0), hi.max(0))
         self._place_rows = np.flatnonzero(self._pair_b == 3)
         self._place_other = self._pair_a[self._place_rows]
@@ -189,6 +190,8 @@ class Sensing:
         # role -> (the call that read it, time, filtered push, pushing)
         self._force: dict[int, tuple[int, float, float, bool]] = {}
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
+        # Only the camera can fail to see: touch, force and proprioception never read an object absent.
+        self._seen = [sensor is Sensor.VISION for sensor in sensors]
 
     def _how(self, row: int, a: int, b: int) -> tuple[_How, int, int]:
         """How row ``row`` (roles ``a``, ``b``) is decided, fixed for the whole run."""
@@ -241,11 +244,11 @@ class Sensing:
         data = self.built.data if data is None else data
         hidden = self.visibility.update(data)
         self._ticks += 1
-        contact, pad_contact = self._contacts(data)
+        contact, pad_contact = self.contacts(data)
         far: np.ndarray | None = None
         out = []
         for row, (how, a, b) in enumerate(self._plan):
-            if how is _How.ABSENT or hidden[a] or hidden[b]:
+            if how is _How.ABSENT or (self._seen[row] and (hidden[a] or hidden[b])):
                 out.append(A)
                 continue
             if how is _How.PADS:
@@ -269,8 +272,9 @@ class Sensing:
             out.append(T if value else N)
         return tuple(out)
 
-    def _contacts(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
-        """Role × role contact matrix, and pad (left, right) × role contact, from the contact sensors."""
+    def contacts(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """Role × role contact matrix (tool, obj1, obj2, place), and pad (left, right) × role contact, from
+        the contact sensors."""
         found = data.sensordata[self._found_adr] > 0
         contact = np.zeros(16, dtype=bool)
         contact[self._found_flat] = found[self._found_of_flat]
@@ -302,7 +306,7 @@ class Sensing:
         """
         margin = self.thresholds.contact_margin
         if self._boxes_tick != self._ticks:  # every member geom's box, once per tick, in one pass
-            self._lo, self._hi = self._boxes(data, self._all_members)
+            self._lo, self._hi = geom_boxes(self.model, data, self._all_members)
             self._boxes_tick = self._ticks
         ia, ib = self._member_rows[a], self._member_rows[b]
         lo_a, hi_a, lo_b, hi_b = self._lo[ia], self._hi[ia], self._lo[ib], self._hi[ib]
@@ -312,14 +316,6 @@ class Sensing:
             if mujoco.mj_geomDistance(self.model, data, int(ga[i]), int(gb[j]), margin, None) < margin:
                 return True
         return False
-
-    def _boxes(self, data: mujoco.MjData, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """World AABBs (low, high corners) of some geoms."""
-        rot = data.geom_xmat[geoms].reshape(-1, 3, 3)
-        aabb = self.model.geom_aabb[geoms]
-        centre = data.geom_xpos[geoms] + np.einsum("gij,gj->gi", rot, aabb[:, :3])
-        half = np.einsum("gij,gj->gi", np.abs(rot), aabb[:, 3:])
-        return centre - half, centre + half
 
     def _pushes(self, data: mujoco.MjData, role: int) -> bool:
         """The wrist feels the object (or place) pushing back along the pair axis by more than ``force``."""

@@ -65,6 +65,9 @@ class MujocoWorld:
         self._index = 0
         self._running: SimPrimitive | None = None
         self._quat = np.zeros(4)
+        #: The 0-based state whose outputs run now (None while holding still before the run).
+        self.state: int | None = None
+        self._names = {role.value: "the " + obj.name.replace("_", " ") for role, obj in built.objects.items()}
 
     # --- the World protocol -------------------------------------------------------------------------
 
@@ -80,9 +83,15 @@ class MujocoWorld:
     def sense(self) -> Relations:
         return self.sensing.sense(self.data)  # type: ignore[return-value]
 
-    def start(self, outputs: Sequence[Primitive]) -> None:
-        """Begins Y(i): stops the running primitive and queues ``outputs``; the first starts now, so an
+    @property
+    def names(self) -> dict[str, str]:
+        """The scene objects as failure sentences name them: ``{"obj1": "the cup", ...}``."""
+        return self._names
+
+    def start(self, outputs: Sequence[Primitive], state: int | None = None) -> None:
+        """Begins Y(state): stops the running primitive and queues ``outputs``; the first starts now, so an
         unreachable target is reported before any motion."""
+        self.state = state
         self._stop_running()
         self._queue = list(outputs)
         self._index = 0

@@ -36,8 +36,10 @@ class PrimitiveContext:
         home_tcp: the TCP pose at the robot's home keyframe (4x4, world).
         thresholds: the action's sensing thresholds.
         dt: the control period [s].
-        rng: the run's random generator (seeded; for noise and fault injection).
+        rng: the run's random generator (seeded; draws the pose noise).
         positions: the action's named positions (``move: above_obj1`` looks its name up here).
+        pose_noise: standard deviation [m] of the error on every object position a target is resolved
+            from (0: exact; the ``noise`` perturbation sets it), drawn from ``rng``.
     """
 
     model: mujoco.MjModel
@@ -52,6 +54,7 @@ class PrimitiveContext:
     dt: float
     rng: np.random.Generator
     positions: Mapping[str, Position] = field(default_factory=dict)
+    pose_noise: float = 0.0
 
     @classmethod
     def for_scene(

@@ -37,7 +37,8 @@ DIRECTIONS = {
     Direction.PLUS_Y: (0.0, 1.0, 0.0),
     Direction.MINUS_Y: (0.0, -1.0, 0.0),
 }
-#: The guarded approach gives up after this travel without contact [m].
+#: The guarded approach gives up after this travel without contact [m]: the exert then ends, and whether
+#: the tool touches what it should is the monitor's to judge (a postcondition failure), as for a grasp.
 MAX_APPROACH = 0.3
 #: Time constant of the force loop [s]: the integrator gain is 1 / (stiffness · this).
 FORCE_TIME_CONSTANT = 0.15
@@ -70,6 +71,8 @@ class ExertPrimitive(SimPrimitive):
         self.contact_point: np.ndarray | None = None
         self.pressing_time = 0.0
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
+        #: Why the approach ended without contact, or "" (it touched, or has not ended).
+        self.missed = ""
         self._reference: JointReference | None = None
         self._depth = 0.0
         self._gain = 0.0
@@ -140,11 +143,11 @@ class ExertPrimitive(SimPrimitive):
                 self._gain = 1.0 / (self._stiffness() * FORCE_TIME_CONSTANT)
             else:
                 if self._travel >= MAX_APPROACH:
-                    raise PrimitiveError(
-                        self.label,
+                    self.missed = (
                         f"no contact within {MAX_APPROACH:.2f} m {self.spec.direction.value} "
-                        f"(wrist force {self.force:.1f} N, threshold {ctx.thresholds.force:g} N)",
+                        f"(wrist force {self.force:.1f} N, threshold {ctx.thresholds.force:g} N)"
                     )
+                    return
                 step = self.spec.approach_speed * ctx.dt
                 self._travel += step
                 self._follow(pos + step * self.direction, rot)
@@ -170,4 +173,6 @@ class ExertPrimitive(SimPrimitive):
 
     @property
     def done(self) -> bool:
-        return self.contact_point is not None and self.pressing_time >= self.spec.duration
+        return bool(self.missed) or (
+            self.contact_point is not None and self.pressing_time >= self.spec.duration
+        )

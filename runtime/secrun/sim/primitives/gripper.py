@@ -8,7 +8,6 @@ only, as the real hand would: nothing is welded and nothing is read from the sim
 
 from __future__ import annotations
 
-from secrun.exceptions import PrimitiveError
 from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
 from secrun.sim.robot import GRIPPER_MAX_OPENING
 from secrun.spec import Close, Grasp, Open, Ungrasp
@@ -118,8 +117,10 @@ class ClosePrimitive(HandPrimitive):
 class GraspPrimitive(HandPrimitive):
     """``grasp``: close until both pads touch, then hold the grip force; done once both pads feel it.
 
-    Raises (from :meth:`step`):
-        PrimitiveError: the pads closed on nothing, or only one pad touches when the fingers stop.
+    A grasp that closes on nothing (the pads meet, or the fingers stop with one pad or none touching)
+    also ends: whether the object is held is the tactile relation's to say, and the monitor's to judge
+    (seed 002 §III case 2: a postcondition failure naming the tactile row, expected T, observed N), as in
+    any world. :attr:`missed` then says what the pads felt.
     """
 
     def __init__(self, spec: Grasp, ctx: PrimitiveContext) -> None:
@@ -130,6 +131,8 @@ class GraspPrimitive(HandPrimitive):
         #: The grip force actually held [N]: the file's, within the actuator's force limit.
         self.force = min(spec.force, float(model.actuator_forcerange[actuator, 1]))
         self.contact_opening: float | None = None
+        #: Why the grasp ended without holding anything, or "" (it holds, or has not ended).
+        self.missed = ""
 
     def step(self) -> None:
         self._tick()
@@ -140,23 +143,24 @@ class GraspPrimitive(HandPrimitive):
                 self._command(self.contact_opening - self.force / self.stiffness)
             else:
                 self._command(self.command - CLOSING_SPEED * self.ctx.dt)
-                if self.opening < CLOSED_ON_NOTHING or (self.command == 0.0 and self._stalled()):
-                    self._fail(left, right)
+                closed = self.opening < CLOSED_ON_NOTHING or (self.command == 0.0 and self._stalled())
+                if closed or self.timed_out:
+                    self._miss(left, right)
             return
         felt = min(self.touch) >= 0.5 * self.force
         self._done = self._count(felt) or self._elapsed >= HAND_TIMEOUT
         if self._done and not (left and right):
-            self._fail(left, right)
+            self._miss(left, right)
 
-    def _fail(self, left: bool, right: bool) -> None:
+    def _miss(self, left: bool, right: bool) -> None:
         forces = ", ".join(
             f"{side} pad {f:.1f} N" for side, f in zip(("left", "right"), self.touch, strict=True)
         )
         which = "no pad touches" if not (left or right) else "only one pad touches"
-        raise PrimitiveError(
-            self.label,
-            f"closed on nothing: the fingers stopped at {self.opening * 1e3:.1f} mm and {which} ({forces})",
+        self.missed = (
+            f"closed on nothing: the fingers stopped at {self.opening * 1e3:.1f} mm and {which} ({forces})"
         )
+        self._done = True
 
 
 class UngraspPrimitive(HandPrimitive):

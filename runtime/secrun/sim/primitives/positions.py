@@ -215,6 +215,8 @@ def _resolve(position: Position, ctx: PrimitiveContext, label: str, what: str) -
         working, yaw = _behind(position, ctx, point, obj, label, what)
 
     working = working + np.array([0.0, 0.0, position.height]) + np.asarray(position.offset)
+    if ctx.pose_noise > 0.0 and obj is not None:
+        working = working + ctx.rng.normal(0.0, ctx.pose_noise, 3)  # the object's pose as vision estimates it
     rot = tcp_down(nearest_yaw(yaw, yaw_now))
     pos = working - rot @ tool_tip_offset(ctx, tool) if tool is not None else working
     return Target(pos, rot, what, obj)
