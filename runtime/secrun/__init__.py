@@ -2,6 +2,7 @@
 
 from secrun.exceptions import (
     CompileError,
+    FaultError,
     PrimitiveError,
     RobotModelError,
     SceneError,
@@ -13,6 +14,7 @@ __version__ = "0.1.0"
 
 __all__ = (
     "CompileError",
+    "FaultError",
     "PrimitiveError",
     "RobotModelError",
     "SceneError",

@@ -46,6 +46,13 @@ class SceneError(SecrunError):
     """A scene that cannot be built or cannot serve its action."""
 
 
+class FaultError(SecrunError, ValueError):
+    """A fault that cannot be injected as written: an unknown fault, parameter, state, row or role.
+
+    The message names the bad part and lists the valid choices (``secrun inject --list`` lists them all).
+    """
+
+
 class PrimitiveError(SecrunError):
     """A primitive that cannot run: unreachable target, joint limit, missing object.
 

@@ -7,20 +7,24 @@ runs call exactly what the CLI calls.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from secrun.fsm import Event, Listener, Machine, Outcome, compile_action, execute
+from secrun.fsm import Hook, Listener, ListenerHook, Machine, Outcome, compile_action, execute
 from secrun.paths import default_scene_path
+from secrun.sim.faults import Fault, FaultSpec, build_faults, inject
 from secrun.sim.scene import BuiltScene, build_scene
 from secrun.sim.world import MujocoWorld
-
-__all__ = ("RunResult", "default_scene_path", "prepare", "run_files", "run_in_scene")
 from secrun.spec import Action, load_action
 from secrun.spec.scene import Scene, load_scene_file
+
+__all__ = ("FaultLike", "RunResult", "default_scene_path", "prepare", "run_files", "run_in_scene")
+
+#: A fault as ``run_in_scene`` takes it: written (``"knock@S3:role=obj2"``), parsed or built.
+FaultLike = Fault | FaultSpec | str
 
 
 @dataclass(frozen=True)
@@ -33,6 +37,7 @@ class RunResult:
         wall_time: wall-clock seconds of the execution (settling and building excluded) [s].
         setup_time: wall-clock seconds of building and settling the scene [s].
         seed: the seed that drew the scene's variant, or None for the nominal scene.
+        faults: the faults injected, after the run (each with its onset time and target).
     """
 
     outcome: Outcome
@@ -40,6 +45,7 @@ class RunResult:
     wall_time: float
     setup_time: float
     seed: int | None
+    faults: tuple[Fault, ...] = ()
 
     @property
     def sim_time(self) -> float:
@@ -72,7 +78,9 @@ def run_in_scene(
     seed: int | None = None,
     retry: int | None = None,
     listener: Listener | None = None,
-    on_ready: Callable[[MujocoWorld], Listener | None] | None = None,
+    hooks: Sequence[Hook] = (),
+    faults: Sequence[FaultLike] = (),
+    on_ready: Callable[[MujocoWorld], Listener | Hook | None] | None = None,
     max_time: float | None = None,
 ) -> RunResult:
     """Build, settle and execute ``action`` in ``scene``; a failed action is a value, not an exception.
@@ -84,31 +92,29 @@ def run_in_scene(
         seed: draws the scene's randomised variant and seeds the run; None runs the nominal scene.
         retry: re-runs after a postcondition failure (default: the action's).
         listener: gets every event (live view, trace).
-        on_ready: called with the settled world before the execution; the listener it returns (e.g. a
-            trace writer that records the tool pose) gets every event after ``listener``.
+        hooks: lifecycle participants (viewers, recorders, your own faults), after the listener.
+        faults: faults to inject (:mod:`secrun.sim.faults`), checked before the scene is built.
+        on_ready: called with the settled world before the execution; the listener or hook it returns
+            (e.g. a trace writer that records the tool pose) gets every event after ``listener``.
         max_time: longest simulated time of the execution [s] (default: the per-state timeouts only).
 
     Raises:
         SpecError, SceneError: the scene cannot serve the action.
+        FaultError: a fault that does not exist, or cannot act on this scene.
     """
     machine = machine if machine is not None else compile_action(action)
+    built_faults = build_faults(faults, machine)  # a misspelt fault is found before any physics
     began = time.perf_counter()
     world = prepare(action, scene, seed)
     ready = time.perf_counter()
     extra = on_ready(world) if on_ready is not None else None
+    run_world, bound = inject(world, built_faults, machine, seed=0 if seed is None else seed)
+    lifecycle: list[Hook] = []
     if extra is not None:
-        listener = extra if listener is None else _both(listener, extra)
-    names = {role.value: "the " + obj.name.replace("_", " ") for role, obj in world.built.objects.items()}
-    outcome = execute(machine, world, listener=listener, retry=retry, max_time=max_time, names=names)
-    return RunResult(outcome, world, time.perf_counter() - ready, ready - began, seed)
-
-
-def _both(first: Listener, second: Listener) -> Listener:
-    def listener(event: Event) -> None:
-        first(event)
-        second(event)
-
-    return listener
+        lifecycle.append(extra if isinstance(extra, Hook) else ListenerHook(extra))
+    lifecycle += [*hooks, *bound]
+    outcome = execute(machine, run_world, listener=listener, hooks=lifecycle, retry=retry, max_time=max_time)
+    return RunResult(outcome, world, time.perf_counter() - ready, ready - began, seed, bound)
 
 
 def run_files(action_path: str | Path, scene_path: str | Path | None = None, **kwargs: object) -> RunResult:

@@ -1,0 +1,65 @@
+"""``slip``: the held object's grip gives way (wet or greasy), and it slides out of the hand.
+
+The pads' friction drops to ``friction`` (the pads' friction governs a grasp: they have contact priority),
+and a downward ``pull`` acts on the held object while the fault lasts (someone tugs at it, or it is
+heavier than it looks). Pad friction and the pull are restored when the fault ends.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from secrun.sim.faults.base import register
+from secrun.sim.faults.physical import PhysicalFault
+from secrun.sim.objects import SceneObject
+from secrun.spec import Role
+
+PADS = ("left_pad", "right_pad")
+
+
+@register
+@dataclass(kw_only=True)
+class Slip(PhysicalFault):
+    """A grasp that no longer holds."""
+
+    name = "slip"
+    summary = "the held object's grip gives way: pad friction drops and a pull drags the object down"
+
+    role: Role | None = field(default=None, metadata={"doc": "the object (default: whatever the hand holds)"})
+    friction: float = field(default=0.05, metadata={"doc": "the pads' sliding friction while it lasts"})
+    pull: float = field(default=5.0, metadata={"doc": "a downward pull on the object [N]"})
+
+    def check(self) -> None:
+        from secrun.exceptions import FaultError
+
+        if self.friction < 0 or self.pull < 0:
+            raise FaultError(f"fault {self.label!r}: friction and pull must be >= 0")
+
+    def bind_targets(self) -> None:
+        if self.role is not None:
+            self.object(self.role)
+        self._pads = np.array([self.model.geom(p).id for p in PADS])
+        self._saved = self.model.geom_friction[self._pads, 0].copy()
+        self._obj: SceneObject | None = None
+
+    def apply(self) -> str:
+        self._obj = self.object(self.role) if self.role is not None else self.held()
+        self.model.geom_friction[self._pads, 0] = self.friction
+        if self._obj is None:
+            return "nothing held: the pads' friction only"
+        self.tick()
+        return f"{self._obj.name} in the hand: pad friction {self.friction:g}, pulled by {self.pull:g} N"
+
+    def tick(self) -> None:
+        if self._obj is not None:
+            self.data.xfrc_applied[self._obj.body, :3] = (0.0, 0.0, -self.pull)
+
+    def clear(self) -> None:
+        self.model.geom_friction[self._pads, 0] = self._saved
+        if self._obj is not None:
+            self.data.xfrc_applied[self._obj.body, :3] = 0.0
+
+
+__all__ = ("PADS", "Slip")
