@@ -26,6 +26,8 @@ states:               # Moore outputs Y(i); the last state S5 has none
   # A strike: a fast guarded approach (10 cm/s) until contact, then 15 N for 0.2 s.
   S1: [{move: above_obj1}, {exert: {force: 15.0, direction: down, duration: 0.2, approach_speed: 0.1}}]
   S2: [{move: above_obj1}]
-  S3: [{exert: {force: 15.0, direction: down, duration: 0.2, approach_speed: 0.1}}]
+  # Back above the carrot first: the lift that ended S2 stops as soon as the cleaver leaves the carrot,
+  # and a strike (or a retry of one) must come from above it.
+  S3: [{move: above_obj1}, {exert: {force: 15.0, direction: down, duration: 0.2, approach_speed: 0.1}}]
   S4: [{move: above_obj1}, {move: home}]
 retry: 1

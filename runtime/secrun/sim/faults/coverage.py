@@ -1,0 +1,325 @@
+"""Running an action's generated suite and measuring its failure detection (``secrun inject ACTION --all``).
+
+Each detectable case runs once with ``retry`` 0 (detection is what is measured) and is judged against its
+predicted diagnosis: **correct** when the failure's kind and state are the predicted ones and its relations
+include the predicted row; **wrong** when it failed otherwise; **missed** when the run succeeded. Detection
+latency is the sim time from the fault's onset to the failure. An undetectable case must run **clean**
+(any failure is a false **alarm**). A case whose fault could not be made in the run (no room for an
+obstacle there) is **not made**, with the reason. Each transient physical case (an obstacle or a stall
+that clears when the state is retried, an object nudged and still within reach) runs again with
+``retry``, and counts as **recovered** when the action then succeeds. (A retry re-runs the outputs: for a
+sensor that missed a change that did happen, that can undo it, so sensor faults are not retried.) Results
+travel as plain records, so cases can run in other processes (``jobs``).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import statistics
+import time
+from collections.abc import Callable, Iterable
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from enum import Enum
+from pathlib import Path
+from typing import Any
+
+from secrun.exceptions import SecrunError
+from secrun.fsm import compile_file
+from secrun.paths import default_scene_path
+from secrun.sim.faults.profile import Profile, profile
+from secrun.sim.faults.suite import Case, Status, generate
+from secrun.sim.run import run_files
+from secrun.spec import load_action
+
+
+@dataclass(frozen=True)
+class Observed:
+    """What one run of a case did (a plain record).
+
+    Attributes:
+        success: the action reached its final state. kind, state, rows: the failure's (None / empty on
+        success). time: when the run ended or failed [s]. onset: when the fault began [s] (None: never).
+        sentence: the failure's sentence. wall: wall-clock seconds of the run.
+        skipped: why the fault could not be made at its onset (no room for an obstacle), or "".
+    """
+
+    success: bool
+    kind: str | None
+    state: str
+    rows: tuple[int, ...]
+    time: float
+    onset: float | None
+    sentence: str
+    wall: float
+    skipped: str = ""
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "success": self.success,
+            "kind": self.kind,
+            "state": self.state,
+            "rows": list(self.rows),
+            "time": round(self.time, 4),
+            "onset": None if self.onset is None else round(self.onset, 4),
+            "sentence": self.sentence,
+            "wall": round(self.wall, 3),
+            "skipped": self.skipped,
+        }
+
+
+def run_case(
+    action_path: str, scene_path: str | None, seed: int | None, fault: str, retry: int = 0
+) -> Observed:
+    """Runs ``fault`` in the action's scene and says what happened (an error is a record too)."""
+    began = time.perf_counter()
+    try:
+        result = run_files(action_path, scene_path, seed=seed, faults=[fault] if fault else [], retry=retry)
+    except SecrunError as err:
+        return Observed(False, "error", "", (), 0.0, None, str(err), time.perf_counter() - began)
+    failure = result.outcome.failure
+    onsets = [f.onset for f in result.faults if f.onset is not None]
+    return Observed(
+        result.outcome.success,
+        failure.kind.value if failure else None,
+        result.outcome.state,
+        tuple(m.row for m in failure.mismatches) if failure else (),
+        result.outcome.time,
+        min(onsets) if onsets else None,
+        failure.sentence if failure else "",
+        result.wall_time + result.setup_time,
+        "; ".join(f.skipped for f in result.faults if f.skipped),
+    )
+
+
+class Verdict(str, Enum):
+    """How a case's run compares with its prediction."""
+
+    CORRECT = "correct"
+    """Detected, with the predicted kind, state and relation."""
+    WRONG = "wrong"
+    """Detected, but attributed otherwise."""
+    MISSED = "missed"
+    """The run succeeded although the fault should have been detected."""
+    NOT_MADE = "not_made"
+    """The fault could not be made in the run (no room for an obstacle, its trigger never came): the case
+    tested nothing, and says why."""
+    ERROR = "error"
+    """The case could not be run: the fault or the scene raised an error (a defect to fix)."""
+    CLEAN = "clean"
+    """An undetectable case ran to success: no false alarm."""
+    ALARM = "alarm"
+    """An undetectable case failed: a false alarm."""
+
+
+def judge(case: Case, observed: Observed) -> Verdict:
+    """The verdict on one run of ``case``."""
+    if observed.kind == "error":
+        return Verdict.ERROR
+    if case.status is Status.UNDETECTABLE:
+        return Verdict.CLEAN if observed.success else Verdict.ALARM
+    if observed.onset is None:
+        return Verdict.NOT_MADE
+    if observed.success:
+        return Verdict.MISSED
+    expected = case.expected
+    assert expected is not None
+    right = observed.kind == expected.kind.value and observed.state == expected.state
+    if expected.row is not None:
+        right = right and expected.row in observed.rows
+    return Verdict.CORRECT if right else Verdict.WRONG
+
+
+@dataclass
+class CaseResult:
+    """A case, its run, its verdict and (for a transient case) whether a retry recovered it."""
+
+    case: Case
+    observed: Observed | None = None
+    verdict: Verdict | None = None
+    recovery: Observed | None = None
+
+    @property
+    def latency(self) -> float | None:
+        o = self.observed
+        if o is None or o.success or o.onset is None:
+            return None
+        return o.time - o.onset
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            **self.case.as_dict(),
+            "observed": self.observed.as_dict() if self.observed else None,
+            "verdict": self.verdict.value if self.verdict else None,
+            "latency": None if self.latency is None else round(self.latency, 4),
+            "recovered": None if self.recovery is None else self.recovery.success,
+        }
+
+
+@dataclass
+class Coverage:
+    """An action's suite, run: every case with its result, and the figures of the coverage table."""
+
+    action: str
+    scene: str
+    seed: int | None
+    nominal: Observed
+    results: list[CaseResult] = field(default_factory=list)
+
+    def _of(self, status: Status) -> list[CaseResult]:
+        return [r for r in self.results if r.case.status is status]
+
+    @property
+    def detectable(self) -> list[CaseResult]:
+        return self._of(Status.DETECTABLE)
+
+    def count(self, *verdicts: Verdict) -> int:
+        return sum(1 for r in self.results if r.verdict in verdicts)
+
+    @property
+    def latencies(self) -> list[float]:
+        return [lat for r in self.detectable if (lat := r.latency) is not None]
+
+    @property
+    def recoveries(self) -> list[CaseResult]:
+        return [r for r in self.results if r.recovery is not None]
+
+    def summary(self) -> dict[str, Any]:
+        latencies = self.latencies
+        recoveries = self.recoveries
+        return {
+            "action": self.action,
+            "cases": len(self.detectable),
+            "detected": self.count(Verdict.CORRECT, Verdict.WRONG),
+            "correct": self.count(Verdict.CORRECT),
+            "wrong": self.count(Verdict.WRONG),
+            "missed": self.count(Verdict.MISSED),
+            "not_made": self.count(Verdict.NOT_MADE),
+            "errors": self.count(Verdict.ERROR),
+            "latency_median": statistics.median(latencies) if latencies else None,
+            "latency_max": max(latencies) if latencies else None,
+            "undetectable": len(self._of(Status.UNDETECTABLE)),
+            "clean": self.count(Verdict.CLEAN),
+            "alarms": self.count(Verdict.ALARM),
+            "inapplicable": len(self._of(Status.INAPPLICABLE)),
+            "recovery_cases": len(recoveries),
+            "recovered": sum(1 for r in recoveries if r.recovery is not None and r.recovery.success),
+        }
+
+    @property
+    def passed(self) -> bool:
+        """Every detectable case that could be made correctly attributed, and no false alarm."""
+        s = self.summary()
+        return s["correct"] == s["cases"] - s["not_made"] and s["alarms"] == 0 and s["errors"] == 0
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "action": self.action,
+            "scene": self.scene,
+            "seed": self.seed,
+            "nominal": self.nominal.as_dict(),
+            "summary": self.summary(),
+            "cases": [r.as_dict() for r in self.results],
+        }
+
+
+#: Called after each run with (runs done, runs in all, what just ran).
+Progress = Callable[[int, int, str], None]
+
+
+def _work(args: tuple[str, str | None, int | None, str, int]) -> Observed:
+    return run_case(*args)
+
+
+def _runs(
+    jobs: int,
+    work: list[tuple[str, str | None, int | None, str, int]],
+    progress: Progress | None,
+    done: int,
+    total: int,
+) -> Iterable[Observed]:
+    if jobs <= 1:
+        for i, args in enumerate(work):
+            observed = _work(args)
+            if progress is not None:
+                progress(done + i + 1, total, args[3])
+            yield observed
+        return
+    # spawn: a fresh interpreter per worker, whatever the caller's threads (MuJoCo is not fork-aware).
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
+        for i, observed in enumerate(pool.map(_work, work, chunksize=1)):
+            if progress is not None:
+                progress(done + i + 1, total, work[i][3])
+            yield observed
+
+
+def plan(
+    action_path: str | Path, scene_path: str | Path | None = None, seed: int | None = None
+) -> tuple[list[Case], Profile]:
+    """The action's generated cases, timed from one nominal run (which must succeed)."""
+    machine = compile_file(action_path)
+    timing = profile(action_path, scene_path, seed)
+    return generate(machine, load_action(action_path), timing), timing
+
+
+def run_suite(
+    action_path: str | Path,
+    scene_path: str | Path | None = None,
+    *,
+    seed: int | None = None,
+    jobs: int = 1,
+    recovery: bool = True,
+    progress: Progress | None = None,
+) -> Coverage:
+    """Generates the action's suite and runs it (see the module docstring).
+
+    Args:
+        action_path: the action file. scene_path: its scene (default: the action's default scene).
+        seed: the scene's randomised variant (None: the nominal scene).
+        jobs: processes to run cases in. recovery: also run the transient cases with retries.
+        progress: called after every run.
+    """
+    action_path = str(action_path)
+    scene = str(scene_path if scene_path is not None else default_scene_path(action_path))
+    cases, timing = plan(action_path, scene, seed)
+    outcome = timing.outcome
+    failure = outcome.failure
+    nominal = Observed(
+        outcome.success,
+        failure.kind.value if failure else None,
+        outcome.state,
+        tuple(m.row for m in failure.mismatches) if failure else (),
+        outcome.time,
+        None,
+        failure.sentence if failure else "",
+        0.0,
+    )
+    coverage = Coverage(load_action(action_path).name, scene, seed, nominal)
+    runnable = [c for c in cases if c.status is not Status.INAPPLICABLE]
+    retry = max(1, compile_file(action_path).retry)
+    again = [c for c in runnable if recovery and c.recovery is not None]
+    work = [(action_path, scene, seed, c.fault, 0) for c in runnable]
+    work += [(action_path, scene, seed, c.recovery or "", retry) for c in again]
+    total = len(work)
+    observed = list(_runs(jobs, work, progress, 0, total)) if outcome.success else []
+    by_case = dict(zip((id(c) for c in runnable), observed[: len(runnable)], strict=False))
+    recovered = dict(zip((id(c) for c in again), observed[len(runnable) :], strict=False))
+    for case in cases:
+        seen = by_case.get(id(case))
+        coverage.results.append(
+            CaseResult(case, seen, judge(case, seen) if seen is not None else None, recovered.get(id(case)))
+        )
+    return coverage
+
+
+__all__ = (
+    "CaseResult",
+    "Coverage",
+    "Observed",
+    "Progress",
+    "Verdict",
+    "judge",
+    "plan",
+    "run_case",
+    "run_suite",
+)

@@ -1,0 +1,123 @@
+"""The timing of a nominal run: when each state began and ended, which primitives ran in it, and when the
+tool was highest. The generated suite (:mod:`secrun.sim.faults.suite`) times its faults from it, so each
+lands where it is meant to (in the middle of its state, as the approach that makes a contact begins, while
+a carried object is highest). Runs with one seed are deterministic, so a faulted run follows the nominal
+one exactly up to the fault's onset.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from secrun.fsm import Event, EventKind, Execution, Hook, Outcome
+from secrun.sim.run import run_files
+
+
+@dataclass
+class StateTiming:
+    """One state of the nominal run.
+
+    Attributes:
+        entry: when it was entered [s]. exit: when the machine left it, or the run ended [s].
+        starts: (index in the state's outputs, label, time) of every primitive that started in it.
+        producer: the index of the primitive running when the machine left it (what made the change).
+        peak: when the tool's working point was highest during the state [s].
+    """
+
+    entry: float
+    exit: float | None = None
+    starts: list[tuple[int, str, float]] = field(default_factory=list)
+    producer: int | None = None
+    peak: float | None = None
+    _peak_z: float = -1e9
+
+    @property
+    def duration(self) -> float:
+        return (self.exit if self.exit is not None else self.entry) - self.entry
+
+    def start_of(self, index: int) -> float | None:
+        return next((t for i, _, t in self.starts if i == index), None)
+
+
+class _Recorder(Hook):
+    def __init__(self) -> None:
+        self.states: dict[int, StateTiming] = {}
+        self._ex: Execution | None = None
+        self._running: int | None = None
+
+    def on_start(self, execution: Execution) -> None:
+        self._ex = execution
+
+    def on_state(self, index: int, name: str, attempt: int) -> None:
+        assert self._ex is not None
+        now = self._ex.time
+        for state in self.states.values():
+            if state.exit is None:
+                state.exit, state.producer = now, self._running
+        self.states.setdefault(index, StateTiming(now))
+
+    def on_event(self, event: Event) -> None:
+        if event.kind is EventKind.PRIMITIVE_START:
+            self._running = event.data.get("index")
+            state = self.states.get(self._ex.state) if self._ex is not None else None
+            if state is not None:
+                state.starts.append((self._running, event.data.get("primitive", ""), event.time))
+        elif event.kind is EventKind.PRIMITIVE_END:
+            self._running = None
+
+    def after_tick(self) -> None:
+        assert self._ex is not None
+        world = getattr(self._ex.world, "inner", self._ex.world)
+        state = self.states.get(self._ex.state)
+        if state is not None and state.exit is None:
+            z = float(world.sensing.working_point(world.data)[2])
+            if z > state._peak_z:
+                state._peak_z, state.peak = z, self._ex.time
+
+    def on_end(self, outcome: Outcome) -> None:
+        for state in self.states.values():
+            if state.exit is None:
+                state.exit, state.producer = outcome.time, self._running
+
+
+@dataclass
+class Profile:
+    """A nominal run's timing, state by state (see the module docstring).
+
+    Attributes:
+        states: the timing of each state reached, by 0-based index.
+        outcome: how the nominal run ended (the suite needs it to succeed).
+        kinds: what each bound role's object is (``box``, ``cover``, ``content``, ``hand``, ...).
+        movable: the roles whose objects have a free joint (can be knocked, moved, pinned).
+        dt: the control tick [s].
+    """
+
+    states: dict[int, StateTiming]
+    outcome: Outcome
+    kinds: dict[str, str]
+    movable: frozenset[str]
+    dt: float
+
+    def duration(self, state: int) -> float:
+        timing = self.states.get(state)
+        return timing.duration if timing is not None else 0.0
+
+
+def profile(
+    action_path: str | Path, scene_path: str | Path | None = None, seed: int | None = None
+) -> Profile:
+    """Runs the action once without faults and records its timing."""
+    recorder = _Recorder()
+    result = run_files(action_path, scene_path, seed=seed, hooks=[recorder])
+    world = result.world
+    kinds = {role.value: obj.kind for role, obj in world.built.objects.items()}
+    movable = frozenset(
+        role.value
+        for role, obj in world.built.objects.items()
+        if world.built.fixtures is not None and world.built.fixtures.can_pin(obj)
+    )
+    return Profile(recorder.states, result.outcome, kinds, movable, world.dt)
+
+
+__all__ = ("Profile", "StateTiming", "profile")

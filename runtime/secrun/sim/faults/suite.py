@@ -1,0 +1,627 @@
+"""The failure-injection suite of an action, generated from its own matrix (not hand-picked).
+
+Every cell of the chain is a failure hypothesis, and each gets the faults that can test it, with the
+diagnosis the matrix predicts (kind, state, relation):
+
+- **every constant cell** (row r constant, state i) × ``knock`` and ``remove``: the object of the pair is
+  knocked off what it rests on (or into what it must not touch), or taken out of the scene, halfway
+  through the state → ``constant_violation`` in S_i on r;
+- **every expected change** (row r changes from column i to i+1) × ``block``, ``displace``, ``slip``,
+  ``stall``:
+
+  - ``stall`` (the robot locked as it enters S_i): nothing it should do happens → ``postcondition`` in S_i
+    naming r;
+  - ``displace`` (an arrival: the tool reaches X, or the carried object arrives on Y; or a cover's
+    hiding): what is approached (or what would be hidden) moves out of the way as the approach that makes
+    the change begins → ``postcondition`` in S_i naming r;
+  - ``block``: for an arrival, an obstacle between the mover and what it approaches, at the same moment
+    → ``postcondition`` in S_i naming r; for a departure of the held object (lifted off its support), the
+    object pinned: the hand lifts without it and loses it → ``unexpected_change`` in S_i on the hand's row;
+  - ``slip`` (an object held through S_i): its grip gives way when it is carried highest (or as it is
+    about to be lifted) and the hand loses it → ``unexpected_change`` in S_i on the hand's row;
+
+- **each watched row** × the sensor faults: ``stuck`` as S_i begins, in every state where the row should
+  change → ``postcondition`` in S_i on it; ``delay`` longer than the settle window plus the state's
+  outputs, likewise; ``flicker`` (90 % wrong samples) in every state where the row should hold →
+  ``constant_violation`` or ``unexpected_change`` in S_i on it;
+- **each state whose moves go to a role's object** × ``unreachable``: that object moved out of reach as the
+  state begins → ``primitive`` failure in S_i, found before any motion.
+
+A case no sensor of the chain can see is listed as *undetectable* with its reason (a fault on a
+``dont_care`` row; a constant row stuck at its only value) and run to check it raises no alarm; a case a
+fault cannot make is listed as *inapplicable* with its reason (the place cannot be moved; a state too
+short for a fault to land in it) and not run. Timing comes from a nominal run (:mod:`.profile`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Any
+
+from secrun.fsm import FailureKind, Machine
+from secrun.sim.faults.profile import Profile
+from secrun.spec import PAIRS, Action, Move, RelationType, RelationValue, Role, Sensor, pair_label
+
+N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
+#: A state must last this long [s] for a fault in its middle to act and be seen within it (a vision change
+#: registers within a ray period, 0.1 s, plus the debounce; a knock takes a tick or two to lift an object).
+MIN_STATE = 0.5
+#: ... and this long for a flicker from its start to pass the debounce within it [s].
+MIN_FLICKER_STATE = 0.3
+#: The share of wrong samples a detectable flicker has.
+FLICKER_P = 0.9
+#: A slip of an object about to leave its support comes this long after the state begins [s].
+SLIP_EARLY = 0.1
+#: How long beyond the settle window and twice the state's nominal length a detectable delay lasts [s]:
+#: the state's outputs, once nothing cuts them short, run past their nominal end.
+DELAY_MARGIN = 3.0
+
+
+class Status(str, Enum):
+    """Whether a case can be detected."""
+
+    DETECTABLE = "detectable"
+    """The chain watches what the fault changes: it must be detected and attributed."""
+    UNDETECTABLE = "undetectable"
+    """No sensor of the chain can see it: it must raise no alarm."""
+    INAPPLICABLE = "inapplicable"
+    """The fault cannot be made for this cell (the reason says why); not run."""
+
+
+@dataclass(frozen=True)
+class Expected:
+    """The diagnosis a case predicts: the failure kind, the state and the row (None for a primitive)."""
+
+    kind: FailureKind
+    state: str
+    row: int | None
+
+    def __str__(self) -> str:
+        row = f" {pair_label(self.row)}" if self.row is not None else ""
+        return f"{self.kind.value} in {self.state}{row}"
+
+
+@dataclass(frozen=True)
+class Case:
+    """One generated case.
+
+    Attributes:
+        action: the action's name. family: ``constant``, ``change``, ``sensor`` or ``reach``.
+        kind: the fault's name. state: the state of the cell. row: the cell's row (None: the state).
+        fault: the fault as written (``knock@S3:role=obj2,after=1.52``); empty when inapplicable.
+        status: detectable, undetectable or inapplicable. expected: the predicted diagnosis (detectable).
+        reason: what the fault does (detectable), or why it cannot be seen or made.
+        recovery: the fault as a transient one for a retry to recover from, or None.
+    """
+
+    action: str
+    family: str
+    kind: str
+    state: str
+    row: int | None
+    fault: str
+    status: Status
+    expected: Expected | None = None
+    reason: str = ""
+    recovery: str | None = None
+
+    @property
+    def cell(self) -> str:
+        return f"{self.state} {pair_label(self.row)}" if self.row is not None else self.state
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "action": self.action,
+            "family": self.family,
+            "fault_kind": self.kind,
+            "state": self.state,
+            "row": self.row,
+            "relation": pair_label(self.row) if self.row is not None else None,
+            "fault": self.fault,
+            "status": self.status.value,
+            "expected": None
+            if self.expected is None
+            else {"kind": self.expected.kind.value, "state": self.expected.state, "row": self.expected.row},
+            "reason": self.reason,
+            "recovery": self.recovery,
+        }
+
+
+@dataclass
+class _Chain:
+    """What the generator reads of an action and its nominal run."""
+
+    machine: Machine
+    action: Action
+    profile: Profile
+    cases: list[Case] = field(default_factory=list)
+
+    # -- reading the matrix ----------------------------------------------------------------------------
+
+    def col(self, state: int, row: int) -> RelationValue:
+        return self.machine.columns[state][row]
+
+    def state(self, index: int) -> str:
+        return self.machine.states[index]
+
+    @property
+    def hand(self) -> bool:
+        return self.profile.kinds.get("tool") == "hand"
+
+    def held(self, state: int) -> str | None:
+        """The object the hand holds through ``state`` (its tactile row T in columns i and i+1)."""
+        if not self.hand or state >= self.machine.last:
+            return None
+        for row in (0, 1):  # tool-obj1, tool-obj2
+            if self.machine.sensors[row] is not Sensor.TACTILE:
+                continue
+            if self.col(state, row) is T and self.col(state + 1, row) is T:
+                return PAIRS[row][1].value
+        return None
+
+    def tool_row(self, role: str) -> int:
+        return next(r for r, (a, b) in enumerate(PAIRS) if a is Role.TOOL and b.value == role)
+
+    def approach(self, state: int) -> int | None:
+        """The index of the last motion (move or exert) that started in ``state`` up to the primitive that
+        made its change: the approach during which an arrival happens."""
+        timing = self.profile.states.get(state)
+        if timing is None:
+            return None
+        outputs = self.machine.outputs[state]
+        last = timing.producer if timing.producer is not None else len(outputs) - 1
+        started = {i for i, _, _ in timing.starts}
+        motions = [i for i in range(min(last, len(outputs) - 1) + 1) if outputs[i].kind in ("move", "exert")]
+        motions = [i for i in motions if i in started] or motions
+        return motions[-1] if motions else None
+
+    def pressed(self, state: int, role: str) -> bool:
+        """The tool touches ``role``'s object in ``state`` while one of its outputs exerts a force down."""
+        if role not in ("obj1", "obj2") or self.col(state, self.tool_row(role)) is not T:
+            return False
+        return any(p.kind == "exert" and p.direction.value == "down" for p in self.machine.outputs[state])
+
+    def movable(self, role: str) -> bool:
+        return role in self.profile.movable or self.profile.kinds.get(role) == "content"
+
+    # -- adding cases ----------------------------------------------------------------------------------
+
+    def add(
+        self,
+        family: str,
+        kind: str,
+        state: int,
+        row: int | None,
+        fault: str,
+        expected: Expected | None,
+        reason: str,
+        recovery: str | None = None,
+        status: Status | None = None,
+    ) -> None:
+        if status is None:
+            status = Status.DETECTABLE if expected is not None else Status.INAPPLICABLE
+        self.cases.append(
+            Case(
+                self.machine.name,
+                family,
+                kind,
+                self.state(state),
+                row,
+                fault,
+                status,
+                expected,
+                reason,
+                recovery,
+            )
+        )
+
+    def skip(self, family: str, kind: str, state: int, row: int | None, reason: str) -> None:
+        self.add(family, kind, state, row, "", None, reason)
+
+
+def _expected(kind: FailureKind, state: str, row: int | None) -> Expected:
+    return Expected(kind, state, row)
+
+
+def _violation(chain: _Chain, row: int) -> FailureKind:
+    types = chain.machine.types
+    return (
+        FailureKind.CONSTANT_VIOLATION
+        if types[row] is RelationType.CONSTANT
+        else FailureKind.UNEXPECTED_CHANGE
+    )
+
+
+def _constant_cases(chain: _Chain, state: int, row: int) -> None:
+    m, name = chain.machine, chain.state(state)
+    value = chain.col(state, row)
+    a, b = (r.value for r in PAIRS[row])
+    duration = chain.profile.duration(state)
+    after = round(duration / 2, 3)
+    for kind in ("knock", "remove"):
+        if state == m.last and duration < MIN_STATE:
+            chain.skip(
+                "constant",
+                kind,
+                state,
+                row,
+                f"the run ends {duration:.2f} s after reaching {name}: no time for a fault in it",
+            )
+            continue
+        if duration < MIN_STATE:
+            chain.skip(
+                "constant",
+                kind,
+                state,
+                row,
+                f"{name} lasts {duration:.2f} s here: too short for a fault in its middle to be seen "
+                "within it (a vision change takes up to 0.16 s to register)",
+            )
+            continue
+        objects = [r for r in (a, b) if r not in ("tool", "place")]
+        contents = [r for r in (a, b) if chain.profile.kinds.get(r) == "content"]
+        if kind == "knock" and contents:
+            chain.skip(
+                "constant",
+                kind,
+                state,
+                row,
+                f"the {contents[0]} moves with its container: no knock separates them (remove covers it)",
+            )
+            continue
+        pressed = [r for r in objects if chain.pressed(state, r)]
+        if kind == "knock" and pressed:
+            chain.skip(
+                "constant",
+                kind,
+                state,
+                row,
+                f"in {name} the tool presses the {pressed[0]} down: no knock lifts it (remove covers it)",
+            )
+            continue
+        targets = [r for r in objects if chain.movable(r)]
+        if not targets:
+            what = "the robot and the place" if not objects else " and ".join(objects)
+            why = "a content moves with its container" if objects else "they cannot be knocked or removed"
+            chain.skip("constant", kind, state, row, f"{pair_label(row)} is between {what}: {why}")
+            continue
+        target = targets[0]
+        other = b if target == a else a
+        expected = _expected(FailureKind.CONSTANT_VIOLATION, name, row)
+        if kind == "knock":
+            if value is T:
+                fault = f"knock@{name}:role={target},direction=up,after={after}"
+                reason = f"the {target} knocked up off the {other}"
+            elif value is N and other not in ("tool", "place"):
+                fault = f"knock@{name}:role={target},direction=toward,toward={other},after={after}"
+                reason = f"the {target} knocked into the {other}"
+            else:
+                chain.skip(
+                    "constant",
+                    kind,
+                    state,
+                    row,
+                    f"{pair_label(row)} is constant {value.value}: no knock makes it change reliably",
+                )
+                continue
+        else:
+            if value is A or (value is N and m.sensors[row] is not Sensor.VISION):
+                chain.skip(
+                    "constant",
+                    kind,
+                    state,
+                    row,
+                    f"{pair_label(row)} reads {value.value} with the {target} gone too",
+                )
+                continue
+            fault = f"remove@{name}:role={target},after={after}"
+            reason = f"the {target} taken out of the scene"
+        chain.add("constant", kind, state, row, fault, expected, reason)
+
+
+def _change_cases(chain: _Chain, state: int, row: int) -> None:
+    m, name = chain.machine, chain.state(state)
+    before, after = chain.col(state, row), chain.col(state + 1, row)
+    a, b = (r.value for r in PAIRS[row])
+    held = chain.held(state)
+    approach = chain.approach(state)
+    post = _expected(FailureKind.POSTCONDITION, name, row)
+    change = f"{pair_label(row)} {before.value}→{after.value}"
+
+    chain.add(
+        "change",
+        "stall",
+        state,
+        row,
+        f"stall@{name}",
+        post,
+        f"the robot locked as {name} begins: {change} never happens",
+        recovery=f"stall@{name}:lasts=retry",
+    )
+
+    arrival = before is N and after is T
+    hiding = after is A and before is not A
+    if a == "tool":
+        mover, target = "tool", b
+    elif held in (a, b):
+        mover, target = held, b if held == a else a
+    else:
+        mover, target = None, None
+
+    # displace: what is approached (or what would be hidden) moves out of the way.
+    if approach is None:
+        chain.skip("change", "displace", state, row, f"{name} has no motion to displace anything before")
+    elif arrival and target is not None and target != "place" and chain.movable(target):
+        fault = f"displace@{name}:role={target},at={approach}"
+        chain.add(
+            "change",
+            "displace",
+            state,
+            row,
+            fault,
+            post,
+            f"the {target} moved out of the way as {m.outputs[state][approach].label} begins",
+            recovery=fault,
+        )
+    elif hiding and held is not None:
+        hidden = next((r for r in (a, b) if r not in (held, "place", "tool")), None)
+        if hidden is not None and chain.movable(hidden):
+            fault = f"displace@{name}:role={hidden},at={approach}"
+            chain.add(
+                "change",
+                "displace",
+                state,
+                row,
+                fault,
+                post,
+                f"the {hidden} moved from under the {held} as it comes down",
+                recovery=fault,
+            )
+        else:
+            chain.skip("change", "displace", state, row, f"{change}: nothing here can be moved out of hiding")
+    elif arrival and target == "place":
+        chain.skip("change", "displace", state, row, f"{change}: the place cannot be moved")
+    else:
+        chain.skip(
+            "change", "displace", state, row, f"{change} is a separation: it needs nothing to be where it is"
+        )
+
+    # block: an obstacle in the way of an arrival; a pin on a held object that must leave its support.
+    hidden_here = [
+        q.value
+        for r, (p, q) in enumerate(PAIRS)
+        if chain.col(state + 1, r) is A and chain.col(state, r) is not A and q.value not in ("place", held)
+    ] + [
+        p.value
+        for r, (p, q) in enumerate(PAIRS)
+        if chain.col(state + 1, r) is A
+        and chain.col(state, r) is not A
+        and p.value not in ("tool", "place", held)
+    ]
+    if arrival and target == "place" and held is not None and hidden_here:
+        # A cover set down over an object: the obstacle goes on that object, stopping the cover above it.
+        target = hidden_here[0]
+    if arrival and target is not None and approach is not None:
+        fault = f"block@{name}:role={target},at={approach}"
+        chain.add(
+            "change",
+            "block",
+            state,
+            row,
+            fault,
+            post,
+            f"an obstacle between the {mover} and the {target}",
+            recovery=f"{fault},lasts=retry",
+        )
+    elif hiding:
+        chain.skip(
+            "change",
+            "block",
+            state,
+            row,
+            f"{change} follows the cover's arrival, which its own block stops; a cover stopped above "
+            "the object may hide it all the same",
+        )
+    elif a == "tool":
+        chain.skip(
+            "change",
+            "block",
+            state,
+            row,
+            f"{change}: the tool separates by its own motion: nothing in the way or pinned keeps them "
+            "in touch (see stall)",
+        )
+    elif held in (a, b) and before in (T, A):
+        hand_row = chain.tool_row(held)
+        fault = f"block@{name}:role={held},how=pin"
+        chain.add(
+            "change",
+            "block",
+            state,
+            row,
+            fault,
+            _expected(_violation(chain, hand_row), name, hand_row),
+            f"the {held} pinned where it stands: the hand moves on and loses it",
+        )
+    else:
+        chain.skip("change", "block", state, row, f"{change}: nothing moves that could be blocked")
+
+    # slip: the held object's grip gives way.
+    if held is None:
+        chain.skip("change", "slip", state, row, f"nothing is held through {name}")
+    else:
+        hand_row = chain.tool_row(held)
+        leaving = any(
+            held in (p.value, q.value)
+            and "tool" not in (p.value, q.value)
+            and chain.col(state, r) is T
+            and chain.col(state + 1, r) is not T
+            for r, (p, q) in enumerate(PAIRS)
+        )
+        timing = chain.profile.states.get(state)
+        if leaving or timing is None or timing.peak is None:
+            delay = SLIP_EARLY
+        else:
+            delay = max(SLIP_EARLY, round(timing.peak - timing.entry, 3))
+        fault = f"slip@{name}:after={delay}"
+        chain.add(
+            "change",
+            "slip",
+            state,
+            row,
+            fault,
+            _expected(_violation(chain, hand_row), name, hand_row),
+            f"the {held}'s grip gives way "
+            + ("before it is lifted" if leaving else "where it is carried highest"),
+        )
+
+
+def _reach_case(chain: _Chain, state: int) -> None:
+    name = chain.state(state)
+    for primitive in chain.machine.outputs[state]:
+        if not isinstance(primitive, Move):
+            continue
+        target = primitive.to
+        position = chain.action.positions.get(target) if isinstance(target, str) else target
+        if position is None:
+            continue
+        role = position.anchor.value
+        if role not in ("obj1", "obj2") or not chain.movable(role):
+            continue
+        touched = chain.col(state, chain.tool_row(role)) is T
+        if touched:
+            continue
+        expected = _expected(FailureKind.PRIMITIVE, name, None)
+        chain.add(
+            "reach",
+            "unreachable",
+            state,
+            None,
+            f"unreachable@{name}:role={role}",
+            expected,
+            f"the {role} moved out of reach as {name} begins: {primitive.label} cannot be planned",
+        )
+        return
+
+
+def _sensor_cases(chain: _Chain, row: int) -> None:
+    m = chain.machine
+    label = pair_label(row)
+    watched = m.mask[row]
+    a, b = (r.value for r in PAIRS[row])
+    unbound = [r for r in (a, b) if r not in chain.profile.kinds or not chain.action.roles.used(Role(r))]
+    if not watched:
+        for kind in ("stuck", "flicker"):
+            if unbound:
+                chain.skip(
+                    "sensor",
+                    kind,
+                    0,
+                    row,
+                    f"{label}: {' and '.join(unbound)} unused or unbound: nothing to sense",
+                )
+            else:
+                fault = f"{kind}:row=R{row + 1}" + (f",p={FLICKER_P}" if kind == "flicker" else "")
+                chain.add(
+                    "sensor",
+                    kind,
+                    0,
+                    row,
+                    fault,
+                    None,
+                    f"{label} is dont_care: the chain does not watch it",
+                    status=Status.UNDETECTABLE,
+                )
+        return
+    changing = [i for i in range(m.last) if chain.col(i, row) is not chain.col(i + 1, row)]
+    steady = [i for i in range(m.last) if chain.col(i, row) is chain.col(i + 1, row)]
+    if not changing:
+        for kind in ("stuck", "delay"):
+            fault = f"{kind}:row=R{row + 1}"
+            chain.add(
+                "sensor",
+                kind,
+                0,
+                row,
+                fault,
+                None,
+                f"{label} never changes: held or late, it reads what the chain expects",
+                status=Status.UNDETECTABLE,
+            )
+    for i in changing:
+        name = chain.state(i)
+        post = _expected(FailureKind.POSTCONDITION, name, row)
+        fault = f"stuck@{name}:row=R{row + 1}"
+        chain.add(
+            "sensor",
+            "stuck",
+            i,
+            row,
+            fault,
+            post,
+            f"{label} held at {chain.col(i, row).value} from {name} on",
+        )
+        ticks = math.ceil((m.settle + 2 * chain.profile.duration(i) + DELAY_MARGIN) / chain.profile.dt)
+        fault = f"delay@{name}:row=R{row + 1},ticks={ticks}"
+        chain.add(
+            "sensor",
+            "delay",
+            i,
+            row,
+            fault,
+            post,
+            f"{label} read {ticks} samples late: later than the settle window after the outputs end",
+        )
+    for i in steady:
+        name = chain.state(i)
+        duration = chain.profile.duration(i)
+        if duration < MIN_FLICKER_STATE:
+            chain.skip(
+                "sensor",
+                "flicker",
+                i,
+                row,
+                f"{name} lasts {duration:.2f} s here: too short for a flicker to pass the debounce in it",
+            )
+            continue
+        # From the state's first primitive: in S1 that is once its precondition has been checked.
+        fault = f"flicker@{name}:row=R{row + 1},p={FLICKER_P},at=0"
+        chain.add(
+            "sensor",
+            "flicker",
+            i,
+            row,
+            fault,
+            _expected(_violation(chain, row), name, row),
+            f"{label} reads {int(FLICKER_P * 100)} % wrong samples in {name}",
+        )
+
+
+def generate(machine: Machine, action: Action, profile: Profile) -> list[Case]:
+    """The suite of ``action`` (compiled to ``machine``), timed from ``profile`` (its nominal run)."""
+    chain = _Chain(machine, action, profile)
+    for state in range(machine.n_states):
+        for row in machine.constant_rows:
+            _constant_cases(chain, state, row)
+        if state < machine.last:
+            for row in machine.changes(state):
+                _change_cases(chain, state, row)
+            _reach_case(chain, state)
+    for row in range(6):
+        _sensor_cases(chain, row)
+    return chain.cases
+
+
+__all__ = (
+    "DELAY_MARGIN",
+    "FLICKER_P",
+    "MIN_FLICKER_STATE",
+    "MIN_STATE",
+    "SLIP_EARLY",
+    "Case",
+    "Expected",
+    "Status",
+    "generate",
+)
