@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from typing import Any
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -315,15 +316,34 @@ def test_a_force_read_every_tick_ends_at_half_its_threshold_and_restarts_after_a
     assert sensing.sense()[R1] is N
 
 
+def _slide_out_from_under(built: BuiltScene, role: Role, dx: float) -> None:
+    """Moves an object along the table by ``dx`` [m] (as the displace fault does): no contact changes."""
+    obj = built.objects[role]
+    joint = built.model.body_jntadr[obj.body]
+    qpos = built.model.jnt_qposadr[joint]
+    built.data.qpos[qpos] += dx
+    mujoco.mj_forward(built.model, built.data)
+
+
 def test_reset_rays_brings_the_next_ray_check_forward() -> None:
-    built, ctl = _scene_built("uncover")
+    built, _ = _scene_built("uncover")
     sensing = Sensing(built, hidden_every=10**6)  # one ray check, on the first call, then none
     assert sensing.sense()[R6] is A and sensing.hidden[2], "the block under the cover"
+    _slide_out_from_under(built, Role.OBJ2, 0.12)  # on the table still: no relation's contact changes
+    assert sensing.sense()[R6] is A, "no ray check since the block came out"
+    sensing.reset_rays()
+    assert sensing.sense()[R6] is T and not sensing.hidden[2], "seen again, on the table"
+    assert sensing.sense()[R6] is T
+
+
+def test_a_change_the_camera_sees_casts_the_rays_at_once() -> None:
+    """An object lifted off what hides it (or taken away) is judged at the same sample: no stale A, no
+    "apart" reading before the absence is seen."""
+    built, ctl = _scene_built("uncover")
+    sensing = Sensing(built, hidden_every=10**6)
+    assert sensing.sense()[R6] is A
     at = _grasp(built, ctl)
     ctl.set_gripper(0.0)
     ctl.run(0.5)
     _move_tcp(built, ctl, at + [0, 0, 0.10])
-    assert sensing.sense()[R6] is A, "no ray check since the cover was lifted"
-    sensing.reset_rays()
-    assert sensing.sense()[R6] is T and not sensing.hidden[2], "seen again, on the table"
-    assert sensing.sense()[R6] is T
+    assert sensing.sense()[R6] is T and not sensing.hidden[2], "the cover left the table: looked again"

@@ -18,6 +18,7 @@ from secrun.exceptions import SecrunError
 COMMANDS: dict[str, str] = {
     "lint": "lint",
     "graph": "graph",
+    "inject": "inject",
 }
 
 #: The module behind ``secrun ACTION.yaml ...``.
@@ -77,6 +78,7 @@ def _usage() -> str:
         "usage: secrun ACTION.yaml [--scene [SCENE]] [options]   show the machine, or run it in MuJoCo\n"
         "       secrun lint PATH... [--format text|json]          check action files\n"
         "       secrun graph ACTION.yaml -o FILE.svg|.png|.dot     draw the machine and its SEC\n"
+        "       secrun inject ACTION.yaml... [--all] | --list      failure injection: the generated suite\n"
         "run `secrun COMMAND --help` for a command's options"
     )
 

@@ -3,6 +3,7 @@
     secrun ACTION.yaml                   validate, compile and print the machine
     secrun ACTION.yaml --scene [SCENE]   run it headless; no value: the action's default scene,
                                          scenes/<stem>.yaml beside the action file
+        --inject knock@S3:role=obj2      with a fault (repeatable; see `secrun inject --list`)
 
 Exit 0 success, 1 the action failed (when run), 2 bad input or usage.
 """
@@ -66,8 +67,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--inject",
         action="append",
         default=[],
-        metavar="FAULT[@STATE]",
-        help="inject a fault, optionally in one state (repeatable; not available yet)",
+        metavar="FAULT[@STATE][:k=v,...]",
+        help="inject a fault, e.g. knock@S3:role=obj2 (repeatable; `secrun inject --list` lists them)",
     )
 
 

@@ -14,12 +14,13 @@ from rich.console import Console
 
 from secrun.report.live import LiveView, summary_table
 from secrun.report.trace import TraceWriter
+from secrun.sim.faults import build_faults
 from secrun.sim.run import run_in_scene
 from secrun.sim.world import MujocoWorld
 from secrun.spec.scene import load_scene_file
 
 #: Options the parser knows (DESIGN.md §6) that this build does not run yet.
-_NOT_YET = {"viewer": "--viewer", "record": "--record", "inject": "--inject"}
+_NOT_YET = {"viewer": "--viewer", "record": "--record"}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -28,6 +29,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"secrun: error: {', '.join(missing)} not available yet; run without it", file=sys.stderr)
         return 2
     action = args.action_model
+    faults = build_faults(
+        args.inject, args.machine
+    )  # a misspelt fault is bad input, found before any physics
     scene = load_scene_file(args.scene)
     # soft_wrap: live lines stay whole when piped to a log, whatever the terminal width.
     console = Console(highlight=False, soft_wrap=True)
@@ -48,6 +52,7 @@ def run(args: argparse.Namespace) -> int:
             retry=args.retry,
             listener=LiveView(args.machine, console),
             on_ready=trace,
+            faults=faults,
         )
         for writer in writers:
             writer.summary(
@@ -55,6 +60,9 @@ def run(args: argparse.Namespace) -> int:
                     "action": action.name,
                     "scene": str(args.scene),
                     "seed": args.seed,
+                    "faults": [
+                        {"fault": f.label, "onset": f.onset, "target": f.target} for f in result.faults
+                    ],
                     **result.outcome.as_dict(),
                 }
             )

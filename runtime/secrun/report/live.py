@@ -51,6 +51,15 @@ class LiveView:
                 f"{event.time:8.2f} s  {event.state}  [yellow]retry {attempt}[/]: "
                 f"{event.data.get('sentence', 'the state did not reach its next column')}"
             )
+        elif kind is EventKind.FAULT:
+            data = event.data
+            what = {"onset": "fault", "clear": "fault cleared", "skipped": "fault skipped"}.get(
+                data.get("phase"), "fault"
+            )
+            detail = data.get("reason") or data.get("target", "")
+            self.console.print(
+                f"{event.time:8.2f} s  {event.state}  [magenta]{what}[/] {data.get('fault', '')}: {detail}"
+            )
         elif kind is EventKind.FAILURE:
             self.console.print(
                 f"{event.time:8.2f} s  {event.state}  [bold red]{_value(event.data.get('kind'))}[/]: "

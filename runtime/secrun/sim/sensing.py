@@ -192,6 +192,7 @@ class Sensing:
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
         # Only the camera can fail to see: touch, force and proprioception never read an object absent.
         self._seen = [sensor is Sensor.VISION for sensor in sensors]
+        self._last_seen: tuple[bool | None, ...] | None = None
 
     def _how(self, row: int, a: int, b: int) -> tuple[_How, int, int]:
         """How row ``row`` (roles ``a``, ``b``) is decided, fixed for the whole run."""
@@ -244,12 +245,28 @@ class Sensing:
         data = self.built.data if data is None else data
         hidden = self.visibility.update(data)
         self._ticks += 1
+        touching = self._touching(data)
+        seen = tuple(t for t, vision in zip(touching, self._seen, strict=True) if vision)
+        if seen != self._last_seen and not self.visibility.cast:
+            # A vision relation changed: look again at once, so an object that vanished from view reads A
+            # from the first sample, not as "apart" until the next periodic ray check.
+            hidden = self.visibility.recast(data)
+        self._last_seen = seen
+        return tuple(
+            A
+            if how is _How.ABSENT or (self._seen[row] and (hidden[a] or hidden[b]))
+            else (T if touching[row] else N)
+            for row, (how, a, b) in enumerate(self._plan)
+        )
+
+    def _touching(self, data: mujoco.MjData) -> list[bool | None]:
+        """Per row, whether its sensor says touching (None for a row whose role is absent)."""
         contact, pad_contact = self.contacts(data)
         far: np.ndarray | None = None
-        out = []
+        out: list[bool | None] = []
         for row, (how, a, b) in enumerate(self._plan):
-            if how is _How.ABSENT or (self._seen[row] and (hidden[a] or hidden[b])):
-                out.append(A)
+            if how is _How.ABSENT:
+                out.append(None)
                 continue
             if how is _How.PADS:
                 touch = data.sensordata[self.touch_adr] > self.thresholds.touch_force
@@ -269,8 +286,8 @@ class Sensing:
                     value = not far[row] and self._near(data, a, b)
                 if how is _How.FORCE:
                     value = value and self._pushes(data, b)
-            out.append(T if value else N)
-        return tuple(out)
+            out.append(value)
+        return out
 
     def contacts(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """Role × role contact matrix (tool, obj1, obj2, place), and pad (left, right) × role contact, from

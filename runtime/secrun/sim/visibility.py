@@ -6,7 +6,8 @@ another object's geom. The robot's own geoms and a held tool never block a ray: 
 arm is, and a grasp must not make the grasped object absent. Content is seen exactly when its container is.
 The hand, a held tool and the place are the robot's own or fixed, so they are never hidden.
 
-Cost: one ``mj_multiRay`` for all rays, every ``every``-th call of :meth:`Visibility.update`.
+Cost: one ``mj_multiRay`` for all rays, every ``every``-th call of :meth:`Visibility.update` (and at
+once when sensing sees a vision relation change: :meth:`Visibility.recast`).
 """
 
 from __future__ import annotations
@@ -85,6 +86,8 @@ class Visibility:
         self._next = 0  # the call that casts the rays next
         self.hidden = np.zeros(4, dtype=bool)
         self._flags = [False] * 4
+        #: True when the last :meth:`update` cast the rays.
+        self.cast = False
 
     def reset(self) -> None:
         """Makes the next :meth:`update` cast the rays, whatever the period."""
@@ -92,11 +95,18 @@ class Visibility:
 
     def update(self, data: mujoco.MjData) -> list[bool]:
         """Per role, hidden or not: cast afresh when the period is due, else the last check's flags."""
-        if self._calls >= self._next:
-            self.hidden = self._hidden(data)
-            self._flags = self.hidden.tolist()
-            self._next = self._calls + self.every
+        self.cast = self._calls >= self._next
+        if self.cast:
+            self.recast(data)
         self._calls += 1
+        return self._flags
+
+    def recast(self, data: mujoco.MjData) -> list[bool]:
+        """Casts the rays now (whatever the period), and counts the period from here."""
+        self.hidden = self._hidden(data)
+        self._flags = self.hidden.tolist()
+        self._next = self._calls + self.every
+        self.cast = True
         return self._flags
 
     @staticmethod

@@ -161,6 +161,9 @@ def parameters(cls: type[Fault]) -> list[tuple[str, str, Any, str]]:
 
 
 def _type_words(kind: Any) -> str:
+    args = typing.get_args(kind)
+    if type(None) in args:  # X | None: optional
+        return _type_words(next(a for a in args if a is not type(None))) + " | none"
     if typing.get_origin(kind) is Literal:
         return " | ".join(str(a) for a in typing.get_args(kind))
     if isinstance(kind, type) and issubclass(kind, Enum):

@@ -1,0 +1,133 @@
+"""Failure injection: list the faults, show an action's generated suite, or run it and measure detection.
+
+    secrun inject --list                          every fault, its parameters and the trigger keys
+    secrun inject ACTION.yaml...                  the suite generated from each action's matrix (the plan)
+    secrun inject ACTION.yaml... --all            run it: coverage table, latency, recovery
+        --jobs N  --scene SCENE  --seed N  --json  --cases
+
+ACTION may be a folder (every action in it). Exit 0 when every detectable case that could be made is
+detected and correctly attributed and no undetectable case raises an alarm, 1 otherwise, 2 on bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+from secrun.spec.library import action_files
+
+
+def _jobs(text: str) -> int:
+    if not text.isascii() or not text.isdigit() or not 1 <= int(text) <= 64:
+        raise argparse.ArgumentTypeError(f"{text!r}: give a whole number of processes, 1 to 64")
+    return int(text)
+
+
+def _seed(text: str) -> int:
+    if not text.isascii() or not text.isdigit():
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number >= 0")
+    return int(text)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("actions", nargs="*", metavar="ACTION", help="action files or folders")
+    parser.add_argument("--list", action="store_true", help="list the faults and their parameters")
+    parser.add_argument("--all", action="store_true", help="run every generated case")
+    parser.add_argument("--scene", metavar="SCENE", help="the scene (one action only; default its own)")
+    parser.add_argument("--seed", type=_seed, default=None, help="the scene's randomised variant")
+    parser.add_argument("--jobs", type=_jobs, default=1, help="processes to run cases in (default 1)")
+    parser.add_argument("--json", action="store_true", help="print the results as JSON (for CI)")
+    parser.add_argument(
+        "--cases", action="store_true", help="list every case's verdict, not only the odd ones"
+    )
+
+
+def _usage(message: str) -> int:
+    print(f"secrun inject: error: {message}", file=sys.stderr)
+    return 2
+
+
+def run(args: argparse.Namespace) -> int:
+    # Imported here: the suite needs the physics stack, `secrun --help` does not.
+    from secrun.report.coverage import (
+        cases_table,
+        catalogue_text,
+        coverage_table,
+        not_covered_table,
+        plan_table,
+    )
+    from secrun.sim.faults import describe_catalogue
+    from secrun.sim.faults.coverage import plan, run_suite
+
+    # Piped into a log, the tables keep their columns rather than shrinking to 80 characters.
+    console = Console(highlight=False, width=None if sys.stdout.isatty() else 160)
+    if args.list:
+        if args.json:
+            print(json.dumps(describe_catalogue(), indent=2))
+        else:
+            console.print(catalogue_text())
+        return 0
+    if not args.actions:
+        return _usage("give ACTION files or folders (or --list)")
+    files, missing = action_files(args.actions)
+    if missing:
+        return _usage(f"{missing[0]}: no such file or directory")
+    if not files:
+        return _usage(f"no action files in {', '.join(args.actions)}")
+    if args.scene is not None and (len(files) != 1 or not Path(args.scene).is_file()):
+        return _usage("--scene takes one existing scene file, for one action")
+
+    if not args.all:
+        for path in files:
+            cases, timing = plan(path, args.scene, args.seed)
+            if not timing.outcome.success:
+                failure = timing.outcome.failure
+                print(f"secrun inject: {path}: the nominal run fails: {failure}", file=sys.stderr)
+                return 1
+            if args.json:
+                print(json.dumps([c.as_dict() for c in cases], indent=2))
+            else:
+                console.print(plan_table(cases, f"{path}: {len(cases)} generated cases"))
+        return 0
+
+    stderr = Console(stderr=True, highlight=False)
+    results = []
+    with Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=stderr,
+        transient=True,
+    ) as bar:
+        for path in files:
+            task = bar.add_task(f"{Path(path).stem}: nominal run", total=None)
+
+            def advance(
+                done: int, total: int, fault: str, task: int = task, name: str = Path(path).stem
+            ) -> None:
+                bar.update(task, completed=done, total=total, description=f"{name}: {fault[:40]}")
+
+            results.append(run_suite(path, args.scene, seed=args.seed, jobs=args.jobs, progress=advance))
+            bar.update(task, description=f"{Path(path).stem}: done")
+    failed_nominal = [c for c in results if not c.nominal.success]
+    if args.json:
+        print(json.dumps([c.as_dict() for c in results], indent=2))
+    else:
+        for coverage in failed_nominal:
+            console.print(
+                f"[bold red]{coverage.action}[/]: the nominal run fails: {coverage.nominal.sentence}"
+            )
+        console.print(coverage_table(results))
+        for coverage in results:
+            table = cases_table(coverage, everything=args.cases)
+            if table is not None:
+                console.print(table)
+        if args.cases:
+            console.print(not_covered_table(results))
+    return 0 if all(c.passed and c.nominal.success for c in results) else 1
