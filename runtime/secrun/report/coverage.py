@@ -1,4 +1,4 @@
-"""Tables of failure-injection coverage (``secrun inject``): the fault catalogue, a suite's plan, its results."""
+"""Tables of failure-injection coverage (`secrun inject`): the fault catalogue, a plan, its results."""
 
 from __future__ import annotations
 
