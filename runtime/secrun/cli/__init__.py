@@ -19,6 +19,7 @@ COMMANDS: dict[str, str] = {
     "lint": "lint",
     "graph": "graph",
     "inject": "inject",
+    "plot": "plot",
 }
 
 #: The module behind ``secrun ACTION.yaml ...``.
@@ -79,6 +80,7 @@ def _usage() -> str:
         "       secrun lint PATH... [--format text|json]          check action files\n"
         "       secrun graph ACTION.yaml -o FILE.svg|.png|.dot     draw the machine and its SEC\n"
         "       secrun inject ACTION.yaml... [--all] | --list      failure injection: the generated suite\n"
+        "       secrun plot TRACE.jsonl -o FILE.png|.svg           the chain against what was observed\n"
         "run `secrun COMMAND --help` for a command's options"
     )
 

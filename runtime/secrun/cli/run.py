@@ -13,7 +13,7 @@ from pathlib import Path
 from rich.console import Console
 
 from secrun.report.live import LiveView, summary_table
-from secrun.report.trace import TraceWriter
+from secrun.report.trace import TraceWriter, run_summary
 from secrun.sim.faults import build_faults
 from secrun.sim.run import run_in_scene
 from secrun.sim.world import MujocoWorld
@@ -29,9 +29,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"secrun: error: {', '.join(missing)} not available yet; run without it", file=sys.stderr)
         return 2
     action = args.action_model
-    faults = build_faults(
-        args.inject, args.machine
-    )  # a misspelt fault is bad input, found before any physics
+    # A misspelt fault is bad input, found before any physics.
+    faults = build_faults(args.inject, args.machine)
     scene = load_scene_file(args.scene)
     # soft_wrap: live lines stay whole when piped to a log, whatever the terminal width.
     console = Console(highlight=False, soft_wrap=True)
@@ -55,17 +54,7 @@ def run(args: argparse.Namespace) -> int:
             faults=faults,
         )
         for writer in writers:
-            writer.summary(
-                {
-                    "action": action.name,
-                    "scene": str(args.scene),
-                    "seed": args.seed,
-                    "faults": [
-                        {"fault": f.label, "onset": f.onset, "target": f.target} for f in result.faults
-                    ],
-                    **result.outcome.as_dict(),
-                }
-            )
+            writer.summary(run_summary(result, args.scene, args.seed))
     finally:
         for writer in writers:
             writer.close()

@@ -114,6 +114,18 @@ class TraceWriter:
         self.close()
 
 
+def run_summary(result: Any, scene: str | Path | None, seed: int | None) -> dict[str, Any]:
+    """The closing ``summary`` record of a run (a ``secrun.sim.run.RunResult``): what ran, in which scene
+    and seed, the faults injected (each with its onset and target) and the outcome."""
+    return {
+        "action": result.world.built.action.name,
+        "scene": str(scene) if scene is not None else None,
+        "seed": seed,
+        "faults": [{"fault": f.label, "onset": f.onset, "target": f.target} for f in result.faults],
+        **result.outcome.as_dict(),
+    }
+
+
 def read_trace(path: str | Path) -> Iterator[dict[str, Any]]:
     """The records of a trace, in order; a last line cut off mid-write (a kill) is skipped."""
     with Path(path).open(encoding="utf-8") as file:

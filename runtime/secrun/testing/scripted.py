@@ -12,20 +12,8 @@ of script:
 
 Relations are written as six values, ``"N T T T N N"``, ``"NTTTNN"`` or a tuple of ``RelationValue``.
 
-Typical use, in a user's own test::
-
-    import math
-
-    from secrun.fsm import FailureKind, compile_file, execute
-    from secrun.testing import ScriptedWorld
-
-    machine = compile_file("actions/put_on.yaml")
-    assert execute(machine, ScriptedWorld.nominal(machine)).success
-    # The grasp in S1 closes on nothing: R1 never becomes T, and the failure says so.
-    stalled = ScriptedWorld.nominal(machine, scripts={0: [[(math.inf, machine.columns[0])]]})
-    outcome = execute(machine, stalled)
-    assert outcome.failure.kind is FailureKind.POSTCONDITION
-    assert outcome.failure.mismatches[0].label == "R1 r(tool,obj1)"
+A world that follows the chain, with one state scripted otherwise, is ``ScriptedWorld.nominal(machine,
+scripts={state: [[(seconds, relations), ...]]})``; the package's docstring (:mod:`secrun.testing`) shows it.
 """
 
 from __future__ import annotations

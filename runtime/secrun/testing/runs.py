@@ -1,0 +1,89 @@
+"""Running an action in MuJoCo from a test, with faults, keeping its trace: :func:`run_action`.
+
+MuJoCo and the rest of the physics stack are imported when an action is run, not when this module is: a
+test of the machine alone (a :class:`~secrun.testing.ScriptedWorld`) never loads them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from secrun.fsm import Failure, Outcome
+
+if TYPE_CHECKING:
+    from secrun.sim.run import RunResult
+
+
+@dataclass(frozen=True)
+class ActionRun:
+    """An action run in MuJoCo by :func:`run_action`.
+
+    Attributes:
+        result: everything the run left (:class:`secrun.sim.run.RunResult`: outcome, world, faults, times).
+        trace: the JSONL trace it wrote, or None.
+    """
+
+    result: RunResult
+    trace: Path | None = None
+
+    @property
+    def outcome(self) -> Outcome:
+        return self.result.outcome
+
+    @property
+    def failure(self) -> Failure | None:
+        return self.result.outcome.failure
+
+    @property
+    def faults(self) -> tuple[Any, ...]:
+        """The faults injected, each with its ``onset`` [s] and ``target`` (what it acted on)."""
+        return self.result.faults
+
+
+def run_action(
+    action: str | Path,
+    scene: str | Path | None = None,
+    *,
+    inject: Sequence[str] = (),
+    seed: int | None = None,
+    retry: int | None = None,
+    trace: str | Path | None = None,
+) -> ActionRun:
+    """Runs ``action`` in ``scene`` (default: its own, ``scenes/<stem>.yaml`` beside it) in MuJoCo.
+
+    Args:
+        action: the action file.
+        scene: the scene file (None: the action's default scene).
+        inject: faults as ``--inject`` takes them (``"knock@S3:role=obj2"``; ``secrun inject --list``).
+        seed: the scene's randomised variant (None: the scene as written).
+        retry: re-runs after a postcondition failure (None: the action's own ``retry``).
+        trace: write the run's JSONL trace here (for ``secrun plot``), or None.
+
+    Raises:
+        SpecError, SceneError, FaultError: a bad file, a scene that cannot serve the action, a bad fault.
+    """
+    from secrun.report.trace import TraceWriter, run_summary
+    from secrun.sim.run import run_files
+
+    writers: list[TraceWriter] = []
+
+    def on_ready(world: Any) -> TraceWriter | None:
+        if trace is None:
+            return None
+        writers.append(TraceWriter(trace, pose=world.tool_pose))
+        return writers[0]
+
+    try:
+        result = run_files(action, scene, seed=seed, retry=retry, faults=list(inject), on_ready=on_ready)
+        for writer in writers:
+            writer.summary(run_summary(result, scene, seed))
+    finally:
+        for writer in writers:
+            writer.close()
+    return ActionRun(result, Path(trace) if trace is not None else None)
+
+
+__all__ = ("ActionRun", "run_action")
