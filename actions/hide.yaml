@@ -28,6 +28,8 @@ positions:
 states:               # Moore outputs Y(i); the last state S5 has none
   S1: [open, {move: above_obj1}, {move: grasp_obj1}, grasp]
   S2: [{move: lifted}]
-  S3: [{move: above_obj2}, {move: {to: cover_obj2, speed: 0.05}}]
+  # Up first: S2's lift ends as soon as the cover leaves the table, and a retry of S3 starts wherever the
+  # cover was left; either way it must rise before it travels, or it sweeps into the object.
+  S3: [{move: lifted}, {move: above_obj2}, {move: {to: cover_obj2, speed: 0.05}}]
   S4: [ungrasp, {move: above_obj1}, {move: home}]
 retry: 1

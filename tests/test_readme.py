@@ -62,3 +62,50 @@ def test_the_main_command_runs(argv: list[str] | str) -> None:
     assert result.returncode == 0, result.stdout + result.stderr
     assert "Traceback" not in result.stderr
     assert "put_on" in result.stdout
+
+
+EXAMPLE = ROOT / "examples" / "test_put_on_faults.py"
+
+
+def test_the_example_test_file_is_the_one_the_readme_shows() -> None:
+    blocks = re.findall(r"^```python\n(.*?)^```", README.read_text(), flags=re.MULTILINE | re.DOTALL)
+    assert EXAMPLE.read_text() in blocks, "README's example test differs from examples/test_put_on_faults.py"
+
+
+def test_the_example_test_file_passes_as_a_user_runs_it() -> None:
+    """With the plugin the installed secrun registers (no conftest), from the repository root."""
+    result = subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-p", "no:xdist", "-p", "no:cacheprovider", str(EXAMPLE)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
+    tests = len(re.findall(r"^def test_", EXAMPLE.read_text(), flags=re.MULTILINE))
+    assert f"{tests} passed" in result.stdout, result.stdout
+
+
+def _into(arg: str, folder: Path) -> str:
+    """A command's argument with every file it writes moved into ``folder`` and inputs made absolute."""
+    if arg.endswith((".jsonl", ".png")):
+        return str(folder / Path(arg).name)
+    return str(ROOT / arg) if arg.startswith("actions/") else arg
+
+
+def test_the_failure_picture_is_made_by_the_commands_beside_it(tmp_path: Path) -> None:
+    text = README.read_text()
+    section = text[text.index("## Failure injection") :]
+    block = re.search(r"^```text\n(.*?)^```", section, flags=re.MULTILINE | re.DOTALL)
+    assert block is not None
+    lines = [shlex.split(line) for line in block.group(1).splitlines() if line.strip()]
+    assert [argv[:2] for argv in lines] == [["secrun", "actions/put_on.yaml"], ["secrun", "plot"]]
+    picture = lines[1][lines[1].index("-o") + 1]
+    assert (ROOT / picture).is_file() and f"]({picture})" in section, "the README shows the picture made"
+    # The run fails (the fault is the point: exit 1), the picture is written (exit 0).
+    for argv, code in zip(lines, (1, 0), strict=True):
+        argv = [str(BIN / "secrun"), *(_into(a, tmp_path) for a in argv[1:])]
+        result = subprocess.run(argv, capture_output=True, text=True, timeout=600, check=False)
+        assert result.returncode == code and "Traceback" not in result.stderr, result.stdout + result.stderr
+    assert (tmp_path / Path(picture).name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

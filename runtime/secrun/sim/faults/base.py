@@ -176,7 +176,7 @@ def _type_words(kind: Any) -> str:
 def _coerce(text: str, kind: Any, where: str) -> Any:
     """``text`` as a value of ``kind`` (float, int, bool, an Enum, a Literal, Row, str)."""
     try:
-        if typing.get_origin(kind) is typing.Union:  # X | None
+        if type(None) in typing.get_args(kind):  # X | None
             (kind,) = [a for a in typing.get_args(kind) if a is not type(None)]
         if typing.get_origin(kind) is Literal:
             choices = typing.get_args(kind)
@@ -346,7 +346,12 @@ class Fault(Hook):
         """Called before every control tick while the fault lasts."""
 
     def clear(self) -> None:
-        """Undoes what ``apply`` (and ``tick``) changed."""
+        """Undoes what ``apply`` (and ``tick``) changed: the fault is over and the world goes on."""
+
+    def restore(self) -> None:
+        """The run ended while the fault still acted: undo what a later run in this model would inherit
+        (model arrays, actuators), leaving the world as the fault left it. Default: :meth:`clear`."""
+        self.clear()
 
     @property
     def spent(self) -> bool:
@@ -427,7 +432,7 @@ class Fault(Hook):
 
     def on_end(self, outcome: Outcome) -> None:
         if self.phase is Phase.ACTIVE:
-            self.clear()  # the run is over: restore quietly, after its END event
+            self.restore()  # the run is over: restore quietly, after its END event
         self.phase = Phase.OVER
 
     def _arm(self, index: int) -> None:

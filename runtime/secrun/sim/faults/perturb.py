@@ -55,6 +55,12 @@ class _Scale(PhysicalFault):
         self._obj = self.object(self.role)
 
 
+def _derive(model: mujoco.MjModel) -> None:
+    """Recomputes what MuJoCo derives from masses (subtree masses, ...). mj_setConst poses the model at
+    qpos0 in the data it is given, so it gets a scratch one, never the running simulation's."""
+    mujoco.mj_setConst(model, mujoco.MjData(model))
+
+
 @register
 @dataclass(kw_only=True)
 class Mass(_Scale):
@@ -70,13 +76,13 @@ class Mass(_Scale):
         for b in bodies:
             model.body_mass[b] *= self.scale
             model.body_inertia[b] *= self.scale
-        mujoco.mj_setConst(model, self.data)  # subtree masses and the rest derived from them
+        _derive(model)
         return f"{self._obj.name} ({self.role.value}) mass x{self.scale:g}"
 
     def clear(self) -> None:
         for b, mass, inertia in self._saved:
             self.model.body_mass[b], self.model.body_inertia[b] = mass, inertia
-        mujoco.mj_setConst(self.model, self.data)
+        _derive(self.model)
 
 
 @register

@@ -53,6 +53,14 @@ class Remove(PhysicalFault):
             self.fixtures.pin(obj)
         return f"{obj.name} ({self.role.value}), taken out of the scene"
 
+    def restore(self) -> None:
+        """At the end of the run the object stays out of the scene; only its contacts are switched back on
+        (it is pinned far away, where it touches nothing)."""
+        if "contype" in self._saved:
+            geoms = np.array(self._obj.geoms, dtype=int)
+            self.model.geom_contype[geoms] = self._saved["contype"]
+            self.model.geom_conaffinity[geoms] = self._saved["conaffinity"]
+
     def clear(self) -> None:
         obj, model, data = self._obj, self.model, self.data
         if "body_pos" in self._saved:

@@ -152,6 +152,13 @@ class GraspPrimitive(HandPrimitive):
         if self._done and not (left and right):
             self._miss(left, right)
 
+    def stop(self) -> None:
+        """Cut short (the tactile relation changed and the next state began) while closing on an object
+        one pad already touches: squeeze from here with the grip force, rather than stop half-closed.
+        The position servo closes on until both pads press the object; its force then holds the grip."""
+        if self.contact_opening is None and not self.missed and any(self._touching()):
+            self._command(self.opening - self.force / self.stiffness)
+
     def _miss(self, left: bool, right: bool) -> None:
         forces = ", ".join(
             f"{side} pad {f:.1f} N" for side, f in zip(("left", "right"), self.touch, strict=True)

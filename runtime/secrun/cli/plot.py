@@ -1,0 +1,41 @@
+"""Draw a run's failure picture from its trace: the chain's columns against the relations observed.
+
+    secrun plot TRACE.jsonl -o failure.png|failure.svg
+
+One lane per relation R1..R6 over sim time: the observed value, the value the current state's column
+expects, the states as shaded bands, each injected fault at its onset and the failure marked at its rows
+and time, with its sentence below. Write the trace with ``secrun ACTION.yaml --scene --trace TRACE.jsonl``;
+a trace cut off by a kill still draws, up to its last whole line.
+
+Exit 0 when the file is written, 2 on bad input (a missing, unreadable or non-JSONL trace, one an older
+secrun wrote, a missing output folder or an unknown extension).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("trace", metavar="TRACE.jsonl", help="the run's trace (secrun ... --trace)")
+    parser.add_argument("-o", "--output", required=True, metavar="FILE", help="FILE.png or FILE.svg")
+
+
+def run(args: argparse.Namespace) -> int:
+    # Imported here so that the other commands never load matplotlib.
+    from secrun.report.plot import FORMATS, plot_trace
+    from secrun.report.timeline import read_records
+
+    out = Path(args.output)
+    if not out.parent.is_dir():
+        print(f"secrun plot: error: -o {out}: the folder {out.parent} does not exist", file=sys.stderr)
+        return 2
+    # The extension is checked before the trace is read, so a typo costs nothing.
+    if out.suffix.lower() not in FORMATS:
+        print(f"secrun plot: error: -o {out}: choose {' or '.join(FORMATS)}", file=sys.stderr)
+        return 2
+    plot_trace(read_records(args.trace), out)
+    print(f"wrote {out}")
+    return 0
