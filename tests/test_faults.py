@@ -398,3 +398,13 @@ def test_fault_fixtures_change_no_nominal_run() -> None:
     names = [model.equality(i).name for i in range(model.neq)]
     assert "secrun_pin_cup" in names and "secrun_lock_joint_a1" in names
     assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "secrun_obstacle") >= 0
+
+
+def test_a_grasp_that_closes_on_nothing_is_the_same_failure_in_both_worlds() -> None:
+    """Seed 002 §III case 2 on the tactile row, with or without physics: not a primitive error."""
+    scripted = execute(MACHINE, ScriptedWorld.nominal(MACHINE, scripts={0: [[(math.inf, MACHINE.columns[0])]]}))
+    real = run_files(PUT_ON, faults=["displace@S1:role=obj1,at=2"], retry=0).outcome
+    for outcome in (scripted, real):
+        failure = outcome.failure
+        assert (failure.kind, failure.state) == (FailureKind.POSTCONDITION, "S1"), failure.sentence
+        assert [(m.row, m.expected, m.observed) for m in failure.mismatches] == [(0, (T,), N)]

@@ -58,6 +58,7 @@ def run(args: argparse.Namespace) -> int:
         cases_table,
         catalogue_text,
         coverage_table,
+        latency_table,
         not_covered_table,
         plan_table,
     )
@@ -124,6 +125,7 @@ def run(args: argparse.Namespace) -> int:
                 f"[bold red]{coverage.action}[/]: the nominal run fails: {coverage.nominal.sentence}"
             )
         console.print(coverage_table(results))
+        console.print(latency_table(results))
         for coverage in results:
             table = cases_table(coverage, everything=args.cases)
             if table is not None:

@@ -130,6 +130,30 @@ def _row(name: str, s: dict[str, Any]) -> list[str]:
     ]  # type: ignore[list-item]
 
 
+def latency_table(results: Sequence[Coverage]) -> Table:
+    """Detection latency (failure time - fault onset) by fault kind, over every detected case."""
+    by_kind: dict[str, list[float]] = {}
+    for coverage in results:
+        for r in coverage.detectable:
+            if r.verdict is Verdict.CORRECT and r.latency is not None:
+                by_kind.setdefault(r.case.kind, []).append(r.latency)
+    table = Table(title="detection latency by fault kind [s] (sim time from onset to the failure)")
+    for column in ("fault kind", "cases", "min", "median", "90 %", "max"):
+        table.add_column(column, justify="left" if column == "fault kind" else "right")
+    for kind, values in sorted(by_kind.items()):
+        ordered = sorted(values)
+        p90 = ordered[min(len(ordered) - 1, int(round(0.9 * (len(ordered) - 1))))]
+        table.add_row(
+            kind,
+            str(len(values)),
+            f"{ordered[0]:.2f}",
+            f"{statistics.median(ordered):.2f}",
+            f"{p90:.2f}",
+            f"{ordered[-1]:.2f}",
+        )
+    return table
+
+
 def cases_table(coverage: Coverage, *, everything: bool = False) -> Table | None:
     """The cases of one action that need a look (wrong, missed, alarms, not made, errors), or all of them."""
     rows = [
@@ -171,4 +195,11 @@ def not_covered_table(results: Sequence[Coverage]) -> Table:
     return table
 
 
-__all__ = ("cases_table", "catalogue_text", "coverage_table", "not_covered_table", "plan_table")
+__all__ = (
+    "cases_table",
+    "catalogue_text",
+    "coverage_table",
+    "latency_table",
+    "not_covered_table",
+    "plan_table",
+)

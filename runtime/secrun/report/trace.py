@@ -9,6 +9,14 @@ Line format::
 
     {"event": "transition", "t": 1.23, "state": "S2", "relations": "TTNNNT",
      "tool": {"pos": [x, y, z], "quat": [w, x, y, z]}, ...event data...}
+
+The event data, by ``event`` (:class:`secrun.fsm.EventKind`): ``start`` the action's name, ``states`` and its
+chain (``columns``, one six-letter string per state; ``types`` and ``sensors`` per row), so a trace can be
+read (``secrun plot``) without the action file; ``relations`` the ``rows`` that changed; ``transition``
+``from``, ``to``, ``rows``; ``primitive_start`` / ``primitive_end`` the ``primitive`` and its ``index``;
+``retry`` the ``attempt``; ``fault`` its ``phase`` (onset, clear or skipped), ``name``, ``fault`` as written,
+``params``, ``trigger``, ``target`` and ``onset`` time; ``failure`` the failure's kind, state, mismatches
+and sentence; ``end`` the outcome. The closing ``summary`` adds the scene, the seed and the faults injected.
 """
 
 from __future__ import annotations

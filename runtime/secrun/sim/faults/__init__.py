@@ -14,7 +14,8 @@ Physical faults act on the MuJoCo simulation itself (:mod:`~secrun.sim.faults.ph
 
 Sensor faults act on one relation row and wrap any world (:mod:`~secrun.sim.faults.sensor`): ``flicker``,
 ``stuck``, ``delay``. Perturbations the chain must tolerate (:mod:`~secrun.sim.faults.perturb`): ``noise``,
-``mass``, ``friction``. How each is written, triggered and timed: :mod:`~secrun.sim.faults.base`.
+``mass``, ``friction``. How each is written: :mod:`~secrun.sim.faults.syntax`; triggered and timed:
+:mod:`~secrun.sim.faults.base`.
 
 Use::
 
@@ -30,19 +31,18 @@ import numpy as np
 
 from secrun.fsm import Machine, World
 from secrun.sim.faults import block, displace, knock, perturb, remove, sensor, slip, stall, unreachable
-from secrun.sim.faults.base import (
+from secrun.sim.faults.base import CannotApply, Fault, Phase
+from secrun.sim.faults.sensor import SensedWorld, SensorFault
+from secrun.sim.faults.syntax import (
     FAULTS,
     TRIGGER_KEYS,
-    Fault,
     FaultSpec,
-    Phase,
     Row,
     Trigger,
     build_fault,
     describe_catalogue,
     parse_fault,
 )
-from secrun.sim.faults.sensor import SensedWorld, SensorFault
 
 # The modules above register their faults on import; naming them here keeps the imports deliberate.
 _CATALOGUE = (block, displace, knock, perturb, remove, sensor, slip, stall, unreachable)
@@ -85,6 +85,7 @@ def inject(
 __all__ = (
     "FAULTS",
     "TRIGGER_KEYS",
+    "CannotApply",
     "Fault",
     "FaultSpec",
     "Phase",

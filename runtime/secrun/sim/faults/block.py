@@ -24,8 +24,9 @@ from typing import Literal
 import numpy as np
 
 from secrun.exceptions import FaultError
-from secrun.sim.faults.base import CannotApply, register
+from secrun.sim.faults.base import CannotApply
 from secrun.sim.faults.physical import PhysicalFault
+from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
 from secrun.spec import Role
 

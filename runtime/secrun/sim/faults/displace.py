@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from secrun.sim.faults.base import register
 from secrun.sim.faults.physical import PhysicalFault
+from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import WORKSPACE_X, WORKSPACE_Y
 from secrun.spec import Role

@@ -13,8 +13,8 @@ from typing import Literal
 import numpy as np
 
 from secrun.exceptions import FaultError
-from secrun.sim.faults.base import register
 from secrun.sim.faults.physical import PhysicalFault
+from secrun.sim.faults.syntax import register
 from secrun.spec import Role
 
 #: Unit vectors of the directions a knock can take ("away" is computed from the tool at onset).

@@ -13,8 +13,8 @@ import mujoco
 import numpy as np
 
 from secrun.exceptions import FaultError
-from secrun.sim.faults.base import register
 from secrun.sim.faults.physical import PhysicalFault
+from secrun.sim.faults.syntax import register
 from secrun.spec import Role
 
 

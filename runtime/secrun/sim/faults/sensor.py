@@ -17,7 +17,8 @@ import numpy as np
 
 from secrun.exceptions import FaultError
 from secrun.fsm import Progress, Relations, World
-from secrun.sim.faults.base import Fault, Phase, Row, register
+from secrun.sim.faults.base import Fault, Phase
+from secrun.sim.faults.syntax import Row, register
 from secrun.spec import Primitive, RelationValue
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A

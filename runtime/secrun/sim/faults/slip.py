@@ -11,8 +11,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from secrun.sim.faults.base import register
 from secrun.sim.faults.physical import PhysicalFault
+from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
 from secrun.spec import Role
 

@@ -13,8 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Literal
 
-from secrun.sim.faults.base import register
 from secrun.sim.faults.physical import PhysicalFault
+from secrun.sim.faults.syntax import register
 from secrun.sim.robot import ARM_JOINTS, FINGER_JOINTS
 
 #: The joints each choice locks.

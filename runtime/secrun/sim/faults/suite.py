@@ -131,14 +131,12 @@ class Case:
 
 @dataclass
 class _Chain:
-    """What the generator reads of an action and its nominal run."""
+    """What the generator reads of an action and its nominal run, and the cases it has made so far."""
 
     machine: Machine
     action: Action
     profile: Profile
     cases: list[Case] = field(default_factory=list)
-
-    # -- reading the matrix ----------------------------------------------------------------------------
 
     def col(self, state: int, row: int) -> RelationValue:
         return self.machine.columns[state][row]
@@ -186,29 +184,59 @@ class _Chain:
     def movable(self, role: str) -> bool:
         return role in self.profile.movable or self.profile.kinds.get(role) == "content"
 
-    # -- adding cases ----------------------------------------------------------------------------------
+    def violation(self, row: int) -> FailureKind:
+        """What a wrong value on ``row`` is: a constant violation, or an unexpected change."""
+        constant = self.machine.types[row] is RelationType.CONSTANT
+        return FailureKind.CONSTANT_VIOLATION if constant else FailureKind.UNEXPECTED_CHANGE
 
-    def add(
+
+@dataclass
+class _Cell:
+    """One cell of the chain (a state, a row or the whole state) and the family of cases it gets."""
+
+    chain: _Chain
+    family: str
+    state: int
+    row: int | None
+
+    @property
+    def name(self) -> str:
+        return self.chain.state(self.state)
+
+    def expects(self, kind: FailureKind, row: int | None = None) -> Expected:
+        """The diagnosis ``kind`` in this state, on ``row`` (default: the cell's own)."""
+        return Expected(kind, self.name, self.row if row is None else row)
+
+    def case(
+        self, kind: str, fault: str, expected: Expected, reason: str, recovery: str | None = None
+    ) -> None:
+        self._add(kind, fault, Status.DETECTABLE, expected, reason, recovery)
+
+    def unseen(self, kind: str, fault: str, reason: str) -> None:
+        """A case no sensor of the chain can see: run, to check it raises no alarm."""
+        self._add(kind, fault, Status.UNDETECTABLE, None, reason, None)
+
+    def skip(self, kind: str, reason: str) -> None:
+        """A case no fault can make here: listed with its reason, not run."""
+        self._add(kind, "", Status.INAPPLICABLE, None, reason, None)
+
+    def _add(
         self,
-        family: str,
         kind: str,
-        state: int,
-        row: int | None,
         fault: str,
+        status: Status,
         expected: Expected | None,
         reason: str,
-        recovery: str | None = None,
-        status: Status | None = None,
+        recovery: str | None,
     ) -> None:
-        if status is None:
-            status = Status.DETECTABLE if expected is not None else Status.INAPPLICABLE
-        self.cases.append(
+        chain = self.chain
+        chain.cases.append(
             Case(
-                self.machine.name,
-                family,
+                chain.machine.name,
+                self.family,
                 kind,
-                self.state(state),
-                row,
+                self.name,
+                self.row,
                 fault,
                 status,
                 expected,
@@ -217,130 +245,99 @@ class _Chain:
             )
         )
 
-    def skip(self, family: str, kind: str, state: int, row: int | None, reason: str) -> None:
-        self.add(family, kind, state, row, "", None, reason)
 
-
-def _expected(kind: FailureKind, state: str, row: int | None) -> Expected:
-    return Expected(kind, state, row)
-
-
-def _violation(chain: _Chain, row: int) -> FailureKind:
-    types = chain.machine.types
+def _too_short(chain: _Chain, state: int) -> str:
+    """Why a fault in the middle of ``state`` could not be seen within it, or "" when it can."""
+    duration, name = chain.profile.duration(state), chain.state(state)
+    if duration >= MIN_STATE:
+        return ""
+    if state == chain.machine.last:
+        return f"the run ends {duration:.2f} s after reaching {name}: no time for a fault in it"
     return (
-        FailureKind.CONSTANT_VIOLATION
-        if types[row] is RelationType.CONSTANT
-        else FailureKind.UNEXPECTED_CHANGE
+        f"{name} lasts {duration:.2f} s here: too short for a fault in its middle to be seen within it "
+        "(a vision change takes up to 0.16 s to register)"
     )
 
 
-def _constant_cases(chain: _Chain, state: int, row: int) -> None:
-    m, name = chain.machine, chain.state(state)
-    value = chain.col(state, row)
+def _constant_cases(cell: _Cell) -> None:
+    chain, row, name = cell.chain, cell.row, cell.name
+    assert row is not None
+    value = chain.col(cell.state, row)
     a, b = (r.value for r in PAIRS[row])
-    duration = chain.profile.duration(state)
-    after = round(duration / 2, 3)
-    for kind in ("knock", "remove"):
-        if state == m.last and duration < MIN_STATE:
-            chain.skip(
-                "constant",
-                kind,
-                state,
-                row,
-                f"the run ends {duration:.2f} s after reaching {name}: no time for a fault in it",
-            )
-            continue
-        if duration < MIN_STATE:
-            chain.skip(
-                "constant",
-                kind,
-                state,
-                row,
-                f"{name} lasts {duration:.2f} s here: too short for a fault in its middle to be seen "
-                "within it (a vision change takes up to 0.16 s to register)",
-            )
-            continue
-        objects = [r for r in (a, b) if r not in ("tool", "place")]
-        contents = [r for r in (a, b) if chain.profile.kinds.get(r) == "content"]
-        if kind == "knock" and contents:
-            chain.skip(
-                "constant",
-                kind,
-                state,
-                row,
-                f"the {contents[0]} moves with its container: no knock separates them (remove covers it)",
-            )
-            continue
-        pressed = [r for r in objects if chain.pressed(state, r)]
-        if kind == "knock" and pressed:
-            chain.skip(
-                "constant",
-                kind,
-                state,
-                row,
-                f"in {name} the tool presses the {pressed[0]} down: no knock lifts it (remove covers it)",
-            )
-            continue
-        targets = [r for r in objects if chain.movable(r)]
-        if not targets:
-            what = "the robot and the place" if not objects else " and ".join(objects)
-            why = "a content moves with its container" if objects else "they cannot be knocked or removed"
-            chain.skip("constant", kind, state, row, f"{pair_label(row)} is between {what}: {why}")
-            continue
-        target = targets[0]
-        other = b if target == a else a
-        expected = _expected(FailureKind.CONSTANT_VIOLATION, name, row)
-        if kind == "knock":
-            if value is T:
-                fault = f"knock@{name}:role={target},direction=up,after={after}"
-                reason = f"the {target} knocked up off the {other}"
-            elif value is N and other not in ("tool", "place"):
-                fault = f"knock@{name}:role={target},direction=toward,toward={other},after={after}"
-                reason = f"the {target} knocked into the {other}"
-            else:
-                chain.skip(
-                    "constant",
-                    kind,
-                    state,
-                    row,
-                    f"{pair_label(row)} is constant {value.value}: no knock makes it change reliably",
-                )
-                continue
-        else:
-            if value is A or (value is N and m.sensors[row] is not Sensor.VISION):
-                chain.skip(
-                    "constant",
-                    kind,
-                    state,
-                    row,
-                    f"{pair_label(row)} reads {value.value} with the {target} gone too",
-                )
-                continue
-            fault = f"remove@{name}:role={target},after={after}"
-            reason = f"the {target} taken out of the scene"
-        chain.add("constant", kind, state, row, fault, expected, reason)
+    after = round(chain.profile.duration(cell.state) / 2, 3)
+    objects = [r for r in (a, b) if r not in ("tool", "place")]
+    targets = [r for r in objects if chain.movable(r)]
+    expected = cell.expects(FailureKind.CONSTANT_VIOLATION)
+    short = _too_short(chain, cell.state)
+    if short:
+        for kind in ("knock", "remove"):
+            cell.skip(kind, short)
+        return
+    if not targets:
+        what = " and ".join(objects) or "the robot and the place"
+        for kind in ("knock", "remove"):
+            cell.skip(kind, f"{pair_label(row)} is between {what}: nothing here can be knocked or removed")
+        return
+    target = targets[0]
+    other = b if target == a else a
+
+    contents = [r for r in (a, b) if chain.profile.kinds.get(r) == "content"]
+    pressed = [r for r in objects if chain.pressed(cell.state, r)]
+    if contents:
+        cell.skip(
+            "knock", f"the {contents[0]} moves with its container: no knock separates them (remove covers it)"
+        )
+    elif pressed:
+        cell.skip(
+            "knock", f"in {name} the tool presses the {pressed[0]} down: no knock lifts it (remove covers it)"
+        )
+    elif value is T:
+        cell.case(
+            "knock",
+            f"knock@{name}:role={target},direction=up,after={after}",
+            expected,
+            f"the {target} knocked up off the {other}",
+        )
+    elif value is N and other not in ("tool", "place"):
+        cell.case(
+            "knock",
+            f"knock@{name}:role={target},direction=toward,toward={other},after={after}",
+            expected,
+            f"the {target} knocked into the {other}",
+        )
+    else:
+        cell.skip("knock", f"{pair_label(row)} is constant {value.value}: no knock makes it change reliably")
+
+    if value is A or (value is N and chain.machine.sensors[row] is not Sensor.VISION):
+        cell.skip("remove", f"{pair_label(row)} reads {value.value} with the {target} gone too")
+    else:
+        cell.case(
+            "remove",
+            f"remove@{name}:role={target},after={after}",
+            expected,
+            f"the {target} taken out of the scene",
+        )
 
 
-def _change_cases(chain: _Chain, state: int, row: int) -> None:
-    m, name = chain.machine, chain.state(state)
+def _hidden_here(chain: _Chain, state: int, held: str | None) -> list[str]:
+    """The objects that become hidden (A) in the transition out of ``state``, but the one held."""
+    out = []
+    for r, pair in enumerate(PAIRS):
+        if chain.col(state + 1, r) is A and chain.col(state, r) is not A:
+            out += [p.value for p in pair if p.value not in ("tool", "place", held) and p.value not in out]
+    return out
+
+
+def _change_cases(cell: _Cell) -> None:
+    chain, state, row, name = cell.chain, cell.state, cell.row, cell.name
+    assert row is not None
+    outputs = chain.machine.outputs[state]
     before, after = chain.col(state, row), chain.col(state + 1, row)
     a, b = (r.value for r in PAIRS[row])
     held = chain.held(state)
     approach = chain.approach(state)
-    post = _expected(FailureKind.POSTCONDITION, name, row)
+    post = cell.expects(FailureKind.POSTCONDITION)
     change = f"{pair_label(row)} {before.value}→{after.value}"
-
-    chain.add(
-        "change",
-        "stall",
-        state,
-        row,
-        f"stall@{name}",
-        post,
-        f"the robot locked as {name} begins: {change} never happens",
-        recovery=f"stall@{name}:lasts=retry",
-    )
-
     arrival = before is N and after is T
     hiding = after is A and before is not A
     if a == "tool":
@@ -350,137 +347,107 @@ def _change_cases(chain: _Chain, state: int, row: int) -> None:
     else:
         mover, target = None, None
 
+    cell.case(
+        "stall",
+        f"stall@{name}",
+        post,
+        f"the robot locked as {name} begins: {change} never happens",
+        recovery=f"stall@{name}:lasts=retry",
+    )
+
     # displace: what is approached (or what would be hidden) moves out of the way.
+    hidden = next((r for r in (a, b) if r not in (held, "place", "tool")), None) if hiding else None
     if approach is None:
-        chain.skip("change", "displace", state, row, f"{name} has no motion to displace anything before")
-    elif arrival and target is not None and target != "place" and chain.movable(target):
+        cell.skip("displace", f"{name} has no motion to displace anything before")
+    elif arrival and target not in (None, "place") and chain.movable(target):
         fault = f"displace@{name}:role={target},at={approach}"
-        chain.add(
-            "change",
+        cell.case(
             "displace",
-            state,
-            row,
             fault,
             post,
-            f"the {target} moved out of the way as {m.outputs[state][approach].label} begins",
+            f"the {target} moved out of the way as {outputs[approach].label} begins",
             recovery=fault,
         )
-    elif hiding and held is not None:
-        hidden = next((r for r in (a, b) if r not in (held, "place", "tool")), None)
-        if hidden is not None and chain.movable(hidden):
-            fault = f"displace@{name}:role={hidden},at={approach}"
-            chain.add(
-                "change",
-                "displace",
-                state,
-                row,
-                fault,
-                post,
-                f"the {hidden} moved from under the {held} as it comes down",
-                recovery=fault,
-            )
-        else:
-            chain.skip("change", "displace", state, row, f"{change}: nothing here can be moved out of hiding")
-    elif arrival and target == "place":
-        chain.skip("change", "displace", state, row, f"{change}: the place cannot be moved")
-    else:
-        chain.skip(
-            "change", "displace", state, row, f"{change} is a separation: it needs nothing to be where it is"
+    elif hiding and held is not None and hidden is not None and chain.movable(hidden):
+        fault = f"displace@{name}:role={hidden},at={approach}"
+        cell.case(
+            "displace",
+            fault,
+            post,
+            f"the {hidden} moved from under the {held} as it comes down",
+            recovery=fault,
         )
+    elif hiding:
+        cell.skip("displace", f"{change}: nothing here can be moved out of hiding")
+    elif arrival and target == "place":
+        cell.skip("displace", f"{change}: the place cannot be moved")
+    else:
+        cell.skip("displace", f"{change} is a separation: it needs nothing to be where it is")
 
     # block: an obstacle in the way of an arrival; a pin on a held object that must leave its support.
-    hidden_here = [
-        q.value
-        for r, (p, q) in enumerate(PAIRS)
-        if chain.col(state + 1, r) is A and chain.col(state, r) is not A and q.value not in ("place", held)
-    ] + [
-        p.value
-        for r, (p, q) in enumerate(PAIRS)
-        if chain.col(state + 1, r) is A
-        and chain.col(state, r) is not A
-        and p.value not in ("tool", "place", held)
-    ]
-    if arrival and target == "place" and held is not None and hidden_here:
-        # A cover set down over an object: the obstacle goes on that object, stopping the cover above it.
-        target = hidden_here[0]
+    covered = _hidden_here(chain, state, held)
+    if arrival and target == "place" and held is not None and covered:
+        target = covered[0]  # a cover set down over an object: the obstacle goes on that object
     if arrival and target is not None and approach is not None:
         fault = f"block@{name}:role={target},at={approach}"
-        chain.add(
-            "change",
+        cell.case(
             "block",
-            state,
-            row,
             fault,
             post,
             f"an obstacle between the {mover} and the {target}",
             recovery=f"{fault},lasts=retry",
         )
     elif hiding:
-        chain.skip(
-            "change",
+        cell.skip(
             "block",
-            state,
-            row,
-            f"{change} follows the cover's arrival, which its own block stops; a cover stopped above "
-            "the object may hide it all the same",
+            f"{change} follows the cover's arrival, which its own block stops; a cover stopped "
+            "above the object may hide it all the same",
         )
     elif a == "tool":
-        chain.skip(
-            "change",
+        cell.skip(
             "block",
-            state,
-            row,
-            f"{change}: the tool separates by its own motion: nothing in the way or pinned keeps them "
-            "in touch (see stall)",
+            f"{change}: the tool separates by its own motion: nothing in the way or pinned keeps "
+            "them in touch (see stall)",
         )
     elif held in (a, b) and before in (T, A):
         hand_row = chain.tool_row(held)
-        fault = f"block@{name}:role={held},how=pin"
-        chain.add(
-            "change",
+        cell.case(
             "block",
-            state,
-            row,
-            fault,
-            _expected(_violation(chain, hand_row), name, hand_row),
+            f"block@{name}:role={held},how=pin",
+            cell.expects(chain.violation(hand_row), hand_row),
             f"the {held} pinned where it stands: the hand moves on and loses it",
         )
     else:
-        chain.skip("change", "block", state, row, f"{change}: nothing moves that could be blocked")
+        cell.skip("block", f"{change}: nothing moves that could be blocked")
 
-    # slip: the held object's grip gives way.
+    # slip: the held object's grip gives way, before it is lifted or where it is carried highest.
     if held is None:
-        chain.skip("change", "slip", state, row, f"nothing is held through {name}")
-    else:
-        hand_row = chain.tool_row(held)
-        leaving = any(
-            held in (p.value, q.value)
-            and "tool" not in (p.value, q.value)
-            and chain.col(state, r) is T
-            and chain.col(state + 1, r) is not T
-            for r, (p, q) in enumerate(PAIRS)
-        )
-        timing = chain.profile.states.get(state)
-        if leaving or timing is None or timing.peak is None:
-            delay = SLIP_EARLY
-        else:
-            delay = max(SLIP_EARLY, round(timing.peak - timing.entry, 3))
-        fault = f"slip@{name}:after={delay}"
-        chain.add(
-            "change",
-            "slip",
-            state,
-            row,
-            fault,
-            _expected(_violation(chain, hand_row), name, hand_row),
-            f"the {held}'s grip gives way "
-            + ("before it is lifted" if leaving else "where it is carried highest"),
-        )
+        cell.skip("slip", f"nothing is held through {name}")
+        return
+    hand_row = chain.tool_row(held)
+    leaving = any(
+        held in (p.value, q.value)
+        and "tool" not in (p.value, q.value)
+        and chain.col(state, r) is T
+        and chain.col(state + 1, r) is not T
+        for r, (p, q) in enumerate(PAIRS)
+    )
+    timing = chain.profile.states.get(state)
+    delay = SLIP_EARLY
+    if not leaving and timing is not None and timing.peak is not None:
+        delay = max(SLIP_EARLY, round(timing.peak - timing.entry, 3))
+    where = "before it is lifted" if leaving else "where it is carried highest"
+    cell.case(
+        "slip",
+        f"slip@{name}:after={delay}",
+        cell.expects(chain.violation(hand_row), hand_row),
+        f"the {held}'s grip gives way {where}",
+    )
 
 
-def _reach_case(chain: _Chain, state: int) -> None:
-    name = chain.state(state)
-    for primitive in chain.machine.outputs[state]:
+def _reach_case(cell: _Cell) -> None:
+    chain, name = cell.chain, cell.name
+    for primitive in chain.machine.outputs[cell.state]:
         if not isinstance(primitive, Move):
             continue
         target = primitive.to
@@ -490,17 +457,12 @@ def _reach_case(chain: _Chain, state: int) -> None:
         role = position.anchor.value
         if role not in ("obj1", "obj2") or not chain.movable(role):
             continue
-        touched = chain.col(state, chain.tool_row(role)) is T
-        if touched:
-            continue
-        expected = _expected(FailureKind.PRIMITIVE, name, None)
-        chain.add(
-            "reach",
+        if chain.col(cell.state, chain.tool_row(role)) is T:
+            continue  # held or pushed: moving it away is not making a target unreachable
+        cell.case(
             "unreachable",
-            state,
-            None,
             f"unreachable@{name}:role={role}",
-            expected,
+            cell.expects(FailureKind.PRIMITIVE),
             f"the {role} moved out of reach as {name} begins: {primitive.label} cannot be planned",
         )
         return
@@ -509,93 +471,61 @@ def _reach_case(chain: _Chain, state: int) -> None:
 def _sensor_cases(chain: _Chain, row: int) -> None:
     m = chain.machine
     label = pair_label(row)
-    watched = m.mask[row]
     a, b = (r.value for r in PAIRS[row])
-    unbound = [r for r in (a, b) if r not in chain.profile.kinds or not chain.action.roles.used(Role(r))]
-    if not watched:
-        for kind in ("stuck", "flicker"):
+    first = _Cell(chain, "sensor", 0, row)
+    if not m.mask[row]:
+        unbound = [r for r in (a, b) if r not in chain.profile.kinds or not chain.action.roles.used(Role(r))]
+        for kind, extra in (("stuck", ""), ("flicker", f",p={FLICKER_P}")):
             if unbound:
-                chain.skip(
-                    "sensor",
-                    kind,
-                    0,
-                    row,
-                    f"{label}: {' and '.join(unbound)} unused or unbound: nothing to sense",
-                )
+                first.skip(kind, f"{label}: {' and '.join(unbound)} unused or unbound: nothing to sense")
             else:
-                fault = f"{kind}:row=R{row + 1}" + (f",p={FLICKER_P}" if kind == "flicker" else "")
-                chain.add(
-                    "sensor",
+                first.unseen(
                     kind,
-                    0,
-                    row,
-                    fault,
-                    None,
+                    f"{kind}:row=R{row + 1}{extra}",
                     f"{label} is dont_care: the chain does not watch it",
-                    status=Status.UNDETECTABLE,
                 )
         return
     changing = [i for i in range(m.last) if chain.col(i, row) is not chain.col(i + 1, row)]
     steady = [i for i in range(m.last) if chain.col(i, row) is chain.col(i + 1, row)]
     if not changing:
         for kind in ("stuck", "delay"):
-            fault = f"{kind}:row=R{row + 1}"
-            chain.add(
-                "sensor",
+            first.unseen(
                 kind,
-                0,
-                row,
-                fault,
-                None,
+                f"{kind}:row=R{row + 1}",
                 f"{label} never changes: held or late, it reads what the chain expects",
-                status=Status.UNDETECTABLE,
             )
     for i in changing:
-        name = chain.state(i)
-        post = _expected(FailureKind.POSTCONDITION, name, row)
-        fault = f"stuck@{name}:row=R{row + 1}"
-        chain.add(
-            "sensor",
+        cell = _Cell(chain, "sensor", i, row)
+        post = cell.expects(FailureKind.POSTCONDITION)
+        cell.case(
             "stuck",
-            i,
-            row,
-            fault,
+            f"stuck@{cell.name}:row=R{row + 1}",
             post,
-            f"{label} held at {chain.col(i, row).value} from {name} on",
+            f"{label} held at {chain.col(i, row).value} from {cell.name} on",
         )
         ticks = math.ceil((m.settle + 2 * chain.profile.duration(i) + DELAY_MARGIN) / chain.profile.dt)
-        fault = f"delay@{name}:row=R{row + 1},ticks={ticks}"
-        chain.add(
-            "sensor",
+        cell.case(
             "delay",
-            i,
-            row,
-            fault,
+            f"delay@{cell.name}:row=R{row + 1},ticks={ticks}",
             post,
             f"{label} read {ticks} samples late: later than the settle window after the outputs end",
         )
     for i in steady:
-        name = chain.state(i)
+        cell = _Cell(chain, "sensor", i, row)
         duration = chain.profile.duration(i)
         if duration < MIN_FLICKER_STATE:
-            chain.skip(
-                "sensor",
+            cell.skip(
                 "flicker",
-                i,
-                row,
-                f"{name} lasts {duration:.2f} s here: too short for a flicker to pass the debounce in it",
+                f"{cell.name} lasts {duration:.2f} s here: too short for a flicker to pass the "
+                "debounce in it",
             )
             continue
         # From the state's first primitive: in S1 that is once its precondition has been checked.
-        fault = f"flicker@{name}:row=R{row + 1},p={FLICKER_P},at=0"
-        chain.add(
-            "sensor",
+        cell.case(
             "flicker",
-            i,
-            row,
-            fault,
-            _expected(_violation(chain, row), name, row),
-            f"{label} reads {int(FLICKER_P * 100)} % wrong samples in {name}",
+            f"flicker@{cell.name}:row=R{row + 1},p={FLICKER_P},at=0",
+            cell.expects(chain.violation(row)),
+            f"{label} reads {int(FLICKER_P * 100)} % wrong samples in {cell.name}",
         )
 
 
@@ -604,11 +534,11 @@ def generate(machine: Machine, action: Action, profile: Profile) -> list[Case]:
     chain = _Chain(machine, action, profile)
     for state in range(machine.n_states):
         for row in machine.constant_rows:
-            _constant_cases(chain, state, row)
+            _constant_cases(_Cell(chain, "constant", state, row))
         if state < machine.last:
             for row in machine.changes(state):
-                _change_cases(chain, state, row)
-            _reach_case(chain, state)
+                _change_cases(_Cell(chain, "change", state, row))
+            _reach_case(_Cell(chain, "reach", state, None))
     for row in range(6):
         _sensor_cases(chain, row)
     return chain.cases

@@ -11,8 +11,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from secrun.sim.faults.base import register
 from secrun.sim.faults.physical import PhysicalFault
+from secrun.sim.faults.syntax import register
 from secrun.spec import Role
 
 #: How far from the robot base the object goes, horizontally [m] (the stretched arm reaches 0.79 m from
