@@ -84,7 +84,7 @@ def main() -> None:
             f"{one / two:.2f}",
             "yes" if ok1 and ok2 else "NO",
         )
-    Console().print(table)
+    Console(width=150).print(table)
 
 
 if __name__ == "__main__":

@@ -402,7 +402,9 @@ def test_fault_fixtures_change_no_nominal_run() -> None:
 
 def test_a_grasp_that_closes_on_nothing_is_the_same_failure_in_both_worlds() -> None:
     """Seed 002 §III case 2 on the tactile row, with or without physics: not a primitive error."""
-    scripted = execute(MACHINE, ScriptedWorld.nominal(MACHINE, scripts={0: [[(math.inf, MACHINE.columns[0])]]}))
+    scripted = execute(
+        MACHINE, ScriptedWorld.nominal(MACHINE, scripts={0: [[(math.inf, MACHINE.columns[0])]]})
+    )
     real = run_files(PUT_ON, faults=["displace@S1:role=obj1,at=2"], retry=0).outcome
     for outcome in (scripted, real):
         failure = outcome.failure

@@ -33,7 +33,7 @@ from secrun.fsm.failure import Failure
 from secrun.fsm.hooks import Hook, as_hooks
 from secrun.fsm.machine import Machine
 from secrun.fsm.monitor import Monitor
-from secrun.fsm.world import World
+from secrun.fsm.world import Progress, World
 from secrun.spec import RelationValue
 
 
@@ -90,6 +90,7 @@ class _Run:
     ) -> None:
         self.machine, self.world, self.hooks = machine, world, hooks
         self.retry, self.finish = retry, finish
+        # A world written before worlds named their roles has no ``names``: the role names then serve.
         self.monitor = Monitor(machine, {**(getattr(world, "names", None) or {}), **(names or {})})
         self.t0 = world.time
         self.deadline = self.t0 + max_time if max_time is not None else math.inf
@@ -138,7 +139,7 @@ class _Run:
         self.last_primitive = None
         self.world.start(self.machine.f2(state), state)
 
-    def tick(self) -> Any:
+    def tick(self) -> Progress:
         """One world step between the hooks' before_tick and after_tick; returns the world's progress."""
         hooks = self.hooks
         for hook in hooks:

@@ -14,9 +14,10 @@ Some changes need an element compiled in beforehand, so the scene builder adds, 
   group, which the camera's ray casts ignore: the obstacle stops motion but hides nothing, so it changes
   no relation by itself.
 
-Nothing here is a primitive: the robot still moves only through its controller. Every switch records what
-it changed so :meth:`Fixtures.restore` puts the model back (a transient fault is transient, and a model
-reused in the same process is clean again).
+Nothing here is a primitive: the robot still moves only through its controller. Each switch has its
+opposite (``unpin``, ``unlock``, ``park_obstacle``, which also puts back the obstacle's compiled size), which
+the faults call when they clear, so a transient fault is transient and a model reused in the same process is
+clean again.
 """
 
 from __future__ import annotations
