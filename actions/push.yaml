@@ -27,5 +27,6 @@ positions:
   pushed:   {behind: obj1, toward: goal, gap: 0.0, arrived: true}  # where the hand is once the box is at the goal
 states:               # Moore outputs Y(i); the last state S3 has none
   S1: [close, {move: approach}, {move: pre_push}, {move: {to: contact, speed: 0.05}}]
-  S2: [{move: {to: pushed, speed: 0.05}}, {move: home}]
+  # Up off the box before going home: a move home straight from the box's side could drag it back.
+  S2: [{move: {to: pushed, speed: 0.05}}, {move: {over: obj1, height: 0.06}}, {move: home}]
 retry: 1

@@ -114,7 +114,8 @@ def test_a_successful_run_plots_as_a_success(
     out = tmp_path / "success.svg"
     _plot(success_trace, out, capsys)
     texts = _svg_texts(out)
-    assert any(t.startswith("put_on: SUCCESS in 7.") for t in texts), texts[:20]
+    end = next(r for r in read_records(success_trace) if r["event"] == "end")
+    assert any(t.startswith(f"put_on: SUCCESS in {end['t']:.2f} s (S5 reached at") for t in texts), texts[:20]
     assert any(t.startswith("Success: every column of the chain was observed") for t in texts)
     assert not any(t.startswith(("failure:", "fault ")) for t in texts)
     assert {"S1", "S2", "S3", "S4", "S5"} <= set(texts)

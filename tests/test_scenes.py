@@ -229,6 +229,9 @@ def test_names_an_objects_parts_take_are_taken() -> None:
         r".*e\.g\. 'obj2_cup_floor'",
     ):
         _build_put_on(obj1={"shape": "container"}, obj2={"name": "cup_floor"})
+    # An open box's walls are <name>_wall_nx, _px, _ny, _py.
+    with pytest.raises(SceneError, match=r"'cup_wall_py' is already the wall geom py of cup \(obj1\)"):
+        _build_put_on(obj1={"shape": "open_box", "size": [0.05, 0.05, 0.08]}, obj2={"name": "cup_wall_py"})
     # The builder's own namespace (its contact sensors) and camera.
     for name in ("secrun_contact_tool_obj1", "scene_file_camera"):
         with pytest.raises(SceneError, match="reserved-name"):

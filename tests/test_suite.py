@@ -23,11 +23,6 @@ from secrun.spec import PAIRS, RelationType
 from secrun.testing import ScriptedWorld
 
 ACTION_FILES = sorted(ACTIONS.glob("*.yaml"))
-#: Recovery cases a retry cannot recover, and why (each must still fail: strict xfail).
-UNRECOVERABLE = {
-    ("hide", "block@S3:role=obj2,at=2,lasts=retry"): "pressed onto the obstacle, the cover slides up between "
-    "the pads; retried, the fingertips reach the table before its rim does",
-}
 
 
 @cache
@@ -102,9 +97,7 @@ def _recovery_cases() -> list:
         for i, case in enumerate(_plan(path)[0]):
             if case.status is not Status.DETECTABLE or case.recovery is None:
                 continue
-            why = UNRECOVERABLE.get((path.stem, case.recovery))
-            marks = [pytest.mark.xfail(strict=True, reason=why)] if why else []
-            out.append(pytest.param((path, i), marks=marks, id=_id((path, i))))
+            out.append(pytest.param((path, i), id=_id((path, i))))
     return out
 
 
@@ -115,11 +108,6 @@ def test_a_transient_fault_is_recovered_by_a_retry(item: tuple[Path, int]) -> No
     retry = max(1, _plan(path)[1].retry)
     observed = run_case(str(path), None, None, case.recovery or "", retry=retry)
     assert observed.success, f"{case.recovery} with retry {retry}: {observed.kind}: {observed.sentence}"
-
-
-def test_every_known_unrecoverable_case_is_generated() -> None:
-    generated = {(p.stem, c.recovery) for p in ACTION_FILES for c in _plan(p)[0] if c.recovery}
-    assert set(UNRECOVERABLE) <= generated, set(UNRECOVERABLE) - generated
 
 
 def _sensor_cases() -> list[tuple[Path, int]]:

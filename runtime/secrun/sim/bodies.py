@@ -21,7 +21,7 @@ from secrun.sim.layout import Placement, half_extents
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import BASE_BODY, CAMERA, HOME_KEY
 from secrun.spec import Role
-from secrun.spec.scene import ObjectShape, ObjectSpec, Scene
+from secrun.spec.scene import OPEN_SHAPES, ObjectShape, ObjectSpec, Scene
 
 GEOM = mujoco.mjtGeom
 #: The table's body and top geom in the robot scene.
@@ -37,6 +37,10 @@ CONTENT_GROUP = 1
 #: Contact parameters of a held tool: the pads' (robots/kuka_lwr4/lwr4.xml, class "pad").
 HELD_SOLREF = (0.004, 1.0)
 HELD_SOLIMP = (0.95, 0.99, 0.001, 0.5, 2.0)
+#: Contact time constant of every object [s] (damping ratio 1). MuJoCo's default, 0.02 s, lets a cube
+#: dropped 10 cm sink 1.6 cm into what it lands on: through a container's floor, onto the table beneath it.
+#: 5 ms (five physics steps; MuJoCo advises at least two) keeps it to 2.3 mm (tests/test_relations.py).
+OBJECT_SOLREF = (0.005, 1.0)
 
 
 def _yaw_quat(yaw: float) -> list[float]:
@@ -77,6 +81,7 @@ def _geom_kwargs(obj: ObjectSpec) -> dict:
         "priority": 0,
         "friction": [obj.friction, 0.005, 0.0001],
         "rgba": list(obj.rgba),
+        "solref": list(OBJECT_SOLREF),
     }
     if obj.held:
         # A held tool ties with the pads (priority 1) and shares their stiff contact, so the grip keeps the
@@ -105,14 +110,15 @@ def _shell(
     the wall would then hang the object on that lip instead of holding it by friction.
     """
     radius, half_h, wall = size[0] / 2, size[1] / 2, obj.wall
+    cap = wall if closed_top else obj.floor_thickness
     kwargs = _geom_kwargs(obj)
-    cap_z = half_h - wall / 2 if closed_top else -half_h + wall / 2
+    cap_z = half_h - cap / 2 if closed_top else -half_h + cap / 2
     cap_name, *wall_names = shell_names(obj.name, closed_top)
     geoms = [
         body.add_geom(
             name=cap_name,
             type=GEOM.mjGEOM_CYLINDER,
-            size=[radius - wall, wall / 2, 0],
+            size=[radius - wall, cap / 2, 0],
             pos=[0, 0, cap_z],
             **kwargs,
         )
@@ -132,6 +138,30 @@ def _shell(
             )
         )
     return geoms
+
+
+def open_box_names(name: str) -> list[str]:
+    """The geom names of an open box: its floor, then its walls at -x, +x, -y, +y."""
+    return [f"{name}_floor"] + [f"{name}_wall_{side}" for side in ("nx", "px", "ny", "py")]
+
+
+def _open_box(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> list[mujoco.MjsGeom]:
+    """A box open at the top, centred on the body origin: a floor inside four full-height walls."""
+    hx, hy, hz = (v / 2 for v in size)
+    wall, floor = obj.wall, obj.floor_thickness
+    kwargs = _geom_kwargs(obj)
+    floor_name, *walls = open_box_names(obj.name)
+    boxes = [
+        (floor_name, [hx - wall, hy - wall, floor / 2], [0, 0, -hz + floor / 2]),
+        (walls[0], [wall / 2, hy, hz], [-hx + wall / 2, 0, 0]),
+        (walls[1], [wall / 2, hy, hz], [hx - wall / 2, 0, 0]),
+        (walls[2], [hx - wall, wall / 2, hz], [0, -hy + wall / 2, 0]),
+        (walls[3], [hx - wall, wall / 2, hz], [0, hy - wall / 2, 0]),
+    ]
+    return [
+        body.add_geom(name=name, type=GEOM.mjGEOM_BOX, size=half, pos=pos, **kwargs)
+        for name, half, pos in boxes
+    ]
 
 
 def _volume(geom: mujoco.MjsGeom) -> float:
@@ -155,6 +185,8 @@ def _solid(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> li
         ]
     if obj.shape is ObjectShape.SPHERE:
         return [body.add_geom(name=obj.name, type=GEOM.mjGEOM_SPHERE, size=[size[0] / 2, 0, 0], **kwargs)]
+    if obj.shape is ObjectShape.OPEN_BOX:
+        return _open_box(body, obj, size)
     return _shell(body, obj, size, closed_top=obj.shape is ObjectShape.COVER)
 
 
@@ -318,7 +350,11 @@ def scene_object(
             role, obj.name, body, (), "cylinder", half, caps, visual_geoms=own, kind=obj.shape.value
         )
     shape = (
-        "box" if obj.shape is ObjectShape.BOX else "sphere" if obj.shape is ObjectShape.SPHERE else "cylinder"
+        "box"
+        if obj.shape in (ObjectShape.BOX, ObjectShape.OPEN_BOX)
+        else "sphere"
+        if obj.shape is ObjectShape.SPHERE
+        else "cylinder"
     )
     return SceneObject(
         role,
@@ -329,10 +365,21 @@ def scene_object(
         half_extents(obj, size),
         caps,
         inner_radius=(size[0] / 2 - obj.wall) if obj.inner_radius is not None else None,
+        opening=_opening(obj, size),
+        floor=obj.floor_thickness if obj.shape in OPEN_SHAPES else 0.0,
         held=obj.held,
         visual_geoms=own,
         kind=obj.shape.value,
     )
+
+
+def _opening(obj: ObjectSpec, size: tuple[float, ...]) -> np.ndarray | None:
+    """Half extents (x, y) of a container's or open box's inside, body frame [m]; None without one."""
+    if obj.shape is ObjectShape.OPEN_BOX:
+        return np.array([size[0] / 2 - obj.wall, size[1] / 2 - obj.wall])
+    if obj.shape is ObjectShape.CONTAINER:
+        return np.full(2, size[0] / 2 - obj.wall)
+    return None
 
 
 def _subtree_geoms(model: mujoco.MjModel, root: int, colliding: bool) -> tuple[int, ...]:
@@ -369,6 +416,7 @@ __all__ = (
     "contact_sensor_addresses",
     "free_joint",
     "home_tcp",
+    "open_box_names",
     "place_robot",
     "prepare_table",
     "scene_object",

@@ -46,10 +46,12 @@ OBSTACLE_GROUP = 2
 _WELD_DATA = [0.0] * 10 + [1.0, 0.0]
 #: Joint-equality data: polycoef (5) — a constant angle in slot 0 — and unused slots.
 _LOCK_DATA = [0.0] * 12
-#: Pins and locks are as stiff as the 1 ms step allows (MuJoCo's least time constant is two steps), so a
-#: pinned object gives less than a millimetre to the arm's pull: less than the contact margin.
+#: Pins and locks are as stiff as the 1 ms step allows (MuJoCo's least time constant is two steps, its
+#: greatest impedance 0.9999). MuJoCo's constraints are the softer the lighter the body, so the impedance
+#: is at its maximum: then a 100 g cube gives under a millimetre to the arm's pull, less than the contact
+#: margin.
 STIFF_SOLREF = (0.002, 1.0)
-STIFF_SOLIMP = (0.99, 0.999, 0.001, 0.5, 2.0)
+STIFF_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 
 
 def add_fixtures(spec: mujoco.MjSpec, movable: list[str]) -> None:

@@ -2,7 +2,8 @@
 
 The scene file gives nominal poses; a ``randomize`` range, drawn with the run's generator, offsets them.
 An object that ``rests_on`` another takes its offsets from the one below and stands on its top, except a
-cover, which stands over it on the same surface.
+cover, which stands over it on the same surface, and an object that fits through the opening of a container
+or open box, which stands on its floor (one too wide for the opening sits on the rim).
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import numpy as np
 
 from secrun.sim.robot import TABLE_TOP_Z
 from secrun.spec import Role
-from secrun.spec.scene import ObjectShape, ObjectSpec, Scene, Variation
+from secrun.spec.scene import OPEN_SHAPES, ObjectShape, ObjectSpec, Scene, Variation
 
 #: Clearance a cover needs around the object it stands over [m].
 COVER_CLEARANCE = 0.002
@@ -74,15 +75,48 @@ def scaled(obj: ObjectSpec, placement: Placement | None) -> tuple[float, ...]:
 
 def half_extents(obj: ObjectSpec, size: tuple[float, ...]) -> np.ndarray:
     """Half extents of the bounding box in the body frame [m]."""
-    if obj.shape is ObjectShape.BOX:
+    if obj.shape in (ObjectShape.BOX, ObjectShape.OPEN_BOX):
         return np.array(size) / 2
     if obj.shape is ObjectShape.SPHERE:
         return np.full(3, size[0] / 2)
     return np.array([size[0] / 2, size[0] / 2, size[1] / 2])
 
 
-def rest_heights(scene: Scene, sizes: dict[Role, tuple[float, ...]]) -> dict[Role, float]:
-    """World z of each placed object's bottom: the table, or the top of what it rests on."""
+def footprint(obj: ObjectSpec, size: tuple[float, ...], at: Placement) -> np.ndarray:
+    """World x, y of points round the object's outline as placed: a box's corners, else 16 on its circle."""
+    half = half_extents(obj, size)
+    if obj.shape in (ObjectShape.BOX, ObjectShape.OPEN_BOX):
+        local = np.array([[sx * half[0], sy * half[1]] for sx in (-1, 1) for sy in (-1, 1)])
+    else:
+        angle = np.linspace(0.0, 2 * np.pi, 16, endpoint=False)
+        local = half[0] * np.column_stack((np.cos(angle), np.sin(angle)))
+    c, s = np.cos(at.yaw), np.sin(at.yaw)
+    return local @ np.array([[c, s], [-s, c]]) + [at.x, at.y]
+
+
+def fits_inside(
+    obj: ObjectSpec,
+    size: tuple[float, ...],
+    at: Placement,
+    box: ObjectSpec,
+    box_size: tuple[float, ...],
+    box_at: Placement,
+) -> bool:
+    """The object's outline, as placed, lies within the opening of the container or open ``box``."""
+    points = footprint(obj, size, at) - [box_at.x, box_at.y]
+    c, s = np.cos(box_at.yaw), np.sin(box_at.yaw)
+    local = points @ np.array([[c, -s], [s, c]])  # into the box's frame
+    if box.shape is ObjectShape.OPEN_BOX:
+        inner = np.array(box_size[:2]) / 2 - box.wall
+        return bool((np.abs(local) <= inner).all())
+    return bool((np.hypot(local[:, 0], local[:, 1]) <= box_size[0] / 2 - box.wall).all())
+
+
+def rest_heights(
+    scene: Scene, sizes: dict[Role, tuple[float, ...]], placements: dict[Role, Placement]
+) -> dict[Role, float]:
+    """World z of each placed object's bottom: the table, the top of what it rests on, or the floor of the
+    container or open box it stands in (which stands on the table) when it fits through the opening."""
     bound = scene.objects.bound()
     out: dict[Role, float] = {}
     for role, obj in bound.items():
@@ -111,9 +145,23 @@ def rest_heights(scene: Scene, sizes: dict[Role, tuple[float, ...]]) -> dict[Rol
                     f"{2 * under[2]:.3f} m high)",
                 )
             out[role] = TABLE_TOP_Z
+        elif bound[below].shape in OPEN_SHAPES and fits_inside(
+            obj, sizes[role], placements[role], bound[below], sizes[below], placements[below]
+        ):
+            out[role] = TABLE_TOP_Z + bound[below].floor_thickness
         else:
             out[role] = TABLE_TOP_Z + 2 * float(under[2])
     return out
 
 
-__all__ = ("COVER_CLEARANCE", "Placement", "draw", "draw_goal", "half_extents", "rest_heights", "scaled")
+__all__ = (
+    "COVER_CLEARANCE",
+    "Placement",
+    "draw",
+    "draw_goal",
+    "fits_inside",
+    "footprint",
+    "half_extents",
+    "rest_heights",
+    "scaled",
+)

@@ -38,10 +38,13 @@ class SceneObject:
         half_size: half extents of its bounding box in its body frame, x, y, z [m].
         capabilities: what it offers (graspable, support, container, ...).
         inner_radius: a container's inner radius [m] (stirring), else None.
+        opening: half extents (x, y) of a container's or open box's inside, body frame [m], else None.
+        floor: a container's or open box's floor thickness [m] (0 for other objects).
         held: True for a tool that starts in the hand.
         visual_geoms: geoms the camera's ray casts count as seeing this object.
-        kind: what the scene file calls it: box | cylinder | sphere | cover | container | content | hand |
-            table (``shape`` is its outer form: a cover or container is a "cylinder", content too).
+        kind: what the scene file calls it: box | cylinder | sphere | cover | container | open_box |
+            content | hand | table (``shape`` is its outer form: a cover or container is a "cylinder",
+            content too; an open box a "box").
     """
 
     role: Role
@@ -52,6 +55,8 @@ class SceneObject:
     half_size: np.ndarray
     capabilities: tuple[Capability, ...] = ()
     inner_radius: float | None = None
+    opening: np.ndarray | None = None
+    floor: float = 0.0
     held: bool = False
     visual_geoms: tuple[int, ...] = field(default=())
     kind: str = ""
@@ -82,6 +87,24 @@ class SceneObject:
         """The world axis-aligned box around its colliding geoms now: low and high corners [m]."""
         lo, hi = geom_boxes(model, data, np.array(self.geoms, dtype=int))
         return lo.min(0), hi.max(0)
+
+    def floor_z(self, data: mujoco.MjData) -> float:
+        """World height of the top of its floor [m]: where something inside it stands."""
+        return self.bottom_z(data) + self.floor
+
+    def holds(self, data: mujoco.MjData, other: SceneObject) -> bool:
+        """``other`` is inside this container or open box: its centre within the opening, and it is down in
+        it (its bottom lower than the rim by at least half its own height, or half the inside's depth)."""
+        if self.opening is None:
+            return False
+        local = self.rotation(data).T @ (other.position(data) - self.position(data))
+        if self.shape == "box":
+            within = bool((np.abs(local[:2]) <= self.opening).all())
+        else:
+            within = float(np.hypot(local[0], local[1])) <= float(self.opening[0])
+        depth = self.top_z(data) - self.floor_z(data)
+        down = self.top_z(data) - other.bottom_z(data) >= min(other.half_size[2], depth / 2)
+        return within and down
 
     def contains(self, data: mujoco.MjData, point: np.ndarray, grow: float = 0.0) -> bool:
         """``point`` (world) lies inside its box, or its upright cylinder for any other shape, grown by

@@ -55,6 +55,8 @@ BASE_BODY = "base"
 HOME_KEY = "home"
 LEFT_TOUCH, RIGHT_TOUCH = "left_touch", "right_touch"
 WRIST_FORCE, WRIST_TORQUE = "wrist_force", "wrist_torque"
+WRIST_SITE = "wrist_ft"
+GRIPPER_BODY = "gripper"
 CAMERA = "scene_camera"
 
 #: Joint velocity limits [rad/s] (CEP joint_limits.yaml; MuJoCo has no joint velocity limit, the
@@ -212,6 +214,7 @@ class Robot:
         stiffness, damping: the arm actuators' K [Nm/rad] and D [Nm s/rad].
         left_touch_adr, right_touch_adr: ``data.sensordata`` indices of the pad touch sensors [N].
         wrist_force_adr, wrist_torque_adr: first of three ``sensordata`` indices each [N], [Nm] (site frame).
+        wrist_site: id of the ``wrist_ft`` site. gripper_mass: the gripper's mass below the sensor [kg].
         tcp_site: id of the ``tcp`` site. home: the ``home`` arm angles [rad]. limits: :class:`JointLimits`.
         kinematics: Pinocchio :class:`Kinematics` at this model's base pose.
     """
@@ -247,6 +250,8 @@ class Robot:
         self.left_touch_adr, self.right_touch_adr = int(sensor[LEFT_TOUCH]), int(sensor[RIGHT_TOUCH])
         self.wrist_force_adr, self.wrist_torque_adr = int(sensor[WRIST_FORCE]), int(sensor[WRIST_TORQUE])
         self.tcp_site = _require_id(model, obj.mjOBJ_SITE, TCP_SITE)
+        self.wrist_site = _require_id(model, obj.mjOBJ_SITE, WRIST_SITE)
+        self.gripper_mass = float(model.body_subtreemass[_require_id(model, obj.mjOBJ_BODY, GRIPPER_BODY)])
         self.home = model.key_qpos[_require_id(model, obj.mjOBJ_KEY, HOME_KEY), self.qpos_adr].copy()
         self.limits = JointLimits(
             lower=model.jnt_range[self.joint_ids, 0].copy(),
@@ -293,6 +298,16 @@ class Robot:
         """
         f, t = self.wrist_force_adr, self.wrist_torque_adr
         return data.sensordata[f : f + 3].copy(), data.sensordata[t : t + 3].copy()
+
+    def environment_force(self, data: mujoco.MjData, payload: float = 0.0) -> np.ndarray:
+        """The force [N] the environment applies to the hand, in the world frame: the wrist reading less the
+        weight of the gripper and of ``payload`` [kg] it holds (quasi-static: the hand's inertia counts as
+        environment while it accelerates).
+        """
+        force, _ = self.wrist_wrench(data)
+        rot = data.site_xmat[self.wrist_site].reshape(3, 3)
+        # The flange holds the gripper (and its payload) up: what is left over comes from outside.
+        return -rot @ force - (self.gripper_mass + payload) * self.model.opt.gravity
 
     def tcp_pose(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """TCP position [m] and rotation matrix in the world frame, as MuJoCo last computed them."""

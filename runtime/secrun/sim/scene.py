@@ -19,7 +19,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from secrun.exceptions import SceneError
+from secrun.exceptions import SecrunError
 from secrun.paths import ACTIONS
 from secrun.sim.bodies import (
     CONTACT_SENSOR,
@@ -120,7 +120,7 @@ def build_scene(
     placements = draw(scene, rng)
     goal = draw_goal(scene, rng)
     sizes = {role: scaled(spec_, placements.get(role)) for role, spec_ in bound.items()}
-    rests = rest_heights(scene, sizes)
+    rests = rest_heights(scene, sizes, placements)
     check_held_fits(scene, bound, sizes)
     with mujoco_rejects(scene):
         place_robot(spec, scene)
@@ -193,8 +193,10 @@ def settle(built: BuiltScene, controller: Controller | None = None, duration: fl
         The controller, holding ``home`` with ``gripper_opening`` commanded.
 
     Raises:
-        SceneError: MuJoCo warned (unstable contacts), a held tool is not gripped by both pads, or an
-            object is still moving at the end (it does not rest on anything).
+        SpecError: located at the scene file's entry of the object at fault: MuJoCo warned while settling
+            (``mujoco-warning``: unstable contacts), a held tool is not gripped by both pads
+            (``loose-grip``), or an object still moves at the end (``unstable-object``: it does not rest on
+            anything). SceneError for a scene built in code.
     """
     robot, model, data = built.robot, built.model, built.data
     if controller is None:
@@ -202,29 +204,77 @@ def settle(built: BuiltScene, controller: Controller | None = None, duration: fl
     controller.set_reference(robot.home, label="settle")
     controller.set_gripper(built.gripper_opening)
     controller.run(duration)
-    warned = [w for w, stat in zip(mujoco.mjtWarning.__members__, data.warning, strict=False) if stat.number]
+    warned = [
+        (w, stat) for w, stat in zip(mujoco.mjtWarning.__members__, data.warning, strict=False) if stat.number
+    ]
     if warned:
-        raise SceneError(f"scene of {built.scene.action}: MuJoCo warned while settling: {', '.join(warned)}")
+        raise _warned(built, warned)
     tool = built.held_tool()
     if tool is not None:
         grasp_held_tool(built, controller, duration=0.0)
+    moving = []
     for role, obj in built.objects.items():
         if obj.kind in (ObjectShape.HAND.value, ObjectShape.TABLE.value, ObjectShape.CONTENT.value):
             continue
         speed = float(np.linalg.norm(_body_velocity(model, data, obj.body)))
         if speed > 0.01:
-            raise SceneError(
-                f"scene of {built.scene.action}: {obj.name} ({role.value}) still moves at {speed:.3f} m/s "
-                f"after {duration} s; it does not rest on anything"
-            )
+            moving.append((role, obj, speed))
+    if moving:
+        (role, obj, speed), others = moving[0], moving[1:]
+        also = "".join(f"; {o.name} ({r.value}) moves too, at {v:.3f} m/s" for r, o, v in others)
+        raise built.scene.error(
+            ("objects", role.value),
+            "unstable-object",
+            f"objects.{role.value}: {obj.name} still moves at {speed:.3f} m/s after settling for {duration} s"
+            f"{also}: it does not come to rest where the scene puts it; check its pose (pos, rests_on), size "
+            "and mass",
+        )
     return controller
+
+
+#: MuJoCo warnings whose ``lastinfo`` is the index of a degree of freedom, or of a qpos entry.
+_DOF_WARNINGS = ("mjWARN_BADQVEL", "mjWARN_BADQACC")
+_QPOS_WARNINGS = ("mjWARN_BADQPOS",)
+
+
+def _warned(built: BuiltScene, warned: list[tuple[str, mujoco.MjWarningStat]]) -> SecrunError:
+    """The located ``mujoco-warning`` error: at the object whose joint MuJoCo named, else at ``objects``."""
+    model = built.model
+    bodies = []
+    for name, stat in warned:
+        if name in _DOF_WARNINGS and 0 <= stat.lastinfo < model.nv:
+            bodies.append(int(model.dof_bodyid[stat.lastinfo]))
+        elif name in _QPOS_WARNINGS and 0 <= stat.lastinfo < model.nq:
+            joint = max(j for j in range(model.njnt) if model.jnt_qposadr[j] <= stat.lastinfo)
+            bodies.append(int(model.jnt_bodyid[joint]))
+    culprit = next(
+        ((role, obj) for body in bodies for role, obj in built.objects.items() if obj.body == body), None
+    )
+    names = ", ".join(name for name, _ in warned)
+    if culprit is None:
+        return built.scene.error(
+            ("objects",),
+            "mujoco-warning",
+            f"objects: MuJoCo warned while the scene settled ({names}): its contacts are unstable; check "
+            "that no object overlaps another or the robot, and that none is too small or light for its "
+            "contacts",
+            key=True,
+        )
+    role, obj = culprit
+    return built.scene.error(
+        ("objects", role.value),
+        "mujoco-warning",
+        f"objects.{role.value}: MuJoCo warned while the scene settled ({names}), at {obj.name}: its contacts "
+        "are unstable; check that it overlaps nothing and is not too small or light for its contacts",
+    )
 
 
 def grasp_held_tool(built: BuiltScene, controller: Controller, duration: float = 0.3) -> None:
     """Close the gripper on the held tool with its actuator, step physics, and check both pads grip it.
 
     Raises:
-        SceneError: a pad does not touch the tool above the action's touch threshold.
+        SpecError: ``loose-grip``, located at the scene file's tool: a pad does not touch the tool above the
+            action's touch threshold (SceneError for a scene built in code).
     """
     tool = built.held_tool()
     if tool is None:
@@ -235,11 +285,13 @@ def grasp_held_tool(built: BuiltScene, controller: Controller, duration: float =
     threshold = built.action.thresholds.touch_force if built.action is not None else 0.5
     left, right = built.robot.touch(built.data)
     if min(left, right) <= threshold:
-        raise SceneError(
-            f"scene of {built.scene.action}: the pads do not grip the held {tool.name} "
+        raise built.scene.error(
+            ("objects", Role.TOOL.value),
+            "loose-grip",
+            f"objects.tool: the pads do not grip the held {tool.name} "
             f"(touch {left:.1f} N / {right:.1f} N, need > {threshold} N); is it "
             f"{2 * tool.half_size[1]:.3f} m thick across the fingers, under the {GRIPPER_MAX_OPENING} m "
-            "stroke?"
+            "stroke?",
         )
 
 

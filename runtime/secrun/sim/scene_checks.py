@@ -1,9 +1,10 @@
 """The checks that a scene can serve its action, run before the physics starts.
 
-Every needed role is bound, with the capabilities the action asks for; no object takes a name the robot
-scene, the builder or another object uses; a held tool fits between the open pads; MuJoCo's own refusals
-become a SceneError; every object and the goal lie within the arm's reach. Each is a located error naming
-the scene file's key.
+Every needed role is bound, with the capabilities the action asks for, and the scene has the goal the
+action's moves need (:func:`secrun.spec.binding.check_binding`, which ``secrun lint`` runs too); no object
+takes a name the robot scene, the builder or another object uses; a held tool fits between the open pads;
+MuJoCo's own refusals become a SceneError; every object and the goal lie within the arm's reach. Each is a
+located error naming the scene file's key.
 """
 
 from __future__ import annotations
@@ -15,12 +16,13 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from secrun.exceptions import SceneError, SecrunError
-from secrun.sim.bodies import SCENE_FILE_CAMERA, free_joint, shell_names
+from secrun.exceptions import SceneError, SecrunError, raise_all
+from secrun.sim.bodies import SCENE_FILE_CAMERA, free_joint, open_box_names, shell_names
 from secrun.sim.ik import tcp_down
 from secrun.sim.layout import half_extents
 from secrun.sim.robot import BASE_BODY, GRIPPER_MAX_OPENING, WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
-from secrun.spec import Action, Capability, Role
+from secrun.spec import Action, Role
+from secrun.spec.binding import check_binding
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
 
 if TYPE_CHECKING:
@@ -28,29 +30,13 @@ if TYPE_CHECKING:
 
 
 def check_roles(scene: Scene, action: Action) -> None:
-    bound = scene.objects.bound()
-    for role in Role:
-        if not action.roles.used(role):
-            continue
-        obj = bound.get(role)
-        needs = action.roles.of(role)
-        if obj is None:
-            raise scene.error(
-                ("objects",),
-                "unbound-role",
-                f"objects: {action.name} needs {role.value} ({', '.join(c.value for c in needs)}), "
-                f"but the scene binds only {', '.join(r.value for r in bound) or 'nothing'}",
-                key=True,
-            )
-        offers = obj.offers()
-        missing = [c.value for c in needs if c not in offers and c is not Capability.OBJECT]
-        if missing:
-            raise scene.error(
-                ("objects", role.value),
-                "missing-capability",
-                f"objects.{role.value}: {obj.name} offers {', '.join(c.value for c in offers) or 'nothing'}"
-                f"; {action.name} needs its {role.value} to be {', '.join(missing)}",
-            )
+    """The scene serves ``action``: its roles bound with their capabilities, and the goal its moves need.
+
+    Raises:
+        SpecError: the one problem, located in the scene file; SpecErrors for several (every one).
+        SceneError: the same for a scene built in code (the first problem, naming its key path).
+    """
+    raise_all(check_binding(scene, action))
 
 
 #: Body, geom, site and joint names of the robot scene a scene object must not take (MuJoCo names must be
@@ -123,6 +109,10 @@ def _created_names(obj: ObjectSpec) -> dict[str, str]:
         cap, *walls = shell_names(name, closed_top=obj.shape is ObjectShape.COVER)
         out["top geom" if obj.shape is ObjectShape.COVER else "floor geom"] = cap
         out |= {f"wall geom {i}": wall for i, wall in enumerate(walls)}
+    elif obj.shape is ObjectShape.OPEN_BOX:
+        floor, *walls = open_box_names(name)
+        out["floor geom"] = floor
+        out |= {f"wall geom {wall.rsplit('_', 1)[1]}": wall for wall in walls}
     else:
         out["geom"] = name
     return out

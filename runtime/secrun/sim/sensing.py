@@ -5,7 +5,10 @@ Each relation is decided by the sensor its action file names:
 - **tactile**: a pad's touch sensor reads more than ``touch_force`` *and* that pad is in contact with the
   role's object. A held tool has no touch sensor of its own (the pads always touch it), so for a held tool
   tactile means its own geoms are in contact.
-- **vision**: the two objects are in contact or closer than ``contact_margin``; **A** when either is hidden
+- **vision**: the two objects are in contact, or closer than ``contact_margin`` with nothing between them
+  (a cube on a container's floor is not touching the table under it, however thin the floor); with
+  ``inside`` (``[variable, vision, inside]``) only when the first is inside the second (within its opening
+  and down in it, not on its rim or against its outer wall); **A** when either is hidden
   from the scene camera (only vision reads A for a hidden object; touch, force and proprioception do
   not): rays from the camera to nine points inside the object (its centre and eight toward its corners or
   rim) find fewer than half of them in view and not behind another object's geom. The
@@ -40,7 +43,7 @@ from secrun.sim.objects import SceneObject, geom_boxes
 from secrun.sim.robot import GRIPPER_MAX_OPENING, LEFT_TOUCH, RIGHT_TOUCH
 from secrun.sim.scene import BuiltScene
 from secrun.sim.visibility import Visibility
-from secrun.spec import PAIRS, RelationValue, Role, Sensor, Thresholds
+from secrun.spec import PAIRS, Contact, RelationValue, Role, Sensor, Thresholds
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
 ROLES: tuple[Role, ...] = (Role.TOOL, Role.OBJ1, Role.OBJ2, Role.PLACE)
@@ -54,6 +57,8 @@ FORCE_RELEASE = 0.5
 #: under 1 % of it, so a restart is then exact. It only matters when ``sense()`` is called sporadically
 #: (tests, a paused run); once per control tick (20 ms) the filter runs on while the previous call read.
 FORCE_MEMORY = 5 * FORCE_TIME_CONSTANT
+#: How far inside a third object the middle of a gap must lie for that object to fill it [m].
+GAP_INSIDE = 0.0005
 
 
 class _How(Enum):
@@ -166,6 +171,7 @@ class Sensing:
             for (i, g), start in zip(self._members.items(), starts, strict=True)
         }
         self._boxes_tick = -1
+        self._fromto = np.zeros(6)
         self._lo = self._hi = np.zeros((0, 3))
         self._pair_a, self._pair_b = PAIR_INDEX[:, 0].copy(), PAIR_INDEX[:, 1].copy()
         self._pair_radius = self._radius[self._pair_a] + self._radius[self._pair_b]
@@ -181,9 +187,6 @@ class Sensing:
         if self._place_box is not None:
             reach[self._place_rows] = self._radius[self._place_other] + self.thresholds.contact_margin
         self._reach2 = reach**2
-        self._gripper = model.body("gripper").id
-        self._gripper_mass = float(model.body_subtreemass[self._gripper])
-        self._ft_site = model.site("wrist_ft").id
         # What the camera sees, checked every hidden_every ticks.
         self.visibility = Visibility(model, built.camera, self.objects, hidden_every)
         self._ticks = 0  # sense() calls so far (never reset: it keys the per-tick caches)
@@ -192,6 +195,9 @@ class Sensing:
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
         # Only the camera can fail to see: touch, force and proprioception never read an object absent.
         self._seen = [sensor is Sensor.VISION for sensor in sensors]
+        # Rows whose T means "the first is inside the second" ([variable, vision, inside]).
+        specs = action.relations.rows() if action is not None else ()
+        self._inside = [bool(specs) and specs[row].contact is Contact.INSIDE for row in range(6)]
         self._last_seen: tuple[bool | None, ...] | None = None
 
     def _how(self, row: int, a: int, b: int) -> tuple[_How, int, int]:
@@ -243,14 +249,16 @@ class Sensing:
     def sense(self, data: mujoco.MjData | None = None) -> tuple[RelationValue, ...]:
         """The six relations R1..R6 now, undebounced (the monitor debounces)."""
         data = self.built.data if data is None else data
-        hidden = self.visibility.update(data)
+        contact, pad_contact = self.contacts(data)
+        carried = self._carried(pad_contact)
+        hidden = self.visibility.update(data, carried)
         self._ticks += 1
-        touching = self._touching(data)
+        touching = self._touching(data, contact, pad_contact)
         seen = tuple(t for t, vision in zip(touching, self._seen, strict=True) if vision)
         if seen != self._last_seen and not self.visibility.cast:
             # A vision relation changed: look again at once, so an object that vanished from view reads A
             # from the first sample, not as "apart" until the next periodic ray check.
-            hidden = self.visibility.recast(data)
+            hidden = self.visibility.recast(data, carried)
         self._last_seen = seen
         return tuple(
             A
@@ -259,9 +267,17 @@ class Sensing:
             for row, (how, a, b) in enumerate(self._plan)
         )
 
-    def _touching(self, data: mujoco.MjData) -> list[bool | None]:
+    def _carried(self, pad_contact: np.ndarray) -> int | None:
+        """The role (obj1 or obj2) both pads touch now: what the hand carries, or None."""
+        for role in (1, 2):
+            if pad_contact[0, role] and pad_contact[1, role]:
+                return role
+        return None
+
+    def _touching(
+        self, data: mujoco.MjData, contact: np.ndarray, pad_contact: np.ndarray
+    ) -> list[bool | None]:
         """Per row, whether its sensor says touching (None for a row whose role is absent)."""
-        contact, pad_contact = self.contacts(data)
         far: np.ndarray | None = None
         out: list[bool | None] = []
         for row, (how, a, b) in enumerate(self._plan):
@@ -283,11 +299,20 @@ class Sensing:
                 if not value and a in self._members and b in self._members:
                     if far is None:
                         far = self._far(data)
-                    value = not far[row] and self._near(data, a, b)
+                    value = not far[row] and self._near(data, a, b, self._touching_both(contact, a, b))
                 if how is _How.FORCE:
                     value = value and self._pushes(data, b)
+                if value and self._inside[row]:
+                    holder, held = self.objects[b], self.objects[a]
+                    value = holder is not None and held is not None and holder.holds(data, held)
             out.append(value)
         return out
+
+    def _touching_both(self, contact: np.ndarray, a: int, b: int) -> list[int]:
+        """The other roles in contact with both ``a`` and ``b``: what could lie between them."""
+        return [
+            c for c in range(4) if c not in (a, b) and c in self._members and contact[a, c] and contact[b, c]
+        ]
 
     def contacts(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """Role × role contact matrix (tool, obj1, obj2, place), and pad (left, right) × role contact, from
@@ -316,8 +341,10 @@ class Sensing:
             distance2[self._place_rows] = np.einsum("ij,ij->i", outside, outside)[self._place_other]
         return distance2 >= self._reach2
 
-    def _near(self, data: mujoco.MjData, a: int, b: int) -> bool:
-        """Roles ``a`` and ``b`` (not in contact, not ruled out by :meth:`_far`) are closer than the margin.
+    def _near(self, data: mujoco.MjData, a: int, b: int, between: list[int]) -> bool:
+        """Roles ``a`` and ``b`` (not in contact, not ruled out by :meth:`_far`) are closer than the margin,
+        with nothing in the gap: a gap filled by another object (``between``: those touching both; a cube on
+        a container's floor is near the table only through the floor) is not touching, however thin.
 
         The geoms' world AABBs first, ``mj_geomDistance`` only for geom pairs whose boxes come that close.
         """
@@ -329,18 +356,26 @@ class Sensing:
         lo_a, hi_a, lo_b, hi_b = self._lo[ia], self._hi[ia], self._lo[ib], self._hi[ib]
         gap = np.maximum(lo_b[None] - hi_a[:, None], lo_a[:, None] - hi_b[None]).max(2)
         ga, gb = self._members[a], self._members[b]
+        rows = np.concatenate([self._member_rows[c] for c in between]) if between else np.zeros(0, int)
+        lo_c, hi_c = self._lo[rows], self._hi[rows]
         for i, j in zip(*np.nonzero(gap < margin), strict=True):
-            if mujoco.mj_geomDistance(self.model, data, int(ga[i]), int(gb[j]), margin, None) < margin:
+            if (
+                mujoco.mj_geomDistance(self.model, data, int(ga[i]), int(gb[j]), margin, self._fromto)
+                >= margin
+            ):
+                continue
+            # The gap's middle well inside a third object's box: that object fills the gap. (Two boxes side
+            # by side on the table may find their closest points at their bottom edges, on the table's
+            # top face: a hair's penetration is not filling the gap.)
+            middle = (self._fromto[:3] + self._fromto[3:]) / 2
+            if not ((lo_c + GAP_INSIDE <= middle) & (middle <= hi_c - GAP_INSIDE)).all(axis=1).any():
                 return True
         return False
 
     def _pushes(self, data: mujoco.MjData, role: int) -> bool:
         """The wrist feels the object (or place) pushing back along the pair axis by more than ``force``."""
-        force, _ = self.robot.wrist_wrench(data)
-        rot = data.site_xmat[self._ft_site].reshape(3, 3)
-        # The flange holds the gripper's weight: what is left is what the environment applies (a held
-        # object's weight pulls down, so it never counts as the place pushing up).
-        f_env = -rot @ force - self._gripper_mass * self.model.opt.gravity
+        # No payload: a held object's weight pulls down, so it never counts as the place pushing up.
+        f_env = self.robot.environment_force(data)
         if role == _INDEX[Role.PLACE]:
             axis = np.array([0.0, 0.0, 1.0])
         else:

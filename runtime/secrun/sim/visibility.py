@@ -2,8 +2,15 @@
 
 Rays run from the camera to nine points inside each object (its centre and eight toward its corners or
 rim); an object is hidden when fewer than VISIBLE_FRACTION of them are in the camera's view and not behind
-another object's geom. The robot's own geoms and a held tool never block a ray: the robot knows where its
-arm is, and a grasp must not make the grasped object absent. Content is seen exactly when its container is.
+another object's geom. Absent means *covered*, not glimpsed past something in the way:
+
+- the robot's own geoms and a held tool never block a ray: the robot knows where its arm is, and a grasp
+  must not make the grasped object absent;
+- an object the hand carries blocks a ray only where it covers the object looked at (that object's centre
+  within its footprint, its top no higher): a cover lowered over an object hides it, a cup carried across
+  the camera's line of sight to the bucket does not;
+- content is seen exactly when its container is.
+
 The hand, a held tool and the place are the robot's own or fixed, so they are never hidden.
 
 Cost: one ``mj_multiRay`` for all rays, every ``every``-th call of :meth:`Visibility.update` (and at
@@ -53,6 +60,7 @@ class Visibility:
         """
         self.model = model
         self.every = max(1, every)
+        self._objects = list(objects)
         self._body = np.array([o.body if o is not None else 0 for o in objects])
         # Sample points of obj1 and obj2 (the hand, a held tool and the place are the robot's own or
         # fixed, never absent), which role each ray belongs to, and which role each visible geom shows.
@@ -88,22 +96,30 @@ class Visibility:
         self._flags = [False] * 4
         #: True when the last :meth:`update` cast the rays.
         self.cast = False
+        #: Rays of the last check that the carried object stopped short of an object it does not cover
+        #: (cast again, past it).
+        self.looked_past = 0
 
     def reset(self) -> None:
         """Makes the next :meth:`update` cast the rays, whatever the period."""
         self._next = self._calls
 
-    def update(self, data: mujoco.MjData) -> list[bool]:
-        """Per role, hidden or not: cast afresh when the period is due, else the last check's flags."""
+    def update(self, data: mujoco.MjData, carried: int | None = None) -> list[bool]:
+        """Per role, hidden or not: cast afresh when the period is due, else the last check's flags.
+
+        Args:
+            data: the simulation state.
+            carried: the role (index) of the object the hand holds now, or None.
+        """
         self.cast = self._calls >= self._next
         if self.cast:
-            self.recast(data)
+            self.recast(data, carried)
         self._calls += 1
         return self._flags
 
-    def recast(self, data: mujoco.MjData) -> list[bool]:
+    def recast(self, data: mujoco.MjData, carried: int | None = None) -> list[bool]:
         """Casts the rays now (whatever the period), and counts the period from here."""
-        self.hidden = self._hidden(data)
+        self.hidden = self._hidden(data, carried)
         self._flags = self.hidden.tolist()
         self._next = self._calls + self.every
         self.cast = True
@@ -118,9 +134,10 @@ class Visibility:
             signs[:, :2] /= np.sqrt(2.0)  # on a circle of the radius, not the bounding box's corners
         return np.vstack([np.zeros(3), signs * h])
 
-    def _hidden(self, data: mujoco.MjData) -> np.ndarray:
+    def _hidden(self, data: mujoco.MjData, carried: int | None = None) -> np.ndarray:
         """Per role: fewer than VISIBLE_FRACTION of its sample points are in view and not behind another
-        object's geom (one multi-ray for all)."""
+        object's geom (one multi-ray for all; a second, past the carried object, for the rays it stopped
+        short of an object it does not cover)."""
         hidden = np.zeros(4, dtype=bool)
         if not len(self.ray_owner):
             return hidden
@@ -154,6 +171,14 @@ class Visibility:
         )
         hit = self._ray_geom
         owner = np.where(hit >= 0, self._visual_role[hit], -1)
+        self.looked_past = 0
+        if carried is not None and self._ray_exclude < 0:
+            past = (owner == carried) & (self.ray_owner != carried) & ~self._covers(data, carried)
+            self.looked_past = int(past.sum())
+            if past.any():
+                self._cast_past(data, cam_pos, rays, length, past, int(self._body[carried]))
+                hit = self._ray_geom
+                owner = np.where(hit >= 0, self._visual_role[hit], -1)
         blocked = (hit >= 0) & (owner != self.ray_owner) & (self._ray_dist < length - 1e-6)
         self.ray_blocked = ~in_view | blocked
         for role in (1, 2):
@@ -162,6 +187,51 @@ class Visibility:
         for content, container in self._content_in.items():
             hidden[content] = hidden[container]
         return hidden
+
+    def _covers(self, data: mujoco.MjData, carried: int) -> np.ndarray:
+        """Per ray: the carried object covers the object the ray looks at (its centre inside the carried
+        object's footprint, its top no higher)."""
+        obj = self._objects[carried]
+        assert obj is not None
+        lo, hi = obj.box(self.model, data)
+        covered = np.zeros(5, dtype=bool)
+        for role in (1, 2):
+            other = self._objects[role]
+            if other is None or role == carried:
+                continue
+            centre = data.xpos[other.body]
+            inside = bool((lo[:2] <= centre[:2]).all() and (centre[:2] <= hi[:2]).all())
+            covered[role] = inside and other.top_z(data) <= float(hi[2])
+        return covered[self.ray_owner]
+
+    def _cast_past(
+        self,
+        data: mujoco.MjData,
+        cam_pos: np.ndarray,
+        rays: np.ndarray,
+        length: np.ndarray,
+        which: np.ndarray,
+        body: int,
+    ) -> None:
+        """Casts the rays ``which`` again, through ``body`` (the carried object), and keeps what they hit."""
+        idx = np.flatnonzero(which)
+        geom = np.zeros(len(idx), dtype=np.int32)
+        dist = np.zeros(len(idx))
+        mujoco.mj_multiRay(
+            self.model,
+            data,
+            cam_pos,
+            (rays[idx] / length[idx, None]).ravel(),
+            RAY_GROUPS,
+            1,
+            body,
+            geom,
+            dist,
+            None,
+            len(idx),
+            float(length.max() + 1.0),
+        )
+        self._ray_geom[idx], self._ray_dist[idx] = geom, dist
 
 
 __all__ = ("RAY_GROUPS", "SAMPLE_SCALE", "VISIBLE_FRACTION", "Visibility")

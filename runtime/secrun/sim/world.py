@@ -45,8 +45,10 @@ class MujocoWorld:
             settle_time: simulated time to let the scene come to rest before the machine starts [s].
 
         Raises:
-            SceneError: the scene does not come to rest, or a held tool is not gripped.
-            SpecError: the action's first column does not hold in the settled scene (located in its file).
+            SpecError: located in the scene file (a :class:`SceneError` for a scene built in code): the
+                scene does not come to rest (``unstable-object``, ``mujoco-warning``) or a held tool is not
+                gripped (``loose-grip``); located in the action file: its first column does not hold in the
+                settled scene.
         """
         if built.action is None:
             raise SceneError("MujocoWorld needs a scene built for an action (build_scene(scene, action))")

@@ -14,7 +14,7 @@ from pydantic import AfterValidator, Field
 from secrun.spec.base import Model
 from secrun.spec.positions import Position
 from secrun.spec.primitives import OutputItem, Primitive, primitive_of
-from secrun.spec.vocabulary import PAIR_NAMES, Capability, RelationType, RelationValue, Role, Sensor
+from secrun.spec.vocabulary import PAIR_NAMES, Capability, Contact, RelationType, RelationValue, Role, Sensor
 
 #: One SEC row as written: letters N, T or A separated by blanks, e.g. ``"N T T T N"``.
 ROW_PATTERN = r"^\s*[NTA](\s+[NTA])*\s*$"
@@ -53,10 +53,12 @@ class Roles(Model):
 
 
 class RelationSpec(NamedTuple):
-    """A relation's type and the sensor that decides it, written ``[variable, tactile]``."""
+    """A relation's type and the sensor that decides it, written ``[variable, tactile]``; a third item
+    says what T means between two objects: ``[variable, vision, inside]`` (default ``touching``)."""
 
     type: RelationType
     sensor: Sensor
+    contact: Contact = Contact.TOUCHING
 
 
 class Relations(Model):

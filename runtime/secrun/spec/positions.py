@@ -25,7 +25,7 @@ class Anchor(str, Enum):
 
 
 #: The keys that say how a position relates to its anchor; a position has exactly one of them.
-RELATIONS = ("over", "at", "onto", "covering", "behind")
+RELATIONS = ("over", "at", "onto", "covering", "behind", "inside")
 
 #: Positions every action may use without defining them.
 BUILTIN_POSITIONS = ("home",)
@@ -34,7 +34,8 @@ BUILTIN_POSITIONS = ("home",)
 class Position(Model):
     """A target for the tool's working point (the TCP of the hand, the tip of a held tool).
 
-    Exactly one of ``over``, ``at``, ``onto``, ``covering``, ``behind`` is given; the gripper points down.
+    Exactly one of ``over``, ``at``, ``onto``, ``covering``, ``behind``, ``inside`` is given; the gripper
+    points down.
 
     - ``over: R``: straight above the top of R's object by ``height`` [m].
     - ``at: R``: at R's grasp / contact point (the hand: where the pads close on R's upper part; a held
@@ -45,6 +46,9 @@ class Position(Model):
     - ``behind: R, toward: X``: beside R on the far side from X, ``gap`` [m] from its surface, at half
       R's height (+ ``height``): from there, moving toward X pushes R toward X. With ``arrived: true``,
       the same point once R would stand at X (the end of the push).
+    - ``inside: R``: where the held object stands on the floor of R's container or open box, centred (with
+      nothing held, the working point on that floor), plus ``height``; reached straight down from above
+      the opening.
     """
 
     over: Anchor | None = None
@@ -52,6 +56,7 @@ class Position(Model):
     onto: Anchor | None = None
     covering: Anchor | None = None
     behind: Anchor | None = None
+    inside: Anchor | None = None
     height: float = Field(0.0, ge=-0.5, le=1.0, description="offset along world +z [m]")
     offset: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="offset in world axes [m]")
     toward: Anchor | None = Field(None, description="behind only: the direction a push from here goes")

@@ -50,6 +50,16 @@ class Direction(str, Enum):
     TOWARD_GOAL = "toward_goal"
 
 
+class Transit(str, Enum):
+    """How a move gets from where the hand is to its target."""
+
+    CLEAR = "clear"
+    """Straight when nothing stands near the straight line; else up to a height that clears what stands in
+    the way (and what the hand holds), across, and straight down onto the target."""
+    DIRECT = "direct"
+    """The straight line, whatever stands beside it."""
+
+
 class Move(Model):
     """``move(p_des, P)``: the TCP to a position along a trajectory with parameters P = (W, T, N)."""
 
@@ -71,6 +81,11 @@ class Move(Model):
         None, description="shape dmp only: kernel weights, one row per world axis x, y, z"
     )
     speed: float | None = Field(None, gt=0.0, le=1.0, description="maximum TCP speed [m/s]")
+    transit: Transit = Field(
+        Transit.CLEAR,
+        description="clear: over what stands in the way (up, across, down) when the straight line would "
+        "sweep through it; direct: the straight line",
+    )
 
     @model_validator(mode="before")
     @classmethod

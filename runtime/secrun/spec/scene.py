@@ -30,7 +30,7 @@ from typing import Annotated
 
 from pydantic import Field, PrivateAttr
 
-from secrun.exceptions import SceneError, SecrunError
+from secrun.exceptions import SceneError, SecrunError, raise_all
 from secrun.spec.base import Model
 from secrun.spec.source import Document, KeyPath, dotted, load_file
 from secrun.spec.validate import validate
@@ -51,7 +51,9 @@ class ObjectShape(str, Enum):
     COVER = "cover"
     """A hollow cylinder closed at the top and open at the bottom (an upturned bucket), thin walls."""
     CONTAINER = "container"
-    """A hollow cylinder closed at the bottom and open at the top (a bowl), thin walls."""
+    """A hollow cylinder closed at the bottom and open at the top (a bowl, a bucket), thin walls."""
+    OPEN_BOX = "open_box"
+    """A box open at the top (a tray, a bin): four walls and a floor, each its own thickness."""
     CONTENT = "content"
     """A non-colliding volume inside a container (a liquid): it fills the container ``in`` it."""
     HAND = "hand"
@@ -67,6 +69,7 @@ SIZE_VALUES: dict[ObjectShape, int] = {
     ObjectShape.SPHERE: 1,
     ObjectShape.COVER: 2,
     ObjectShape.CONTAINER: 2,
+    ObjectShape.OPEN_BOX: 3,
 }
 SIZE_WORDS: dict[ObjectShape, str] = {
     ObjectShape.BOX: "[x, y, z]",
@@ -74,7 +77,10 @@ SIZE_WORDS: dict[ObjectShape, str] = {
     ObjectShape.SPHERE: "[diameter]",
     ObjectShape.COVER: "[diameter, height]",
     ObjectShape.CONTAINER: "[diameter, height]",
+    ObjectShape.OPEN_BOX: "[x, y, z]",
 }
+#: Shapes with an inside an object can be put into: a container, an open box.
+OPEN_SHAPES = (ObjectShape.CONTAINER, ObjectShape.OPEN_BOX)
 #: Shapes that stand for something the robot scene already has: no size, pose or mass.
 BUILTIN_SHAPES = (ObjectShape.HAND, ObjectShape.TABLE)
 #: The capabilities an object offers when its entry lists none.
@@ -94,7 +100,9 @@ class Pose(Model):
     )
     yaw: float = Field(0.0, ge=-360.0, le=360.0, description="turn about the vertical [deg]")
     rests_on: Role | None = Field(
-        None, description="rests on top of this role's object (a cover: stands over it on the table)"
+        None,
+        description="rests on top of this role's object (inside a container or open box: on its floor; "
+        "a cover: stands over it on the table)",
     )
 
 
@@ -105,10 +113,13 @@ class ObjectSpec(Model):
     shape: ObjectShape
     size: tuple[Length, ...] | None = Field(
         None,
-        description="full extents [m]: box [x, y, z]; cylinder, cover, container [diameter, height]; "
-        "sphere [diameter]",
+        description="full extents [m]: box, open_box [x, y, z]; cylinder, cover, container [diameter, "
+        "height]; sphere [diameter]",
     )
-    wall: float = Field(0.004, gt=0.0, le=0.05, description="cover / container: wall thickness [m]")
+    wall: float = Field(0.004, gt=0.0, le=0.05, description="cover, container, open_box: wall thickness [m]")
+    floor: float | None = Field(
+        None, gt=0.0, le=0.05, description="container, open_box: floor thickness [m] (default: the wall's)"
+    )
     pose: Pose | None = Field(None, description="where it stands (not for the hand, the table, a held tool)")
     inside: Role | None = Field(None, alias="in", description="content: the container role it fills")
     fill: Unit = Field(0.6, description="content: the fraction of its container's inner depth it fills")
@@ -138,6 +149,11 @@ class ObjectSpec(Model):
         if self.shape in (ObjectShape.CONTAINER, ObjectShape.COVER) and self.size:
             return self.size[0] / 2 - self.wall
         return None
+
+    @property
+    def floor_thickness(self) -> float:
+        """A container's or open box's floor thickness [m]: its own, or the wall's."""
+        return self.floor if self.floor is not None else self.wall
 
 
 class Objects(Model):
@@ -225,7 +241,8 @@ def load_scene_file(path: str | Path) -> Scene:
     """Load and validate a scene file, with the checks of :func:`secrun.spec.scene_checks.check_scene`.
 
     Raises:
-        SpecError: the first problem found, located in the file (``file:line:col: code: message``).
+        SpecError: the one problem found, located in the file (``file:line:col: code: message``);
+            :class:`secrun.exceptions.SpecErrors` for several.
     """
     # Imported here: the checks read this module's models, so a module-level import would be a cycle.
     from secrun.spec.scene_checks import check_scene
@@ -233,9 +250,7 @@ def load_scene_file(path: str | Path) -> Scene:
     doc = load_file(path)
     scene = validate(doc, Scene)
     scene._source = doc
-    problems = check_scene(scene)
-    if problems:
-        raise problems[0]
+    raise_all(check_scene(scene))
     return scene
 
 

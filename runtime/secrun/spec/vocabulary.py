@@ -49,6 +49,16 @@ class Sensor(str, Enum):
     POSITION = "position"
 
 
+class Contact(str, Enum):
+    """What a relation's T means, when its sensor sees two objects."""
+
+    TOUCHING = "touching"
+    """The two touch (or are closer than the contact margin, with nothing between them)."""
+    INSIDE = "inside"
+    """The first is inside the second (a container or open box): touching it, its centre within the opening
+    and down in it — not on the rim, not against the outer wall."""
+
+
 class Capability(str, Enum):
     """What the object bound to a role must offer."""
 

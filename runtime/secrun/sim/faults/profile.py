@@ -9,9 +9,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
+
+import numpy as np
 
 from secrun.fsm import Event, EventKind, Execution, Hook, Outcome
+from secrun.sim.primitives import held_object
 from secrun.sim.run import run_files
+from secrun.spec import Role
 
 
 @dataclass
@@ -22,7 +27,8 @@ class StateTiming:
         entry: when it was entered [s]. exit: when the machine left it, or the run ended [s].
         starts: (index in the state's outputs, label, time) of every primitive that started in it.
         producer: the index of the primitive running when the machine left it (what made the change).
-        peak: when the tool's working point was highest during the state [s].
+        peak: when the tool's working point was highest during the state, over open table if it ever was
+            (an object dropped there falls free) [s].
     """
 
     entry: float
@@ -71,7 +77,9 @@ class _Recorder(Hook):
         world = getattr(self._ex.world, "inner", self._ex.world)
         state = self.states.get(self._ex.state)
         if state is not None and state.exit is None:
-            z = float(world.sensing.working_point(world.data)[2])
+            point = world.sensing.working_point(world.data)
+            # Over another object, a dropped object lands on it: the peak wanted is over open table.
+            z = float(point[2]) - (1.0 if _over_an_object(world, point) else 0.0)
             if z > state._peak_z:
                 state._peak_z, state.peak = z, self._ex.time
 
@@ -79,6 +87,20 @@ class _Recorder(Hook):
         for state in self.states.values():
             if state.exit is None:
                 state.exit, state.producer = outcome.time, self._running
+
+
+def _over_an_object(world: Any, point: np.ndarray) -> bool:
+    """Whether ``point`` lies over an object the hand does not hold (within its footprint, grown by what
+    the hand holds)."""
+    held = held_object(world.ctx)
+    reach = held.half_size[:2].max() if held is not None else 0.0
+    for role, obj in world.built.objects.items():
+        if role in (Role.TOOL, Role.PLACE) or obj is held or not obj.geoms:
+            continue
+        lo, hi = obj.box(world.model, world.data)
+        if (lo[:2] - reach <= point[:2]).all() and (point[:2] <= hi[:2] + reach).all():
+            return True
+    return False
 
 
 @dataclass

@@ -21,8 +21,9 @@ diagnosis the matrix predicts (kind, state, relation):
     about to be lifted) and the hand loses it → ``unexpected_change`` in S_i on the hand's row;
 
 - **each watched row** × the sensor faults: ``stuck`` as S_i begins, in every state where the row should
-  change → ``postcondition`` in S_i on it; ``delay`` longer than the settle window plus the state's
-  outputs, likewise; ``flicker`` (90 % wrong samples) in every state where the row should hold →
+  change → ``postcondition`` in S_i on it; ``delay`` as long as the state's timeout (later than anything
+  its outputs and the settle window can take; a delay within the settle window is tolerated, as the fault
+  tests show), likewise; ``flicker`` (90 % wrong samples) in every state where the row should hold →
   ``constant_violation`` or ``unexpected_change`` in S_i on it;
 - **each state whose moves go to a role's object** × ``unreachable``: that object moved out of reach as the
   state begins → ``primitive`` failure in S_i, found before any motion.
@@ -54,9 +55,6 @@ MIN_FLICKER_STATE = 0.3
 FLICKER_P = 0.9
 #: A slip of an object about to leave its support comes this long after the state begins [s].
 SLIP_EARLY = 0.1
-#: How long beyond the settle window and twice the state's nominal length a detectable delay lasts [s]:
-#: the state's outputs, once nothing cuts them short, run past their nominal end.
-DELAY_MARGIN = 3.0
 
 
 class Status(str, Enum):
@@ -503,12 +501,13 @@ def _sensor_cases(chain: _Chain, row: int) -> None:
             post,
             f"{label} held at {chain.col(i, row).value} from {cell.name} on",
         )
-        ticks = math.ceil((m.settle + 2 * chain.profile.duration(i) + DELAY_MARGIN) / chain.profile.dt)
+        ticks = math.ceil(m.timeouts[i] / chain.profile.dt)
         cell.case(
             "delay",
             f"delay@{cell.name}:row=R{row + 1},ticks={ticks}",
             post,
-            f"{label} read {ticks} samples late: later than the settle window after the outputs end",
+            f"{label} read {ticks} samples late (the state's timeout): later than its outputs and the "
+            "settle window can take",
         )
     for i in steady:
         cell = _Cell(chain, "sensor", i, row)
@@ -545,7 +544,6 @@ def generate(machine: Machine, action: Action, profile: Profile) -> list[Case]:
 
 
 __all__ = (
-    "DELAY_MARGIN",
     "FLICKER_P",
     "MIN_FLICKER_STATE",
     "MIN_STATE",

@@ -12,13 +12,12 @@ Retracting is left to the next move. Why an integrator on the reference rather t
 torque: the 1 kHz feedback then stays in C inside ``mj_step`` (see controller.py), and the integrator,
 latched on contact and clamped, cannot wind up before contact (mujoco_stack_facts.md §6, pitfall 2).
 
-The contact force is estimated from the wrist F/T sensor: ``f_env = -R_site f_sensor - m g``, where m is the
-gripper's mass plus whatever it holds (the sensor carries their weight).
+The contact force is estimated from the wrist F/T sensor (:meth:`Robot.environment_force`: the reading less
+the weight of the gripper and of whatever it holds).
 """
 
 from __future__ import annotations
 
-import mujoco
 import numpy as np
 
 from secrun.exceptions import PrimitiveError
@@ -47,8 +46,6 @@ MAX_PRESS_DEPTH = 0.04
 #: Low-pass time constant of the measured wrist force [s] (the weight of each tick's sample follows from
 #: the control tick: 0.3 at 10 ms, 0.51 at 20 ms), so the filter smooths alike at any tick rate.
 FORCE_FILTER_TIME = 0.028
-GRIPPER_BODY = "gripper"
-WRIST_SITE = "wrist_ft"
 
 
 class ExertPrimitive(SimPrimitive):
@@ -79,10 +76,9 @@ class ExertPrimitive(SimPrimitive):
         self._travel = 0.0
         self._motion = np.zeros((1, 3))
         self._tick = 0
-        self._mass = 0.0
+        self._payload = 0.0  # the held object's mass [kg]
         self._alpha = 1.0
         self._empty_hand = True
-        self._site = mujoco.mj_name2id(ctx.model, mujoco.mjtObj.mjOBJ_SITE, WRIST_SITE)
 
     def start(self) -> None:
         """Fixes the direction, the carried mass and the free-direction motion.
@@ -103,10 +99,7 @@ class ExertPrimitive(SimPrimitive):
             self.direction = np.array(DIRECTIONS[self.spec.direction])
         held = held_object(ctx)
         self._empty_hand = held is None
-        gripper = mujoco.mj_name2id(ctx.model, mujoco.mjtObj.mjOBJ_BODY, GRIPPER_BODY)
-        self._mass = float(ctx.model.body_subtreemass[gripper])
-        if held is not None:
-            self._mass += float(ctx.model.body_subtreemass[held.body])
+        self._payload = float(ctx.model.body_subtreemass[held.body]) if held is not None else 0.0
         if self.spec.motion is not None:
             offsets = motion_offsets(self.spec.motion, self.spec.duration, ctx.dt)
             # Only the free directions move: the force direction is the integrator's.
@@ -117,9 +110,7 @@ class ExertPrimitive(SimPrimitive):
     def _measure(self, alpha: float | None = None) -> None:
         """Updates :attr:`force` from the wrist sensor, low-passed (``alpha``: the new sample's weight)."""
         alpha = self._alpha if alpha is None else alpha
-        f_sensor, _ = self.ctx.robot.wrist_wrench(self.ctx.data)
-        r_site = self.ctx.data.site_xmat[self._site].reshape(3, 3)
-        f_env = -r_site @ f_sensor - self._mass * self.ctx.model.opt.gravity
+        f_env = self.ctx.robot.environment_force(self.ctx.data, self._payload)
         # The surface pushes back against the direction: the tool applies -f_env along it.
         self.force += alpha * (float(-f_env @ self.direction) - self.force)
 

@@ -7,11 +7,18 @@ impedance controller is interpolated between them (:mod:`secrun.sim.primitives.t
 IK runs only until the reference has converged on the target; a settled reference costs no QP at all.
 
 - ``shape: line``: a jerk-limited straight line from ruckig (:class:`CartesianLine`), orientation
-  interpolated.
+  interpolated; with ``transit: clear`` (the default) up, across and down instead when the straight line
+  would sweep through something (:mod:`secrun.sim.primitives.transit`), one jerk-limited line per leg.
 - ``shape: circle | saw | chop | dmp``: a jerk-limited line to the shape's start point, then the shape's path
   from a DMP (:mod:`secrun.sim.primitives.shapes`) repeated N times, each repetition lasting T.
 
 The target is checked with a full IK solve in :meth:`start`, so an unreachable target fails before motion.
+
+A move that puts something down is guarded: to an ``onto``, ``covering`` or ``inside`` position with an
+object in the hand (``inside``: always), its last leg, if it goes down, stops where the wrist first feels
+the environment push up by more than ``thresholds.force``: what it carries has met the place, the rim of a
+box too narrow for it, or something in the way. Pressing on would squeeze the object up out of the pads;
+whether it landed where the chain wanted is the monitor's to judge (a postcondition names the relation).
 """
 
 from __future__ import annotations
@@ -21,10 +28,14 @@ import numpy as np
 from secrun.exceptions import PrimitiveError
 from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
 from secrun.sim.primitives.cartesian import CartesianLine, rotation_vector
-from secrun.sim.primitives.positions import Target, resolve
+from secrun.sim.primitives.positions import Target, held_object, resolve
 from secrun.sim.primitives.shapes import shape_path
 from secrun.sim.primitives.tracking import CartesianPath, JointReference, PathFollower
-from secrun.spec import Move, Shape
+from secrun.sim.primitives.transit import waypoints
+from secrun.spec import Move, Position, Role, Shape, Transit
+
+#: The anchors that are roles (not the goal point).
+ROLES = {role.value for role in Role}
 
 #: The move is done when the measured TCP is this close to the target: position [m], angle [rad].
 POSITION_TOLERANCE = 0.003
@@ -36,6 +47,8 @@ SETTLE_TIMEOUT = 1.0
 REFERENCE_TOLERANCE = 2e-4
 #: How many points of a shaped path are checked with a full IK solve before motion.
 SHAPE_CHECKS = 8
+#: The position relations that put what the hand carries down on something (their last leg is guarded).
+PUTTING_DOWN = ("onto", "covering", "inside")
 
 
 def pose_error(pos: np.ndarray, rot: np.ndarray, target: Target) -> tuple[float, float]:
@@ -62,6 +75,9 @@ class MovePrimitive(SimPrimitive):
         self._settle = 0.0
         self._converged = False
         self._done = False
+        self._guard_from: int | None = None  # the path sample from which a push up ends the move
+        self._held = False  # the hand carried an object when the move started
+        self._payload = 0.0  # its mass [kg] (the wrist carries its weight)
 
     def start(self) -> None:
         """Resolves the target, checks it (and a shaped path) with a full IK solve, and plans the reference.
@@ -71,13 +87,14 @@ class MovePrimitive(SimPrimitive):
         """
         ctx = self.ctx
         target = resolve(self.spec.to, ctx, self.label)
+        held = held_object(ctx)
+        self._held = held is not None
+        self._payload = float(ctx.model.body_subtreemass[held.body]) if held is not None else 0.0
         self._reference = JointReference(ctx, self.label)
         self._check_reachable(target.pos, target.rot, target.what)
         start_pos, start_rot = self._reference.tcp_pose()
-        speed = self.spec.speed
         if self.spec.shape is Shape.LINE:
-            line = CartesianLine(start_pos, start_rot, target.pos, target.rot, ctx.dt, speed)
-            path = CartesianPath(*line.samples())
+            path = self._legs(start_pos, start_rot, target.pos, target.rot, target)
             self.target = target
         else:
             points = shape_path(self.spec, target, ctx)
@@ -85,12 +102,69 @@ class MovePrimitive(SimPrimitive):
                 self._check_reachable(
                     points[k], target.rot, f"{target.what}, {self.spec.shape.value} point {k}"
                 )
-            lead_in = CartesianLine(start_pos, start_rot, points[0], target.rot, ctx.dt, speed)
+            lead_in = self._legs(start_pos, start_rot, points[0], target.rot, target)
             shape = CartesianPath(points, np.broadcast_to(target.rot, (len(points), 3, 3)))
-            path = CartesianPath(*lead_in.samples()).then(shape)
+            path = lead_in.then(shape)
             self.target = Target(points[-1].copy(), target.rot, target.what, target.anchor)
         self._path = PathFollower(self._reference, path) if len(path) else None
         self.reference = (start_pos, start_rot)
+
+    def _legs(
+        self,
+        start_pos: np.ndarray,
+        start_rot: np.ndarray,
+        goal: np.ndarray,
+        goal_rot: np.ndarray,
+        target: Target,
+    ) -> CartesianPath:
+        """The reference from the start to ``goal``: one straight line, or (``transit: clear``) the legs
+        over what stands in the way; the hand turns on the leg across (or the only leg)."""
+        points = [start_pos, goal]
+        if self.spec.transit is Transit.CLEAR:
+            position = self._position()
+            inside = self._inside()
+            toward = position.toward if position is not None else None
+            pushed_to = (
+                self.ctx.objects.get(Role(toward.value))
+                if toward is not None and toward.value in ROLES
+                else None
+            )
+            points = waypoints(self.ctx, start_pos, goal, target.anchor, inside=inside, toward=pushed_to)
+            try:
+                for point in points[1:-1]:
+                    self._check_reachable(point, goal_rot, f"{target.what}, passing over at {point[2]:.3f} m")
+            except PrimitiveError:
+                points = [start_pos, goal]  # the clearance height is out of reach: straight, as asked of old
+        turn = max(range(len(points) - 1), key=lambda i: np.linalg.norm(points[i + 1][:2] - points[i][:2]))
+        path: CartesianPath | None = None
+        rot = start_rot
+        for i in range(len(points) - 1):
+            end_rot = goal_rot if i >= turn else rot
+            leg = CartesianPath(
+                *CartesianLine(points[i], rot, points[i + 1], end_rot, self.ctx.dt, self.spec.speed).samples()
+            )
+            if i == len(points) - 2 and points[i + 1][2] < points[i][2] and self._puts_down():
+                self._guard_from = len(path) if path is not None else 0
+            path = leg if path is None else path.then(leg)
+            rot = end_rot
+        assert path is not None
+        return path
+
+    def _inside(self) -> bool:
+        position = self._position()
+        return position is not None and position.relation == "inside"
+
+    def _puts_down(self) -> bool:
+        """The move sets what the hand carries down (or reaches into a box): its last leg is guarded."""
+        position = self._position()
+        if position is None or position.relation not in PUTTING_DOWN:
+            return False
+        return position.relation == "inside" or self._held
+
+    def _position(self) -> Position | None:
+        """The move's position (None for ``home``)."""
+        to = self.spec.to
+        return self.ctx.positions.get(to) if isinstance(to, str) else to
 
     def _check_reachable(self, pos: np.ndarray, rot: np.ndarray, what: str) -> None:
         assert self._reference is not None
@@ -105,6 +179,10 @@ class MovePrimitive(SimPrimitive):
     def step(self) -> None:
         """Advances the reference by one control tick and sets the controller's joint reference."""
         assert self.target is not None and self._reference is not None, "start() first"
+        if self._blocked():
+            self._reference.stop()
+            self._done = True
+            return
         if self._path is not None and not self._path.finished:
             self.reference = self._path.step()
             return
@@ -118,6 +196,13 @@ class MovePrimitive(SimPrimitive):
         self._settle += self.ctx.dt
         dp, da = pose_error(*self.ctx.robot.tcp_pose(self.ctx.data), self.target)
         self._done = (dp < POSITION_TOLERANCE and da < ANGLE_TOLERANCE) or self._settle >= SETTLE_TIMEOUT
+
+    def _blocked(self) -> bool:
+        """On a guarded leg: the environment pushes the hand up by more than ``thresholds.force``."""
+        if self._guard_from is None or (self._path is not None and self._path.index < self._guard_from):
+            return False
+        push = float(self.ctx.robot.environment_force(self.ctx.data, self._payload)[2])
+        return push > self.ctx.thresholds.force
 
     def stop(self) -> None:
         """Ends with the reference at rest where it is (an interrupted motion stops, it does not jump)."""

@@ -201,10 +201,21 @@ def _resolve(position: Position, ctx: PrimitiveContext, label: str, what: str) -
             z = max(obj.top_z(data) - GRASP_DEPTH, bottom + FINGERTIP_BELOW_TCP + FINGERTIP_CLEARANCE)
             working = np.array([point[0], point[1], z])
             yaw = grasp_yaw(obj, data)
-    elif relation in ("onto", "covering"):
-        rest = np.array(
-            [point[0], point[1], _top(ctx, point, obj) if relation == "onto" else _place_top(ctx)]
-        )
+    elif relation in ("onto", "covering", "inside"):
+        if relation == "onto":
+            rest_z = _top(ctx, point, obj)
+        elif relation == "covering":
+            rest_z = _place_top(ctx)
+        elif obj is not None and obj.opening is not None:
+            rest_z = obj.floor_z(data)  # inside: on the container's floor
+        else:
+            name = obj.name if obj is not None else position.anchor.value
+            raise PrimitiveError(
+                label,
+                f"position {what}: {name} is not a container or open box: it has no inside",
+                target=what,
+            )
+        rest = np.array([point[0], point[1], rest_z])
         if held is not None and held is not tool:
             bottom = held.position(data)
             bottom[2] = held.bottom_z(data)
