@@ -1,4 +1,4 @@
-# pre-commit hooks that other repositories can use to lint their secrun action files:
+# pre-commit hooks that other repositories can use to lint their secrun action and scene files:
 #   repos:
 #     - repo: https://github.com/<owner>/secrun
 #       rev: v0.1.0
@@ -6,10 +6,10 @@
 #         - id: secrun-lint
 - id: secrun-lint
   name: secrun lint
-  description: Check secrun action files (YAML, schema and the semantic lint of their SECs).
+  description: Check secrun action files (YAML, schema, the semantic lint of their SECs) and their scenes.
   entry: secrun lint
   language: python
   files: ^actions/.*\.ya?ml$
-  # Scenes and tasks are other file kinds with their own models.
-  exclude: ^actions/(scenes|tasks)/
+  # Scenes (actions/scenes/) are linted as scenes, against their action; tasks have no lint yet.
+  exclude: ^actions/tasks/
   types: [yaml]

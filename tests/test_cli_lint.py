@@ -35,10 +35,13 @@ def lint(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
 
 
 def test_the_library_lints_clean() -> None:
-    result = lint(str(ACTIONS))
+    """Actions and their scenes, with no error and no warning (a warning is a fault to fix in the action)."""
+    result = lint("--strict", str(ACTIONS))
     assert result.returncode == 0, result.stdout + result.stderr
     assert result.stdout == ""
-    assert "0 finding(s)" in result.stderr
+    assert "0 finding(s)" in result.stderr and "warning" not in result.stderr
+    actions, scenes = len(list(ACTIONS.glob("*.yaml"))), len(list((ACTIONS / "scenes").glob("*.yaml")))
+    assert f"{actions + scenes} file(s) checked" in result.stderr
 
 
 def test_invalid_fixtures_give_one_located_line_per_fault() -> None:
@@ -59,7 +62,8 @@ def test_json_format() -> None:
     assert report["files"] == len(FIXTURES)
     assert len(report["findings"]) == len(FIXTURES)
     first = report["findings"][0]
-    assert set(first) == {"path", "line", "col", "code", "message"}
+    assert set(first) == {"path", "line", "col", "code", "severity", "message"}
+    assert {f["severity"] for f in report["findings"]} == {"error"}
     assert isinstance(first["line"], int) and first["line"] >= 1
     clean = json.loads(lint("--format", "json", str(ACTIONS)).stdout)
     assert clean["findings"] == [] and clean["files"] >= 10
@@ -111,20 +115,34 @@ def test_billion_laughs_is_rejected_fast() -> None:
     assert elapsed < 0.5, f"took {elapsed:.3f} s"
 
 
-def test_folders_skip_scenes_and_tasks(tmp_path: Path) -> None:
+def test_folders_lint_scenes_as_scenes_and_skip_tasks(tmp_path: Path) -> None:
     shutil.copy(ACTIONS / "put_on.yaml", tmp_path)
     for sub in ("scenes", "tasks"):
         (tmp_path / sub).mkdir()
-        (tmp_path / sub / "put_on.yaml").write_text("not: an action\n")
+        (tmp_path / sub / "broken.yaml").write_text("action: put_on\nobjects: {}\nnot: a scene key\n")
+    (tmp_path / "scenes" / "put_on.yaml").write_text(
+        "action: put_on\n"
+        "objects:\n"
+        "  tool:  {name: hand, shape: hand}\n"
+        "  obj1:  {name: cup, shape: cylinder, size: [0.05, 0.08], pose: {pos: [0.52, -0.12]},\n"
+        "          capabilities: [graspable]}\n"
+        "  place: {name: table, shape: table}\n"
+    )
     (tmp_path / "more").mkdir()
     shutil.copy(INVALID / "error_bad_row.yaml", tmp_path / "more")
     result = lint(str(tmp_path))
     assert result.returncode == 1
-    assert [LOCATED.match(line)["code"] for line in result.stdout.splitlines()] == ["bad-row"]
-    assert "2 file(s) checked" in result.stderr
+    found = [LOCATED.match(line) for line in result.stdout.splitlines()]
+    assert [(Path(m["path"]).name, m["code"]) for m in found if m] == [
+        ("error_bad_row.yaml", "bad-row"),
+        ("broken.yaml", "unknown-key"),  # read with the scene model: its keys are listed
+        ("put_on.yaml", "unbound-role"),  # and checked against put_on beside the scenes folder
+    ]
+    assert "valid keys: action, description, objects" in result.stdout
+    assert "4 file(s) checked" in result.stderr
 
 
-def test_pre_commit_hook_lints_the_actions_and_skips_scenes_and_tasks() -> None:
+def test_pre_commit_hook_lints_the_actions_and_scenes_and_skips_tasks() -> None:
     import yaml
 
     (hook,) = [
@@ -136,7 +154,7 @@ def test_pre_commit_hook_lints_the_actions_and_skips_scenes_and_tasks() -> None:
         return bool(re.search(hook["files"], path)) and not re.search(hook.get("exclude", "^$"), path)
 
     assert selected("actions/put_on.yaml") and selected("actions/more/x.yml")
-    assert not selected("actions/scenes/put_on.yaml") and not selected("actions/tasks/breakfast.yaml")
+    assert selected("actions/scenes/put_on.yaml") and not selected("actions/tasks/breakfast.yaml")
     assert not selected("tests/data/invalid/error_bad_row.yaml")
     # pre-commit passes the selected files as arguments to the entry.
     files = [
@@ -144,6 +162,6 @@ def test_pre_commit_hook_lints_the_actions_and_skips_scenes_and_tasks() -> None:
         for p in sorted(ACTIONS.rglob("*.yaml"))
         if selected(str(p.relative_to(ROOT)))
     ]
-    assert len(files) >= 10
-    result = lint(*files)
+    assert len(files) >= 20
+    result = lint("--strict", *files)
     assert result.returncode == 0, result.stdout + result.stderr

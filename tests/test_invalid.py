@@ -73,15 +73,17 @@ def test_load_action_raises_the_same_located_error(path: Path) -> None:
     assert (info.value.code, info.value.line, info.value.col) == (expected.code, expected.line, expected.col)
 
 
-def _documented_codes() -> set[str]:
-    """The codes listed in section 10 of the authoring guide (table rows that start with a code)."""
+def documented_codes(*, warnings: bool) -> set[str]:
+    """The codes listed in section 10 of the authoring guide (table rows that start with a code): the
+    errors' tables, or the warnings' (the tables after the **Warnings** heading)."""
     guide = (ACTIONS / "README.md").read_text()
     section = guide.split("## 10.", 1)[1].split("\n## ", 1)[0]
-    return set(re.findall(r"^\| `([a-z-]+)` \|", section, flags=re.MULTILINE))
+    errors, _, rest = section.partition("**Warnings**")
+    return set(re.findall(r"^\| `([a-z-]+)` \|", rest if warnings else errors, flags=re.MULTILINE))
 
 
 def test_every_documented_code_has_a_fixture() -> None:
-    documented = _documented_codes()
+    documented = documented_codes(warnings=False)
     assert len(documented) > 30
     covered = {e.code for p in FIXTURES if (e := expectation(p))}
     # An unreadable file cannot be committed; tests/test_cli_lint.py checks that code.

@@ -8,6 +8,7 @@ from secrun.exceptions import (
     SceneError,
     SecrunError,
     SpecError,
+    SpecErrors,
 )
 
 __version__ = "0.1.0"
@@ -20,5 +21,6 @@ __all__ = (
     "SceneError",
     "SecrunError",
     "SpecError",
+    "SpecErrors",
     "__version__",
 )

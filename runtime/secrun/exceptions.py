@@ -2,26 +2,43 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Literal
 
 
 class SecrunError(Exception):
     """Base of every error secrun raises on purpose."""
 
 
+#: How much a finding matters: an ``error`` stops the file from loading; a ``warning`` is a chain the
+#: primitives may not produce, which ``secrun lint`` reports but only fails on with ``--strict``.
+Severity = Literal["error", "warning"]
+
+
 class SpecError(SecrunError, ValueError):
     """A located problem in an action, scene or task file.
 
-    Printed as ``path:line:col: code: message`` (line and column are 1-based).
+    Printed as ``path:line:col: code: message`` (line and column are 1-based); a warning's message reads
+    ``warning: ...``, so the line keeps that form and still says how much it matters.
     """
 
-    def __init__(self, path: str | Path, line: int, col: int, code: str, message: str) -> None:
+    def __init__(
+        self, path: str | Path, line: int, col: int, code: str, message: str, *, severity: Severity = "error"
+    ) -> None:
         self.path = str(path)
         self.line = line
         self.col = col
         self.code = code
         self.message = message
-        super().__init__(f"{self.path}:{line}:{col}: {code}: {message}")
+        self.severity: Severity = severity
+        shown = f"warning: {message}" if severity == "warning" else message
+        super().__init__(f"{self.path}:{line}:{col}: {code}: {shown}")
+
+    @property
+    def is_warning(self) -> bool:
+        """True for a warning (the file loads and runs; the chain may not come about as written)."""
+        return self.severity == "warning"
 
     def as_dict(self) -> dict[str, str | int]:
         """The finding for machines (``secrun lint --format json``)."""
@@ -30,8 +47,58 @@ class SpecError(SecrunError, ValueError):
             "line": self.line,
             "col": self.col,
             "code": self.code,
+            "severity": self.severity,
             "message": self.message,
         }
+
+
+#: Findings printed for one file before the rest are only counted (``secrun lint FILE`` lists them all).
+SHOWN = 20
+
+
+def finding_lines(findings: Sequence[SpecError], limit: int = SHOWN) -> list[str]:
+    """One line per finding, the first ``limit`` of them, then ``... and N more``."""
+    lines = [str(f) for f in findings[:limit]]
+    rest = len(findings) - len(lines)
+    if rest:
+        paths = sorted({f.path for f in findings})
+        lines.append(f"... and {rest} more (`secrun lint {' '.join(paths)}` lists them all)")
+    return lines
+
+
+class SpecErrors(SpecError):
+    """Every located error of one file, raised at once so that none waits for the next attempt.
+
+    It reads as its first error (``code``, ``line``, ``col``, ``message``) for code that expects one;
+    ``str()`` is one line per error, at most :data:`SHOWN` of them, then how many more there are.
+
+    Attributes:
+        errors: all of them, in file order.
+    """
+
+    def __init__(self, errors: Sequence[SpecError]) -> None:
+        if not errors:
+            raise ValueError("SpecErrors needs at least one error")
+        self.errors: tuple[SpecError, ...] = tuple(errors)
+        first = self.errors[0]
+        super().__init__(first.path, first.line, first.col, first.code, first.message)
+        self.args = (str(self),)
+
+    def __str__(self) -> str:
+        return "\n".join(finding_lines(self.errors))
+
+
+def raise_all(problems: Sequence[SecrunError]) -> None:
+    """Raise every problem at once (:class:`SpecErrors` when all are located), or do nothing for none.
+
+    A scene built in code has no file to point into, so its problems are plain errors: the first is raised.
+    """
+    if not problems:
+        return
+    located = [p for p in problems if isinstance(p, SpecError)]
+    if len(located) == len(problems):
+        raise located[0] if len(located) == 1 else SpecErrors(located)
+    raise problems[0]
 
 
 class CompileError(SecrunError):

@@ -62,7 +62,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(ns._run(ns))
     except SecrunError as exc:
-        print(f"secrun: {exc}", file=sys.stderr)
+        # Several findings of one file are one line each (SpecErrors), all of them bad input.
+        for line in str(exc).splitlines() or [type(exc).__name__]:
+            print(f"secrun: {line}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("secrun: interrupted", file=sys.stderr)
@@ -76,8 +78,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _usage() -> str:
     return (
-        "usage: secrun ACTION.yaml [--scene [SCENE]] [options]   show the machine, or run it in MuJoCo\n"
-        "       secrun lint PATH... [--format text|json]          check action files\n"
+        "usage: secrun ACTION.yaml [--scene [SCENE]] [options]     show the machine, or run it in MuJoCo\n"
+        "       secrun lint PATH... [--strict] [--format json]     check action and scene files\n"
         "       secrun graph ACTION.yaml -o FILE.svg|.png|.dot     draw the machine and its SEC\n"
         "       secrun inject ACTION.yaml... [--all] | --list      failure injection: the generated suite\n"
         "       secrun plot TRACE.jsonl -o FILE.png|.svg           the chain against what was observed\n"

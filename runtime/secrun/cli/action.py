@@ -5,6 +5,9 @@
                                          scenes/<stem>.yaml beside the action file
         --inject knock@S3:role=obj2      with a fault (repeatable; see `secrun inject --list`)
 
+Every error of the action file is printed, one located line each (exit 2); its lint warnings are printed
+and the action goes on.
+
 Exit 0 success, 1 the action failed (when run), 2 bad input or usage.
 """
 
@@ -14,10 +17,11 @@ import argparse
 import sys
 from pathlib import Path
 
+from secrun.exceptions import finding_lines
 from secrun.fsm import compile_action
 from secrun.paths import default_scene_path
 from secrun.report.terminal import print_machine
-from secrun.spec import load_action
+from secrun.spec import check_action_file
 
 #: ``--scene`` given without a value: use the action's default scene.
 DEFAULT_SCENE = "<default>"
@@ -81,8 +85,10 @@ def run(args: argparse.Namespace) -> int:
     path = Path(args.action)
     if not path.is_file():
         return _usage_error(f"{path}: no such action file")
-    action = load_action(path)
-    machine = compile_action(action, source=path)
+    checked = check_action_file(path)
+    for line in finding_lines(checked.warnings):
+        print(f"secrun: {line}", file=sys.stderr)
+    machine = compile_action(checked.action, source=path)
     if args.scene is None:
         given = [f"--{name}" for name in _RUN_OPTIONS if getattr(args, name) not in (None, False, [])]
         if given:
@@ -96,7 +102,7 @@ def run(args: argparse.Namespace) -> int:
         args.scene = str(default_scene_path(path))
     if not Path(args.scene).is_file():
         return _usage_error(f"--scene {args.scene}: no such scene file")
-    args.machine, args.action_model = machine, action
+    args.machine, args.action_model, args.action_doc = machine, checked.action, checked.doc
     # Imported only for a run, so that showing a machine never loads MuJoCo, Pinocchio or mink.
     from secrun.cli import run as runner
 

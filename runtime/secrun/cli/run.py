@@ -17,7 +17,7 @@ from secrun.report.trace import TraceWriter, run_summary
 from secrun.sim.faults import build_faults
 from secrun.sim.run import run_in_scene
 from secrun.sim.world import MujocoWorld
-from secrun.spec.scene import load_scene_file
+from secrun.spec import load_scene_for
 
 #: Options the parser knows (DESIGN.md §6) that this build does not run yet.
 _NOT_YET = {"viewer": "--viewer", "record": "--record"}
@@ -31,7 +31,8 @@ def run(args: argparse.Namespace) -> int:
     action = args.action_model
     # A misspelt fault is bad input, found before any physics.
     faults = build_faults(args.inject, args.machine)
-    scene = load_scene_file(args.scene)
+    # Every problem of the scene file that needs no physics, at once, before anything is built.
+    scene = load_scene_for(args.scene, action, args.action_doc)
     # soft_wrap: live lines stay whole when piped to a log, whatever the terminal width.
     console = Console(highlight=False, soft_wrap=True)
     writers: list[TraceWriter] = []

@@ -5,10 +5,10 @@ Imports no other secrun layer and nothing of MuJoCo, Pinocchio or mink.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from secrun.spec.action import Action, Relations, RelationSpec, Roles, Sec, Thresholds, Timing, state_index
+from secrun.spec.binding import check_binding
 from secrun.spec.lint import lint_action, lint_document, lint_file
+from secrun.spec.loading import CheckedAction, check_action_file, load_action
 from secrun.spec.positions import BUILTIN_POSITIONS, Anchor, Position
 from secrun.spec.primitives import (
     PRIMITIVE_NAMES,
@@ -21,6 +21,7 @@ from secrun.spec.primitives import (
     Open,
     Primitive,
     Shape,
+    Transit,
     Ungrasp,
     primitive_of,
 )
@@ -37,34 +38,20 @@ from secrun.spec.scene import (
     load_scene_file,
 )
 from secrun.spec.scene_checks import check_scene
+from secrun.spec.scene_lint import lint_scene, load_scene_for
 from secrun.spec.source import Document, load_file, load_text
 from secrun.spec.validate import validate
 from secrun.spec.vocabulary import (
     PAIR_NAMES,
     PAIRS,
     Capability,
+    Contact,
     RelationType,
     RelationValue,
     Role,
     Sensor,
     pair_label,
 )
-
-
-def load_action(path: str | Path, *, lint: bool = True) -> Action:
-    """Load, validate and (by default) lint an action file.
-
-    Raises:
-        SpecError: the first problem found, located in the file.
-    """
-    doc = load_file(path)
-    action = validate(doc, Action)
-    if lint:
-        findings = lint_action(action, doc)
-        if findings:
-            raise findings[0]
-    return action
-
 
 __all__ = (
     "BUILTIN_POSITIONS",
@@ -75,6 +62,8 @@ __all__ = (
     "Anchor",
     "Camera",
     "Capability",
+    "CheckedAction",
+    "Contact",
     "Close",
     "Direction",
     "Document",
@@ -101,17 +90,22 @@ __all__ = (
     "Sec",
     "Sensor",
     "Shape",
+    "Transit",
     "Thresholds",
     "Timing",
     "Ungrasp",
     "Variation",
+    "check_action_file",
+    "check_binding",
     "check_scene",
     "lint_action",
     "lint_document",
     "lint_file",
+    "lint_scene",
     "load_action",
     "load_file",
     "load_scene_file",
+    "load_scene_for",
     "load_text",
     "pair_label",
     "primitive_of",

@@ -1,6 +1,8 @@
 """Semantic lint of an action file, beyond what the schema can say (DESIGN.md §3).
 
-Every finding is a located :class:`SpecError`; :func:`lint_action` returns them all, in file order.
+Every finding is a located :class:`SpecError`; :func:`lint_action` returns them all, in file order: the
+errors, and the warnings of :mod:`secrun.spec.producible` (``severity="warning"``). :func:`lint_file` lints a
+scene file as a scene (:func:`secrun.spec.library.file_kind` tells them apart).
 """
 
 from __future__ import annotations
@@ -9,22 +11,36 @@ from pathlib import Path
 
 from secrun.exceptions import SpecError
 from secrun.spec.action import Action, state_index
+from secrun.spec.library import file_kind
 from secrun.spec.positions import BUILTIN_POSITIONS, Anchor, Position
 from secrun.spec.primitives import CLOSED_SHAPES, Exert, Move, Shape, primitive_of
+from secrun.spec.producible import producible_warnings
+from secrun.spec.scene_lint import lint_scene
 from secrun.spec.source import Document, dotted, load_file
+from secrun.spec.targets import move_targets
 from secrun.spec.validate import problems_or_model
-from secrun.spec.vocabulary import PAIR_NAMES, PAIRS, RelationType, RelationValue, Role, Sensor, pair_label
+from secrun.spec.vocabulary import (
+    PAIR_NAMES,
+    PAIRS,
+    Capability,
+    Contact,
+    RelationType,
+    RelationValue,
+    Role,
+    Sensor,
+    pair_label,
+)
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
 
 
 def lint_file(path: str | Path) -> list[SpecError]:
-    """Every problem in one action file: YAML, schema and semantics."""
+    """Every problem in one action or scene file: YAML, schema and semantics, errors and warnings."""
     try:
         doc = load_file(path)
     except SpecError as exc:
         return [exc]
-    return lint_document(doc)
+    return lint_scene(doc) if file_kind(path, doc.data) == "scene" else lint_document(doc)
 
 
 def lint_document(doc: Document) -> list[SpecError]:
@@ -40,12 +56,15 @@ def lint_action(action: Action, doc: Document) -> list[SpecError]:
     findings: list[SpecError] = []
     findings += _check_rows(action, doc)
     if not findings:
-        findings += _check_columns(action, doc)
-        findings += _check_start(action, doc)
-        findings += _check_states(action, doc)
+        chain = _check_columns(action, doc) + _check_start(action, doc)
+        findings += chain + _check_states(action, doc)
+        if not chain:
+            # Whether the outputs can produce the chain is worth asking only of a chain that is right.
+            findings += producible_warnings(action, doc)
     findings += _check_roles(action, doc)
     findings += _check_positions(action, doc)
     findings += _check_sensors(action, doc)
+    findings += _check_inside(action, doc)
     findings += _check_primitives(action, doc)
     findings += _check_name(action, doc)
     return sorted(findings, key=lambda e: (e.line, e.col, e.code))
@@ -234,6 +253,57 @@ def _check_sensors(action: Action, doc: Document) -> list[SpecError]:
                     "and can only sense relations of the tool; use vision (or position)",
                 )
             )
+    return out
+
+
+def _check_inside(action: Action, doc: Document) -> list[SpecError]:
+    """``inside`` (a relation's third item, a position kind) only of a role that is a container, and only
+    seen by the camera: touch and force feel contact, not where in a box it is."""
+    out = []
+
+    def container(anchor: Anchor) -> bool:
+        return anchor is not Anchor.GOAL and Capability.CONTAINER in action.roles.of(Role(anchor.value))
+
+    for row, spec in enumerate(action.relations.rows()):
+        if spec.contact is not Contact.INSIDE:
+            continue
+        name, (first, second) = PAIR_NAMES[row], PAIRS[row]
+        if spec.sensor is not Sensor.VISION:
+            out.append(
+                doc.error(
+                    ("relations", name, 1),
+                    "inside-sensor",
+                    f"relations.{name}: 'inside' needs the vision sensor, not {spec.sensor.value}: only the "
+                    "camera tells inside a box from on its rim",
+                )
+            )
+        if not container(Anchor(second.value)):
+            out.append(
+                doc.error(
+                    ("relations", name, 2),
+                    "inside-not-container",
+                    f"relations.{name}: 'inside' means {first.value} inside {second.value}, but roles."
+                    f"{second.value} is not a container; give it the container capability",
+                )
+            )
+    # Named positions once each, where they are defined; inline ones where the move writes them.
+    defined = [(("positions", name), f"positions.{name}", p) for name, p in action.positions.items()]
+    inline = [(t.path, t.where, t.position) for t in move_targets(action) if t.name is None]
+    for path, where, position in defined + inline:
+        if position is None or position.relation != "inside" or container(position.anchor):
+            continue
+        why = (
+            "the goal is a point on the place"
+            if position.anchor is Anchor.GOAL
+            else f"roles.{position.anchor.value} is not a container; give it the container capability"
+        )
+        out.append(
+            doc.error(
+                path,
+                "inside-not-container",
+                f"{where}: 'inside: {position.anchor.value}' is down in a container, but {why}",
+            )
+        )
     return out
 
 

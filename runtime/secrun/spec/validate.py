@@ -1,19 +1,31 @@
-"""From a loaded document to a model, with every pydantic error turned into a located SpecError."""
+"""From a loaded document to a model, with every pydantic error turned into a located SpecError.
+
+pydantic reports each error at a ``loc``: the keys and indices into the data, interleaved with the labels of
+the union members it tried (``str``, ``function-after[_one_relation(), Position]``) and with keys that a
+``before`` validator added (the ``to`` of the inline position in ``{move: {over: obj1}}``). An error is
+located at the deepest node of the data on that path and described by the model pydantic was validating
+there. Of a union's members only those that got furthest into the data speak: the others were never what
+the user meant, so a misspelt key in an inline position reports the position's valid keys, not "expected a
+string" for the position's name.
+"""
 
 from __future__ import annotations
 
+import re
 import types
 import typing
 from enum import Enum
 from typing import Any, TypeVar
 
-from pydantic import BaseModel, ValidationError
+from pydantic import BaseModel, Tag, ValidationError
+from pydantic.fields import FieldInfo
 from pydantic_core import ErrorDetails
 
-from secrun.exceptions import SpecError
+from secrun.exceptions import SpecError, SpecErrors
 from secrun.spec.source import Document, KeyPath, dotted
 
 M = TypeVar("M", bound=BaseModel)
+Loc = tuple[str | int, ...]
 
 _TYPE_WORDS = {
     "float": "a number",
@@ -26,17 +38,20 @@ _TYPE_WORDS = {
     "model": "a mapping",
     "model_attributes": "a mapping",
 }
+#: How a segment of pydantic's loc was read by :func:`_walk`.
+FIELD, KEY, ITEM, MEMBER, LOST = "field", "key", "item", "member", "lost"
 
 
 def validate(doc: Document, model: type[M]) -> M:
     """Validate ``doc.data`` against ``model``.
 
     Raises:
-        SpecError: the first problem, located (use :func:`problems` for all of them).
+        SpecError: the one problem, located; :class:`SpecErrors` when there are several (it reads as the
+            first, and lists them all).
     """
     result = problems_or_model(doc, model)
     if isinstance(result, list):
-        raise result[0]
+        raise result[0] if len(result) == 1 else SpecErrors(result)
     return result
 
 
@@ -45,44 +60,106 @@ def problems_or_model(doc: Document, model: type[M]) -> M | list[SpecError]:
     try:
         return model.model_validate(doc.data)
     except ValidationError as exc:
-        found = {}
-        for err in exc.errors(include_url=False):
-            located = _locate(doc, model, err)
+        errors = _best_members(model, exc.errors(include_url=False))
+        # Tied union members that each expect another type of value: one finding names them all.
+        expected: dict[KeyPath, list[str]] = {}
+        for err in errors:
+            if (phrase := _type_phrase(err["type"])) is not None:
+                path, _ = _real_path(doc.data, tuple(err["loc"]), False)
+                expected.setdefault(path, []).append(phrase)
+        found: dict[tuple[int, int, str, str], SpecError] = {}
+        for err in errors:
+            located = _locate(doc, model, err, expected)
             found.setdefault((located.line, located.col, located.code, located.message), located)
-        # A value that fails a union fails each member; "expected a list" from the member it never meant to
-        # be says less than the member's own complaint ("'grabbable' is not one of ..."), so drop it.
+        # A type error says less than another finding at the same node (a member it never meant to be).
         nodes = {(line, col) for line, col, code, _ in found if code != "bad-type"}
         return [found[k] for k in sorted(found) if k[2] != "bad-type" or k[:2] not in nodes]
 
 
-def _real_path(data: Any, loc: tuple[str | int, ...], missing: bool) -> KeyPath:
-    """The part of pydantic's ``loc`` that exists in the data (union member and tag names dropped)."""
+def _best_members(model: type[BaseModel], errors: list[ErrorDetails]) -> list[ErrorDetails]:
+    """The errors of the union members that got furthest into the data (all of them when tied).
+
+    A member that failed deeper (``hieght`` inside the position) fits the data better than one that failed
+    at its root (the position is not a string); at the root, a value error ("'grabbable' is not one of")
+    says more than a type error from a member the data never resembled.
+    """
+    points: list[list[tuple[Loc, str | int]]] = []
+    best: dict[Loc, dict[str | int, tuple[int, int]]] = {}
+    for err in errors:
+        loc = tuple(err["loc"])
+        _, kinds = _walk(model, loc)
+        mine = []
+        for i, kind in enumerate(kinds):
+            if kind != MEMBER:
+                continue
+            depth = len(loc) - i - 1
+            score = (depth, 1 if depth or not _type_mismatch(err) else 0)
+            scores = best.setdefault(loc[:i], {})
+            scores[loc[i]] = max(scores.get(loc[i], score), score)
+            mine.append((loc[:i], loc[i]))
+        points.append(mine)
+    return [
+        err
+        for err, mine in zip(errors, points, strict=True)
+        if all(best[prefix][label] == max(best[prefix].values()) for prefix, label in mine)
+    ]
+
+
+def _type_mismatch(err: ErrorDetails) -> bool:
+    """The value is not even of the member's kind (a mapping where a name goes, a list for an enum)."""
+    kind = err["type"]
+    scalar = isinstance(err.get("input"), str | int | float | bool)
+    return kind.endswith("_type") or kind in ("enum", "literal_error") and not scalar
+
+
+def _real_path(data: Any, loc: Loc, missing: bool) -> tuple[KeyPath, list[bool]]:
+    """The part of pydantic's ``loc`` that exists in the data, and which of its segments do.
+
+    Union member labels and keys a validator added are not in the data and are dropped.
+    """
     path: list[str | int] = []
+    present: list[bool] = []
     node = data
     for i, seg in enumerate(loc):
         last = i == len(loc) - 1
         in_dict = isinstance(node, dict) and isinstance(seg, str) and seg in node
         in_list = isinstance(node, list) and isinstance(seg, int) and 0 <= seg < len(node)
+        present.append(in_dict or in_list)
         if in_dict or in_list:
             path.append(seg)
             node = node[seg]
         elif last and missing and isinstance(node, dict):
             path.append(seg)
-    return tuple(path)
+    return tuple(path), present
 
 
-def _locate(doc: Document, model: type[BaseModel], err: ErrorDetails) -> SpecError:
+def _type_phrase(kind: str) -> str | None:
+    """``string_type`` -> ``a string``: the type of value an error of this kind expected, if it is one."""
+    return next(
+        (
+            phrase
+            for word, phrase in _TYPE_WORDS.items()
+            if kind in (f"{word}_type", f"{word}_parsing", f"{word}_from_float")
+        ),
+        None,
+    )
+
+
+def _locate(
+    doc: Document, model: type[BaseModel], err: ErrorDetails, expected: dict[KeyPath, list[str]]
+) -> SpecError:
     kind = err["type"]
-    path = _real_path(doc.data, tuple(err["loc"]), kind == "missing")
+    loc = tuple(err["loc"])
+    path, present = _real_path(doc.data, loc, kind == "missing")
     value = _value_at(doc.data, path)
     where = dotted(path)
     ctx = err.get("ctx") or {}
-    if kind == "missing" and isinstance(err["loc"][-1], int) and isinstance(value, list):
+    if kind == "missing" and isinstance(loc[-1], int) and isinstance(value, list):
         # A fixed-length list ([type, sensor], an [x, y, z] offset) that is too short.
         return doc.error(
             path,
             "bad-length",
-            f"{where}: {_short(value)} has {len(value)} item(s); item {err['loc'][-1] + 1} is missing",
+            f"{where}: {_short(value)} has {len(value)} item(s); item {loc[-1] + 1} is missing",
         )
     if kind == "missing":
         parent = path[:-1]
@@ -90,9 +167,7 @@ def _locate(doc: Document, model: type[BaseModel], err: ErrorDetails) -> SpecErr
             parent, "missing-key", f"{dotted(parent)}: required key '{path[-1]}' is missing", key=bool(parent)
         )
     if kind == "extra_forbidden":
-        known = _known_keys(model, path[:-1], doc.data)
-        hint = f"; valid keys: {', '.join(known)}" if known else ""
-        return doc.error(path, "unknown-key", f"{where}: unknown key '{path[-1]}'{hint}", key=True)
+        return doc.error(path, "unknown-key", _unknown_key(model, loc, present, where), key=True)
     if kind in ("enum", "literal_error"):
         choices = ctx.get("expected", "")
         return doc.error(path, "bad-value", f"{where}: {value!r} is not one of {choices}")
@@ -111,19 +186,64 @@ def _locate(doc: Document, model: type[BaseModel], err: ErrorDetails) -> SpecErr
                 "bad-row",
                 f"{where}: {value!r} is not a SEC row: write N, T or A separated by spaces, e.g. 'N T T T N'",
             )
-        return doc.error(path, "bad-name", f"{where}: {value!r} must be lower_snake_case (a-z, 0-9, _)")
+        # A mapping key that breaks the pattern (a position named `Above Cup`) is reported at the key.
+        name = path[-1] if loc[-1] == "[key]" else value
+        return doc.error(
+            path,
+            "bad-name",
+            f"{where}: {name!r} must be lower_snake_case (a-z, 0-9, _)",
+            key=loc[-1] == "[key]",
+        )
     if kind == "value_error":
         message = str(ctx.get("error", err["msg"]))
         return doc.error(path, "bad-value", f"{where}: {message}")
     if kind in ("too_short", "too_long"):
         return doc.error(path, "bad-length", f"{where}: {err['msg'].lower()}, got {_short(value)}")
-    for word, phrase in _TYPE_WORDS.items():
-        if kind in (f"{word}_type", f"{word}_parsing", f"{word}_from_float"):
-            return doc.error(path, "bad-type", f"{where}: expected {phrase}, got {_short(value)}")
+    if _type_phrase(kind) is not None:
+        what = " or ".join(dict.fromkeys(expected.get(path, [])))
+        return doc.error(path, "bad-type", f"{where}: expected {what}, got {_short(value)}")
     if kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal", "finite_number"):
         bound = err["msg"].replace("Input should be", "must be")
         return doc.error(path, "out-of-range", f"{where}: {_short(value)} is out of range: {bound}")
     return doc.error(path, "bad-value", f"{where}: {err['msg']} (got {_short(value)})")
+
+
+def _unknown_key(model: type[BaseModel], loc: Loc, present: list[bool], where: str) -> str:
+    """The message for an unknown key: the keys of the model it was read in; when that mapping stands for a
+    key its enclosing model left out (``{move: {over: obj1, speed: 1}}`` is the move's ``to``), how to write
+    the enclosing model's own keys beside it; when the key belongs to a model one of its keys holds
+    (``{move: {height: 0.1}}``: a position's key), under which key it goes."""
+    key = loc[-1]
+    target, kinds = _walk(model, loc[:-1])
+    known = _fields(target)
+    message = f"{where}: unknown key '{key}'"
+    if known:
+        message += f"; valid keys: {', '.join(known)}"
+    implied = [i for i, k in enumerate(kinds) if k == FIELD and not present[i]]
+    if implied:
+        i = implied[-1]
+        owner, _ = _walk(model, loc[:i])
+        if key in _fields(owner):
+            name = owner.__name__.lower()
+            message += (
+                f" ('{key}' belongs to the {name} itself: written without `{loc[i]}:`, this whole mapping is "
+                f"read as its `{loc[i]}`, so give it as {{{loc[i]}: {{...}}, {key}: ...}})"
+            )
+            return message
+    holder = next(((name, inner) for name, inner in _field_models(target) if key in _fields(inner)), None)
+    if holder is not None:
+        message += f" ('{key}' is a key of the {holder[1].__name__.lower()}: it goes under `{holder[0]}:`)"
+    return message
+
+
+def _field_models(tp: Any) -> list[tuple[str, type[BaseModel]]]:
+    """(key, model) for each key of a model whose value may be a model (a union member included)."""
+    out = []
+    for name, field in _fields_of(tp):
+        plain = _plain(field.annotation)
+        members = [m for m, _ in _members(plain) or [(plain, [])]]
+        out += [(name, m) for m in members if isinstance(m, type) and issubclass(m, BaseModel)]
+    return out
 
 
 def _short(value: Any) -> str:
@@ -140,68 +260,103 @@ def _value_at(data: Any, path: KeyPath) -> Any:
     return data
 
 
-def _known_keys(model: type[BaseModel], path: KeyPath, data: Any) -> list[str]:
-    """The keys the model accepts at ``path`` (empty when it cannot tell)."""
-    target = _type_at(model, path, data)
-    if isinstance(target, type) and issubclass(target, BaseModel):
-        return [f.alias or name for name, f in target.model_fields.items()]
+def _fields(tp: Any) -> list[str]:
+    """The keys a model accepts (empty when ``tp`` is no model)."""
+    return [name for name, _ in _fields_of(tp)]
+
+
+def _fields_of(tp: Any) -> list[tuple[str, FieldInfo]]:
+    if isinstance(tp, type) and issubclass(tp, BaseModel):
+        return [(f.alias or name, f) for name, f in tp.model_fields.items()]
     return []
 
 
-def _type_at(tp: Any, path: KeyPath, data: Any) -> Any:
-    for seg in path:
-        tp = _unwrap(tp, seg, data)
-        if tp is None:
-            return None
-        if isinstance(tp, type) and issubclass(tp, BaseModel):
+def _walk(model: type[BaseModel], loc: Loc) -> tuple[Any, list[str]]:
+    """Follow pydantic's ``loc`` through the model's types.
+
+    Returns:
+        The type validated at the end of ``loc`` (None once it cannot tell), and how each segment was read:
+        a model's field, a mapping's key, a list's item, a union member's label, or lost.
+    """
+    tp: Any = model
+    kinds: list[str] = []
+    for seg in loc:
+        tp = _plain(tp)
+        members = _members(tp)
+        if members is not None:
+            tp = _member_named(members, seg) if isinstance(seg, str) else None
+            kinds.append(MEMBER if tp is not None else LOST)
+        elif isinstance(tp, type) and issubclass(tp, BaseModel):
             field = next((f for n, f in tp.model_fields.items() if (f.alias or n) == seg), None)
-            if field is None:
-                return None
-            tp = field.annotation
+            tp = field.annotation if field is not None else None
+            kinds.append(FIELD if field is not None else LOST)
+        elif typing.get_origin(tp) is dict:
+            key, item = typing.get_args(tp)
+            tp = key if seg == "[key]" else item
+            kinds.append(KEY)
+        elif typing.get_origin(tp) in (list, tuple) and isinstance(seg, int):
+            args = [a for a in typing.get_args(tp) if a is not Ellipsis]
+            tp = args[seg] if len(args) > 1 and seg < len(args) else args[0] if args else None
+            kinds.append(ITEM)
         else:
-            origin = typing.get_origin(tp)
-            args = typing.get_args(tp)
-            if origin is dict:
-                tp = args[1]
-            elif origin in (list, tuple):
-                tp = args[0]
-            else:
-                return None
-        data = data[seg] if isinstance(data, dict | list) else None
-    return _unwrap(tp, None, data)
+            tp = None
+            kinds.append(LOST)
+    return _plain(tp), kinds
 
 
-def _unwrap(tp: Any, seg: str | int | None, data: Any) -> Any:
-    """Strip Annotated / Optional / unions, choosing the member that fits the next key or the data."""
+def _plain(tp: Any) -> Any:
+    """``tp`` without Annotated, and an optional ``X | None`` as ``X`` (pydantic labels neither in a loc)."""
     while True:
-        origin = typing.get_origin(tp)
-        if origin is typing.Annotated:
+        if typing.get_origin(tp) is typing.Annotated:
             tp = typing.get_args(tp)[0]
             continue
-        if origin is typing.Union or isinstance(tp, types.UnionType):
-            members = [_unwrap(a, seg, data) for a in typing.get_args(tp)]
-            models = [m for m in members if isinstance(m, type) and issubclass(m, BaseModel)]
-            keyed = [
-                m
-                for m in models
-                if isinstance(data, dict) and set(data) & {f.alias or n for n, f in m.model_fields.items()}
-            ]
-            if isinstance(seg, str):
-                keyed = [
-                    m for m in models if seg in {f.alias or n for n, f in m.model_fields.items()}
-                ] or keyed
-            pick = (
-                keyed[0]
-                if keyed
-                else (
-                    models[0]
-                    if models
-                    else next((m for m in members if m is not type(None) and not _is_scalar(m)), None)
-                )
-            )
-            return pick
+        members = _union_args(tp)
+        real = [m for m in members if m is not type(None)]
+        if members and len(real) == 1:
+            tp = real[0]
+            continue
         return tp
 
 
-def _is_scalar(tp: Any) -> bool:
-    return isinstance(tp, type) and issubclass(tp, str | int | float | bool | Enum)
+def _union_args(tp: Any) -> tuple[Any, ...]:
+    if typing.get_origin(tp) is typing.Union or isinstance(tp, types.UnionType):
+        return typing.get_args(tp)
+    return ()
+
+
+def _members(tp: Any) -> list[tuple[Any, list[str]]] | None:
+    """A union's members (each without Annotated) with the names a loc may label it by; None: no union."""
+    args = _union_args(tp)
+    if not args:
+        return None
+    out = []
+    for arg in args:
+        names = []
+        while typing.get_origin(arg) is typing.Annotated:
+            base, *meta = typing.get_args(arg)
+            names += [m.tag for m in meta if isinstance(m, Tag)]
+            arg = base
+        origin = typing.get_origin(arg)
+        if isinstance(arg, type):
+            names.append(arg.__name__)
+        elif origin is not None:
+            names.append(getattr(origin, "__name__", str(origin)))
+        out.append((arg, names))
+    return out
+
+
+def _member_named(members: list[tuple[Any, list[str]]], label: str) -> Any:
+    """The member a loc label names: by tag or type name (``str``, ``move``), a generic by its origin
+    (``tuple[...]``), or a model or enum named inside a validator's label (``function-after[.., Position]``).
+    """
+    for member, names in members:
+        if label in names:
+            return member
+    for member, names in members:
+        if any(label.startswith(f"{name}[") for name in names):
+            return member
+    for member, names in members:
+        named = isinstance(member, type) and issubclass(member, BaseModel | Enum)
+        if named and any(re.search(rf"\b{re.escape(n)}\b", label) for n in names):
+            return member
+    return None
