@@ -1,227 +1,146 @@
-"""Fuzzing the loader: whatever the bytes, loading gives a model or a located SpecError, nothing else.
+"""Fuzzing the loader: whatever the bytes, checking an action or scene file gives located findings, never an
+exception.
 
-Three sources of input: text mutations of the real action files (cut, duplicate, insert, replace), tree
-mutations of their data (any node replaced by random plain data, then dumped back to YAML), and random
-YAML or bytes. Each is loaded, validated and linted the way `secrun lint` and `load_action` do.
+The mutations and their vocabulary are tests/mutants.py's (tags, huge and odd numbers, YAML 1.1 booleans,
+unicode line breaks, every key and enum value of the JSON Schemas), driven here by hypothesis: text, value
+and tree mutations of the library's action and scene files, and random YAML or bytes. Each is checked as
+`secrun lint` checks it (:func:`secrun.spec.lint_text`), a clean action also compiled as `secrun FILE` does.
+A number written as a boolean or a string anywhere is refused where it stands. A small sweep (tests/mutants.py
+through the command line, scenes built and settled) runs in CI; ``-m slow`` runs the full one: 100,000 action
+mutants and 2,000 scene mutants.
 """
 
 from __future__ import annotations
 
-import re
+import random
 from pathlib import Path
-from typing import Any
 
 import pytest
-import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+import mutants
 from secrun.exceptions import SpecError
-from secrun.paths import ACTIONS
-from secrun.spec import Action, lint_action, load_text, validate
+from secrun.fsm import compile_action
+from secrun.paths import ACTIONS, SCENES
+from secrun.spec import Action, lint_text, load_text, validate
+from secrun.spec.library import file_kind
 
-FILES = sorted(ACTIONS.glob("*.yaml"))
-TEXTS = {p.stem: p.read_text() for p in FILES}
-LOCATED = re.compile(r"^[^\n]+:\d+:\d+: [a-z-]+: .+", flags=re.DOTALL)
 FUZZ = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-
-#: Fragments a user might really type: the vocabulary, YAML punctuation, aliases, tags, numbers.
-TOKENS = st.sampled_from(
-    [
-        "N",
-        "T",
-        "A",
-        "X",
-        "N T",
-        "variable",
-        "constant",
-        "dont_care",
-        "tactile",
-        "vision",
-        "force",
-        "move",
-        "exert",
-        "grasp",
-        "open",
-        "unused",
-        "home",
-        "goal",
-        "obj1",
-        "obj2",
-        "S1",
-        "S9",
-        "-",
-        ":",
-        ": ",
-        "[",
-        "]",
-        "{",
-        "}",
-        ",",
-        "&a",
-        "*a",
-        "!!python/name:os.system",
-        "!!str",
-        "? ",
-        "---",
-        "...",
-        "\t",
-        "\n",
-        "  ",
-        "#",
-        "'",
-        '"',
-        "|",
-        ">",
-        "%YAML 1.1",
-        "0",
-        "-1",
-        "1e309",
-        ".nan",
-        ".inf",
-        "~",
-        "null",
-        "true",
-        "yes",
-        "on",
-        "2026-12-14",
-        "0x1F",
-        "1_000",
-        "\u00e9",
-        "\ufeff",
-        "\x00",
-    ]
-)
+FILES = sorted(ACTIONS.glob("*.yaml")) + sorted(SCENES.glob("*.yaml"))
+#: (kind, stem) of every file of the library, actions and scenes.
+LIBRARY = [("action", stem) for stem in mutants.ACTION_TEXTS] + [
+    ("scene", stem) for stem in mutants.SCENE_TEXTS
+]
+TOKENS = st.sampled_from(mutants.TOKENS)
 
 
-def load_like_the_cli(text: str | bytes, stem: str = "fuzzed") -> Action | None:
-    """Load, validate and lint; the model when clean, None when lint has findings.
+def _source(kind: str, stem: str) -> tuple[str, Path]:
+    if kind == "scene":
+        return mutants.SCENE_TEXTS[stem], SCENES / f"{stem}.yaml"
+    return mutants.ACTION_TEXTS[stem], ACTIONS / f"{stem}.yaml"
+
+
+def check(text: str | bytes, path: Path) -> list[SpecError]:
+    """The findings of ``text`` read as the file ``path``, each located on one line; a clean action compiles.
 
     Raises:
-        SpecError: from loading or validation, which is the only exception allowed to escape.
+        Exception: what secrun raised that it did not mean (the cause of an ``internal-error``).
     """
-    doc = load_text(text, f"{stem}.yaml")
-    action = validate(doc, Action)
-    findings = lint_action(action, doc)
+    findings = lint_text(text, path)
     for finding in findings:
-        check_located(finding)
-    return None if findings else action
+        mutants.check_finding(finding)
+    if not any(not f.is_warning for f in findings):
+        doc = load_text(text, path)
+        if file_kind(path, doc.data) == "action":
+            compile_action(validate(doc, Action), source=path)
+    return findings
 
 
-def check_located(error: SpecError) -> None:
-    assert error.line >= 1 and error.col >= 1
-    assert LOCATED.match(str(error)), str(error)
-
-
-def outcome(text: str | bytes, stem: str = "fuzzed") -> None:
-    try:
-        load_like_the_cli(text, stem)
-    except SpecError as error:
-        check_located(error)
-
-
-@st.composite
-def mutated_text(draw: st.DrawFn) -> tuple[str, str]:
-    stem = draw(st.sampled_from(sorted(TEXTS)))
-    lines = TEXTS[stem].splitlines(keepends=True)
-    for _ in range(draw(st.integers(1, 4))):
-        if not lines:
-            break
-        i = draw(st.integers(0, len(lines) - 1))
-        kind = draw(st.sampled_from(["drop", "duplicate", "insert", "replace", "truncate", "indent"]))
-        line = lines[i]
-        if kind == "drop":
-            del lines[i]
-        elif kind == "duplicate":
-            lines.insert(i, line)
-        elif kind == "insert":
-            at = draw(st.integers(0, len(line)))
-            lines[i] = line[:at] + draw(TOKENS) + line[at:]
-        elif kind == "replace":
-            words = re.findall(r"[\w.-]+", line)
-            if words:
-                lines[i] = line.replace(draw(st.sampled_from(words)), draw(TOKENS | st.text(max_size=8)), 1)
-        elif kind == "truncate":
-            lines[i] = line[: draw(st.integers(0, len(line)))]
-        else:
-            lines[i] = draw(st.sampled_from(["", " ", "  ", "\t"])) + line.lstrip()
-    return stem, "".join(lines)
-
-
-PLAIN = st.recursive(
-    st.none() | st.booleans() | st.integers() | st.floats() | st.text(max_size=12) | TOKENS,
-    lambda children: (
-        st.lists(children, max_size=4) | st.dictionaries(st.text(max_size=8), children, max_size=4)
-    ),
-    max_leaves=12,
-)
-
-
-def _paths(node: Any, prefix: tuple = ()) -> list[tuple]:
-    out = [prefix]
-    if isinstance(node, dict):
-        for key, value in node.items():
-            out += _paths(value, (*prefix, key))
-    elif isinstance(node, list):
-        for i, value in enumerate(node):
-            out += _paths(value, (*prefix, i))
-    return out
-
-
-def _replace(node: Any, path: tuple, value: Any) -> Any:
-    if not path:
-        return value
-    head, rest = path[0], path[1:]
-    if isinstance(node, dict):
-        return {**node, head: _replace(node[head], rest, value)}
-    copy = list(node)
-    copy[head] = _replace(copy[head], rest, value)
-    return copy
-
-
-@st.composite
-def mutated_tree(draw: st.DrawFn) -> tuple[str, str]:
-    stem = draw(st.sampled_from(sorted(TEXTS)))
-    data = yaml.safe_load(TEXTS[stem])
-    for _ in range(draw(st.integers(1, 3))):
-        path = draw(st.sampled_from(_paths(data)))
-        if path and draw(st.booleans()) and isinstance(parent := _at(data, path[:-1]), dict):
-            data = _replace(data, path[:-1], {k: v for k, v in parent.items() if k != path[-1]})
-        else:
-            data = _replace(data, path, draw(PLAIN))
-    return stem, yaml.safe_dump(data, allow_unicode=True, sort_keys=False)
-
-
-def _at(node: Any, path: tuple) -> Any:
-    for part in path:
-        node = node[part]
-    return node
-
-
-@pytest.mark.parametrize("path", FILES, ids=[p.stem for p in FILES])
-def test_the_unmutated_files_load_clean(path: Path) -> None:
-    assert isinstance(load_like_the_cli(path.read_text(), path.stem), Action)
+@pytest.mark.parametrize("path", FILES, ids=[f"{p.parent.name}/{p.stem}" for p in FILES])
+def test_the_unmutated_files_are_clean(path: Path) -> None:
+    assert check(path.read_text(), path) == []
 
 
 @FUZZ
-@given(mutated_text())
-def test_text_mutations_give_a_model_or_a_located_error(case: tuple[str, str]) -> None:
-    outcome(case[1], case[0])
+@given(st.sampled_from(LIBRARY), st.sampled_from(sorted(mutants.MUTATIONS)), st.randoms())
+def test_mutations_give_located_findings(file: tuple[str, str], mutation: str, rng: random.Random) -> None:
+    text, path = _source(*file)
+    if mutation == "values":
+        check(mutants.mutate_values(text, rng, file[0]), path)
+    else:
+        check(mutants.MUTATIONS[mutation](text, rng), path)
 
 
 @FUZZ
-@given(mutated_tree())
-def test_tree_mutations_give_a_model_or_a_located_error(case: tuple[str, str]) -> None:
-    outcome(case[1], case[0])
+@given(st.sampled_from(LIBRARY), st.randoms())
+def test_values_the_schema_allows_give_located_findings(file: tuple[str, str], rng: random.Random) -> None:
+    text, path = _source(*file)
+    check(mutants.mutate_values(text, rng, file[0], allowed=True), path)
 
 
 @FUZZ
-@given(st.text(max_size=300) | st.lists(TOKENS, max_size=40).map("".join))
-def test_random_text_gives_a_model_or_a_located_error(text: str) -> None:
-    outcome(text)
+@given(st.text(max_size=300) | st.lists(TOKENS, max_size=40).map("".join), st.booleans())
+def test_random_text_gives_located_findings(text: str, as_scene: bool) -> None:
+    check(text, (SCENES if as_scene else ACTIONS) / "fuzzed.yaml")
 
 
 @FUZZ
 @given(st.binary(max_size=300))
-def test_random_bytes_give_a_model_or_a_located_error(data: bytes) -> None:
-    outcome(data)
+def test_random_bytes_give_located_findings(data: bytes) -> None:
+    check(data, ACTIONS / "fuzzed.yaml")
+
+
+NOT_NUMBERS = st.sampled_from([*mutants.BOOLEANS, "'0.1'", '"2"', "'1e-3'"])
+
+
+@FUZZ
+@given(st.sampled_from(LIBRARY), NOT_NUMBERS, st.randoms())
+def test_a_number_written_as_a_boolean_or_a_string_is_refused_where_it_stands(
+    file: tuple[str, str], written: str, rng: random.Random
+) -> None:
+    text, path = _source(*file)
+    doc = load_text(text, path)
+    values = {p: mutants.value_at(doc.data, p) for p in doc.scalars}
+    number = rng.choice(
+        [p for p, v in values.items() if isinstance(v, int | float) and not isinstance(v, bool)]
+    )
+    mark, old = doc.values[number], doc.scalars[number]
+    lines = text.split("\n")
+    line = lines[mark.line - 1]
+    assert line[mark.col - 1 :].startswith(old)
+    lines[mark.line - 1] = line[: mark.col - 1] + written + line[mark.col - 1 + len(old) :]
+    findings = check("\n".join(lines), path)
+    assert ("bad-type", mark.line, mark.col) in [(f.code, f.line, f.col) for f in findings], findings
+
+
+def test_the_vocabulary_has_every_key_of_the_schemas() -> None:
+    assert {"height", "retry", "tool-obj1", "approach_speed", "mass", "rests_on", "fill", "in"} <= set(
+        mutants.SCHEMA_KEYS
+    )
+    assert {"open_box", "held_tool", "toward_goal", "dont_care"} <= set(mutants.SCHEMA_VALUES)
+    assert {"!!int", "!!binary", "!!timestamp", "yes", "on", "\u2028", "\x85", "1e999", ".nan"} <= set(
+        mutants.TOKENS
+    )
+    assert any(len(t) > 4300 and t.isdigit() for t in mutants.TOKENS)
+
+
+def _assert_nothing_broke(tallies: dict[str, mutants.Tally]) -> None:
+    problems = [p for t in tallies.values() for p in t.problems]
+    assert all(t.tracebacks == t.unlocated == t.warnings == 0 for t in tallies.values()), "\n".join(problems)
+    assert tallies["actions"].passed > 0 and tallies["scenes"].built > 0, mutants.table(tallies)
+
+
+def test_a_sample_sweep_gives_no_traceback_and_no_unlocated_line(capsys: pytest.CaptureFixture) -> None:
+    tallies = mutants.sweep(400, 20, jobs=1)
+    with capsys.disabled():
+        print("\n" + mutants.table(tallies))
+    _assert_nothing_broke(tallies)
+
+
+@pytest.mark.slow
+def test_the_full_sweep_gives_no_traceback_and_no_unlocated_line(capsys: pytest.CaptureFixture) -> None:
+    tallies = mutants.sweep(100_000, 2_000, jobs=2)
+    with capsys.disabled():
+        print("\n" + mutants.table(tallies))
+    _assert_nothing_broke(tallies)

@@ -100,3 +100,57 @@ def _workspace_in(guide: Path) -> tuple[float, ...]:
 def test_the_scenes_guide_states_the_workspace_the_reach_check_uses() -> None:
     stated = _workspace_in(ACTIONS / "scenes" / "README.md")
     assert stated == (*WORKSPACE_X, *WORKSPACE_Y, WORKSPACE_MAX_HEIGHT)
+
+
+# --- the ranges the scenes guide states are the models' -------------------------------------------------
+
+#: A row of the guide's ranges table: the keys, then "LOW to HIGH".
+_RANGE_ROW = re.compile(r"^\| (?P<keys>`[^|]+) \| (?P<low>-?[\d.]+) to (?P<high>-?[\d.]+)\b")
+
+
+def _bounds(schema: dict) -> tuple[float, float]:
+    """The lowest minimum and the highest maximum anywhere in a property's schema (items included)."""
+    found: dict[str, list[float]] = {"low": [], "high": []}
+
+    def walk(node: object) -> None:
+        if isinstance(node, dict):
+            for key, value in node.items():
+                if key in ("minimum", "exclusiveMinimum"):
+                    found["low"].append(value)
+                elif key in ("maximum", "exclusiveMaximum"):
+                    found["high"].append(value)
+                else:
+                    walk(value)
+        elif isinstance(node, list):
+            for value in node:
+                walk(value)
+
+    walk(schema)
+    return min(found["low"]), max(found["high"])
+
+
+def _property(path: str) -> dict:
+    """The scene schema's property at a guide key path (``objects.ROLE.mass``, ``randomize.ROLE.yaw``)."""
+    from secrun.spec.scene import Scene
+
+    schema = Scene.model_json_schema(by_alias=True)
+    defs = schema["$defs"]
+    node = schema
+    for part in path.split("."):
+        if part == "ROLE":
+            part = "obj1"
+        while "properties" not in node:
+            ref = next(o["$ref"] for o in node.get("anyOf", [node]) if "$ref" in o)
+            node = defs[ref.rsplit("/", 1)[1]]
+        node = node["properties"][part]
+    return node
+
+
+def test_the_scenes_guide_states_the_ranges_the_models_bound() -> None:
+    guide = (ACTIONS / "scenes" / "README.md").read_text().splitlines()
+    rows = [m for line in guide if (m := _RANGE_ROW.match(line))]
+    assert len(rows) >= 12, "the ranges table of actions/scenes/README.md"
+    for row in rows:
+        for key in re.findall(r"`([^`]+)`", row["keys"]):
+            low, high = _bounds(_property(key))
+            assert (low, high) == (float(row["low"]), float(row["high"])), f"{key}: the guide says {row[0]}"

@@ -86,6 +86,7 @@ def test_every_documented_code_has_a_fixture() -> None:
     documented = documented_codes(warnings=False)
     assert len(documented) > 30
     covered = {e.code for p in FIXTURES if (e := expectation(p))}
-    # An unreadable file cannot be committed; tests/test_cli_lint.py checks that code.
-    assert documented - covered - {"unreadable"} == set()
+    # An unreadable file cannot be committed; tests/test_cli_lint.py checks that code. No file should make
+    # secrun fail, so internal-error has no fixture; tests/test_internal_error.py provokes it.
+    assert documented - covered - {"unreadable", "internal-error"} == set()
     assert covered - documented == set(), "a code the fixtures produce is missing from actions/README.md"

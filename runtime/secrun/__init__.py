@@ -1,6 +1,7 @@
 """secrun: manipulation actions as Semantic Event Chains, compiled to Moore machines, run in MuJoCo."""
 
 from secrun.exceptions import (
+    ChainError,
     CompileError,
     FaultError,
     PrimitiveError,
@@ -14,6 +15,7 @@ from secrun.exceptions import (
 __version__ = "0.1.0"
 
 __all__ = (
+    "ChainError",
     "CompileError",
     "FaultError",
     "PrimitiveError",

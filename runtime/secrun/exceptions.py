@@ -16,11 +16,22 @@ class SecrunError(Exception):
 Severity = Literal["error", "warning"]
 
 
+#: What would end a finding's line (``str.splitlines`` breaks at each), written as its escape instead: a key
+#: or value quoted with ``"\n"`` in it is shown as it is written, and the finding stays one line.
+_LINE_BREAKS = str.maketrans({c: repr(c)[1:-1] for c in "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"})
+
+
+def one_line(text: str) -> str:
+    """``text`` with every line break escaped (``\\n``, ``\\u2028``, ...)."""
+    return text.translate(_LINE_BREAKS)
+
+
 class SpecError(SecrunError, ValueError):
     """A located problem in an action, scene or task file.
 
-    Printed as ``path:line:col: code: message`` (line and column are 1-based); a warning's message reads
-    ``warning: ...``, so the line keeps that form and still says how much it matters.
+    Printed as ``path:line:col: code: message`` (line and column are 1-based) on one line, whatever the
+    message quotes from the file; a warning's message reads ``warning: ...``, so the line keeps that form
+    and still says how much it matters.
     """
 
     def __init__(
@@ -30,10 +41,10 @@ class SpecError(SecrunError, ValueError):
         self.line = line
         self.col = col
         self.code = code
-        self.message = message
+        self.message = one_line(message)
         self.severity: Severity = severity
-        shown = f"warning: {message}" if severity == "warning" else message
-        super().__init__(f"{self.path}:{line}:{col}: {code}: {shown}")
+        shown = f"warning: {self.message}" if severity == "warning" else self.message
+        super().__init__(f"{one_line(self.path)}:{line}:{col}: {code}: {shown}")
 
     @property
     def is_warning(self) -> bool:
@@ -103,6 +114,14 @@ def raise_all(problems: Sequence[SecrunError]) -> None:
 
 class CompileError(SecrunError):
     """An action that validates but cannot be turned into a working machine."""
+
+
+class ChainError(SecrunError, ValueError):
+    """A semantic event chain that cannot be built or compared as given: rows of unequal length, a value
+    that is not N, T or A, a row label given twice, a pair that names one object twice.
+
+    The message names the bad row or value and lists the valid choices.
+    """
 
 
 class RobotModelError(SecrunError):

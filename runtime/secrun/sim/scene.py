@@ -129,15 +129,17 @@ def build_scene(
         for role, obj in bound.items():
             if obj.shape in BUILTIN_SHAPES or obj.shape is ObjectShape.CONTENT:
                 continue
-            if obj.held:
-                assert tcp is not None
-                add_held_tool(spec, obj, sizes[role], tcp)
-            else:
-                add_object(spec, obj, sizes[role], placements[role], rests[role])
-        for obj in bound.values():
+            with mujoco_rejects(scene, role):
+                if obj.held:
+                    assert tcp is not None
+                    add_held_tool(spec, obj, sizes[role], tcp)
+                else:
+                    add_object(spec, obj, sizes[role], placements[role], rests[role])
+        for role, obj in bound.items():
             if obj.shape is ObjectShape.CONTENT:
                 assert obj.inside is not None
-                add_content(spec, obj, bound[obj.inside], sizes[obj.inside])
+                with mujoco_rejects(scene, role):
+                    add_content(spec, obj, bound[obj.inside], sizes[obj.inside])
         camera_name = add_camera(spec, scene)
         add_contact_sensors(spec, bound)
         movable = [
@@ -204,11 +206,9 @@ def settle(built: BuiltScene, controller: Controller | None = None, duration: fl
     controller.set_reference(robot.home, label="settle")
     controller.set_gripper(built.gripper_opening)
     controller.run(duration)
-    warned = [
-        (w, stat) for w, stat in zip(mujoco.mjtWarning.__members__, data.warning, strict=False) if stat.number
-    ]
+    warned = mujoco_warnings(built)
     if warned:
-        raise _warned(built, warned)
+        raise unstable(built, warned, "while the scene settled")
     tool = built.held_tool()
     if tool is not None:
         grasp_held_tool(built, controller, duration=0.0)
@@ -237,8 +237,18 @@ _DOF_WARNINGS = ("mjWARN_BADQVEL", "mjWARN_BADQACC")
 _QPOS_WARNINGS = ("mjWARN_BADQPOS",)
 
 
-def _warned(built: BuiltScene, warned: list[tuple[str, mujoco.MjWarningStat]]) -> SecrunError:
-    """The located ``mujoco-warning`` error: at the object whose joint MuJoCo named, else at ``objects``."""
+def mujoco_warnings(built: BuiltScene) -> list[tuple[str, mujoco.MjWarningStat]]:
+    """The warnings MuJoCo has counted in ``built.data`` (name, statistics), in its order."""
+    pairs = zip(mujoco.mjtWarning.__members__, built.data.warning, strict=False)
+    return [(name, stat) for name, stat in pairs if stat.number]
+
+
+def unstable(built: BuiltScene, warned: list[tuple[str, mujoco.MjWarningStat]], when: str) -> SecrunError:
+    """The located ``mujoco-warning`` error: at the object whose joint MuJoCo named, else at ``objects``.
+
+    Args:
+        built: the scene. warned: :func:`mujoco_warnings`. when: ``while the scene settled``, ``at 3.20 s``.
+    """
     model = built.model
     bodies = []
     for name, stat in warned:
@@ -255,7 +265,7 @@ def _warned(built: BuiltScene, warned: list[tuple[str, mujoco.MjWarningStat]]) -
         return built.scene.error(
             ("objects",),
             "mujoco-warning",
-            f"objects: MuJoCo warned while the scene settled ({names}): its contacts are unstable; check "
+            f"objects: MuJoCo warned {when} ({names}): its contacts are unstable; check "
             "that no object overlaps another or the robot, and that none is too small or light for its "
             "contacts",
             key=True,
@@ -264,7 +274,7 @@ def _warned(built: BuiltScene, warned: list[tuple[str, mujoco.MjWarningStat]]) -
     return built.scene.error(
         ("objects", role.value),
         "mujoco-warning",
-        f"objects.{role.value}: MuJoCo warned while the scene settled ({names}), at {obj.name}: its contacts "
+        f"objects.{role.value}: MuJoCo warned {when} ({names}), at {obj.name}: its contacts "
         "are unstable; check that it overlaps nothing and is not too small or light for its contacts",
     )
 
@@ -329,6 +339,8 @@ __all__ = (
     "Placement",
     "build_scene",
     "grasp_held_tool",
+    "mujoco_warnings",
     "scene_action",
     "settle",
+    "unstable",
 )

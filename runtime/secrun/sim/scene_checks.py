@@ -3,12 +3,13 @@
 Every needed role is bound, with the capabilities the action asks for, and the scene has the goal the
 action's moves need (:func:`secrun.spec.binding.check_binding`, which ``secrun lint`` runs too); no object
 takes a name the robot scene, the builder or another object uses; a held tool fits between the open pads;
-MuJoCo's own refusals become a SceneError; every object and the goal lie within the arm's reach. Each is a
-located error naming the scene file's key.
+MuJoCo's own refusals are blamed on the object at fault; every object and the goal lie within the arm's
+reach. Each is a located error naming the scene file's key.
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import TYPE_CHECKING
@@ -16,7 +17,7 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from secrun.exceptions import SceneError, SecrunError, raise_all
+from secrun.exceptions import SecrunError, raise_all
 from secrun.sim.bodies import SCENE_FILE_CAMERA, free_joint, open_box_names, shell_names
 from secrun.sim.ik import tcp_down
 from secrun.sim.layout import half_extents
@@ -24,6 +25,7 @@ from secrun.sim.robot import BASE_BODY, GRIPPER_MAX_OPENING, WORKSPACE_MAX_HEIGH
 from secrun.spec import Action, Role
 from secrun.spec.binding import check_binding
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
+from secrun.spec.source import KeyPath, dotted
 
 if TYPE_CHECKING:
     from secrun.sim.scene import BuiltScene
@@ -143,18 +145,41 @@ def check_held_fits(
             )
 
 
-@contextmanager
-def mujoco_rejects(scene: Scene) -> Iterator[None]:
-    """Turns MjSpec's own ValueError (a repeated name, a value it refuses) into a SceneError.
+#: How MuJoCo's compiler names the element it refuses: "Element name 'soup', id 46".
+_ELEMENT = re.compile(r"Element name '([^']*)'")
 
-    A SpecError is a ValueError too, and is already located: it passes unchanged.
+
+@contextmanager
+def mujoco_rejects(scene: Scene, role: Role | None = None) -> Iterator[None]:
+    """Turns what building the model raises into an error located at the object at fault.
+
+    MjSpec's own ValueError (a value it refuses) names the element: the object whose part it is takes the
+    blame, else ``role`` (the object being built), else the ``objects`` key. Arithmetic that goes wrong on
+    a scene's numbers (numpy errors are raised here, never printed as warnings) is blamed the same way. A
+    SpecError is a ValueError too, and is already located: it passes unchanged.
     """
     try:
-        yield
+        with np.errstate(divide="raise", over="raise", invalid="raise"):
+            yield
     except SecrunError:
         raise
-    except ValueError as err:
-        raise SceneError(f"MuJoCo cannot build the scene of {scene.action}: {err}") from err
+    except (ValueError, FloatingPointError) as err:
+        text = " ".join(str(err).split())
+        named = _ELEMENT.search(text)
+        owner = (_owner(scene, named.group(1)) if named else None) or role
+        at: KeyPath = ("objects", owner.value) if owner is not None else ("objects",)
+        obj = scene.objects.of(owner) if owner is not None else None
+        what = f"{obj.name} ({owner.value})" if obj is not None and owner is not None else "the scene"
+        who = "MuJoCo refuses" if isinstance(err, ValueError) else "arithmetic fails on"
+        raise scene.error(at, "cannot-build", f"{dotted(at)}: {who} {what}: {text}") from err
+
+
+def _owner(scene: Scene, element: str) -> Role | None:
+    """The role whose object has a part named ``element`` in the built model."""
+    for role, obj in scene.objects.bound().items():
+        if element in _created_names(obj).values():
+            return role
+    return None
 
 
 def check_reach(built: BuiltScene, randomised: bool) -> None:

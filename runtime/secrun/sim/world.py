@@ -23,7 +23,7 @@ from secrun.fsm.world import Progress, Relations
 from secrun.sim.controller import Controller
 from secrun.sim.precondition import check_first_column
 from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build
-from secrun.sim.scene import BuiltScene, settle
+from secrun.sim.scene import BuiltScene, mujoco_warnings, settle, unstable
 from secrun.sim.sensing import Sensing
 from secrun.spec import Primitive
 
@@ -55,6 +55,7 @@ class MujocoWorld:
         self.built = built
         self.model, self.data = built.model, built.data
         self.controller: Controller = settle(built, duration=settle_time)
+        self._warnings = self.data.warning.number  # a live view of MuJoCo's warning counters
         self.start_time = float(self.data.time)
         self.sensing = Sensing(built)
         # A scene whose first column does not hold cannot serve the action: say so before the run, located
@@ -100,11 +101,19 @@ class MujocoWorld:
         self._start_next()
 
     def step(self) -> Progress:
-        """One control tick: the running primitive sets references, then the physics advances."""
+        """One control tick: the running primitive sets references, then the physics advances.
+
+        Raises:
+            SpecError: MuJoCo warned (the simulation blew up and was reset), located at the object whose
+                joint it names (``mujoco-warning``).
+        """
         prim = self._running
         if prim is not None:
             prim.step()
         self.controller.tick()
+        if self._warnings.any():
+            # MuJoCo has reset the state of a blown-up simulation: nothing it shows from here is the world.
+            raise unstable(self.built, mujoco_warnings(self.built), f"at {self.data.time:.2f} s of the run")
         if prim is not None and prim.done:
             self._stop_running()
             self._index += 1

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from secrun.spec.action import Action, Relations, RelationSpec, Roles, Sec, Thresholds, Timing, state_index
 from secrun.spec.binding import check_binding
-from secrun.spec.lint import lint_action, lint_document, lint_file
+from secrun.spec.lint import lint_action, lint_document, lint_file, lint_text
 from secrun.spec.loading import CheckedAction, check_action_file, load_action
 from secrun.spec.positions import BUILTIN_POSITIONS, Anchor, Position
 from secrun.spec.primitives import (
@@ -102,6 +102,7 @@ __all__ = (
     "lint_document",
     "lint_file",
     "lint_scene",
+    "lint_text",
     "load_action",
     "load_file",
     "load_scene_file",

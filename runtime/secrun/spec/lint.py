@@ -1,22 +1,24 @@
 """Semantic lint of an action file, beyond what the schema can say (DESIGN.md §3).
 
 Every finding is a located :class:`SpecError`; :func:`lint_action` returns them all, in file order: the
-errors, and the warnings of :mod:`secrun.spec.producible` (``severity="warning"``). :func:`lint_file` lints a
-scene file as a scene (:func:`secrun.spec.library.file_kind` tells them apart).
+errors, and the warnings of :mod:`secrun.spec.producible` (``severity="warning"``). :func:`lint_file` (and
+:func:`lint_text`, of text not read from disk) lints a scene file as a scene
+(:func:`secrun.spec.library.file_kind` tells them apart).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
-from secrun.exceptions import SpecError
+from secrun.exceptions import SpecError, SpecErrors
 from secrun.spec.action import Action, state_index
 from secrun.spec.library import file_kind
 from secrun.spec.positions import BUILTIN_POSITIONS, Anchor, Position
 from secrun.spec.primitives import CLOSED_SHAPES, Exert, Move, Shape, primitive_of
 from secrun.spec.producible import producible_warnings
 from secrun.spec.scene_lint import lint_scene
-from secrun.spec.source import Document, dotted, load_file
+from secrun.spec.source import Document, dotted, internal_error, load_file, load_text
 from secrun.spec.targets import move_targets
 from secrun.spec.validate import problems_or_model
 from secrun.spec.vocabulary import (
@@ -35,12 +37,30 @@ N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
 
 
 def lint_file(path: str | Path) -> list[SpecError]:
-    """Every problem in one action or scene file: YAML, schema and semantics, errors and warnings."""
+    """Every problem in one action or scene file: YAML, schema and semantics, errors and warnings.
+
+    Never raises: an exception secrun did not mean (a bug) becomes the file's one ``internal-error``
+    finding, so that a lint of many files still reports every other file's findings.
+    """
+    return _findings(path, lambda: load_file(path))
+
+
+def lint_text(text: str | bytes, path: str | Path) -> list[SpecError]:
+    """:func:`lint_file` of ``text``, read as if it were the file at ``path`` (which need not exist: its
+    name and folder say whether it is a scene, and where its action lies)."""
+    return _findings(path, lambda: load_text(text, path))
+
+
+def _findings(path: str | Path, load: Callable[[], Document]) -> list[SpecError]:
     try:
-        doc = load_file(path)
+        doc = load()
+        return lint_scene(doc) if file_kind(path, doc.data) == "scene" else lint_document(doc)
+    except SpecErrors as exc:
+        return list(exc.errors)
     except SpecError as exc:
         return [exc]
-    return lint_scene(doc) if file_kind(path, doc.data) == "scene" else lint_document(doc)
+    except Exception as exc:
+        return [internal_error(path, exc)]
 
 
 def lint_document(doc: Document) -> list[SpecError]:

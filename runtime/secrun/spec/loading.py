@@ -13,7 +13,7 @@ from secrun.exceptions import SpecError, raise_all
 from secrun.spec.action import Action
 from secrun.spec.library import file_kind
 from secrun.spec.lint import lint_action
-from secrun.spec.source import Document, load_file
+from secrun.spec.source import Document, internal_errors_located, load_file
 from secrun.spec.validate import validate
 
 
@@ -35,8 +35,14 @@ def check_action_file(path: str | Path) -> CheckedAction:
 
     Raises:
         SpecError: its one error; :class:`secrun.exceptions.SpecErrors` when it has several (every one,
-            in file order); ``not-an-action`` for a scene file.
+            in file order); ``not-an-action`` for a scene file; ``internal-error`` for an exception secrun
+            did not mean (a bug), located in the file like the others.
     """
+    with internal_errors_located(path):
+        return _checked(path)
+
+
+def _checked(path: str | Path) -> CheckedAction:
     doc = load_file(path)
     if file_kind(path, doc.data) == "scene":
         raise doc.error(

@@ -38,8 +38,32 @@ from secrun.spec.vocabulary import Capability, Role
 
 _NAME = r"^[a-z][a-z0-9_]*$"
 
-Length = Annotated[float, Field(gt=0.0, le=2.0)]
+# What the simulation can carry (1 ms steps, objects' contacts with a 5 ms time constant: sim/bodies.py).
+#: The smallest extent of an object [m]: contacts sink up to 2.3 mm on a hard landing, so a thinner part
+#: all but passes through what it meets.
+MIN_LENGTH = 0.005
+#: The largest extent [m]: more than the workspace the reach check allows (0.3 m by 0.7 m) holds.
+MAX_LENGTH = 1.0
+#: The thinnest wall or floor [m]: about what a hard landing's contact sinks (2.3 mm for a 10 cm drop).
+MIN_WALL = 0.002
+#: The lightest object [kg]: a 0.5 g box slips from under a 4 N poke, 1 g holds; 5 g leaves a margin.
+MIN_MASS = 0.005
+#: The heaviest [kg]: the LWR IV's payload is 7 kg; an object it only pushes or leaves may weigh more.
+MAX_MASS = 20.0
+#: Sliding friction [-]: from PTFE on steel (about 0.05) to soft rubber on rubber (up to about 3).
+MIN_FRICTION, MAX_FRICTION = 0.05, 3.0
+#: How far a randomised variant may move an object [m], turn it [deg], and scale it [-].
+MAX_SHIFT, MAX_TURN, MIN_SCALE, MAX_SCALE = 0.3, 180.0, 0.5, 2.0
+#: How far from the robot's base anything in a scene may be [m] (the table top is 1.3 m by 1.2 m).
+MAX_COORDINATE = 2.0
+
+Length = Annotated[float, Field(ge=MIN_LENGTH, le=MAX_LENGTH)]
 Unit = Annotated[float, Field(ge=0.0, le=1.0)]
+Coordinate = Annotated[float, Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
+Shift = Annotated[float, Field(ge=-MAX_SHIFT, le=MAX_SHIFT)]
+Turn = Annotated[float, Field(ge=-MAX_TURN, le=MAX_TURN)]
+Scale = Annotated[float, Field(ge=MIN_SCALE, le=MAX_SCALE)]
+Wall = Annotated[float, Field(ge=MIN_WALL, le=0.05)]
 
 
 class ObjectShape(str, Enum):
@@ -94,7 +118,7 @@ DEFAULT_CAPABILITIES: dict[ObjectShape, tuple[Capability, ...]] = {
 class Pose(Model):
     """Where an object stands: upright, its bottom on the table or on the object ``rests_on`` names."""
 
-    pos: tuple[float, float] = Field(
+    pos: tuple[Coordinate, Coordinate] = Field(
         (0.0, 0.0),
         description="world x, y of its centre [m]; with `rests_on`, the offset from that object's centre",
     )
@@ -116,15 +140,17 @@ class ObjectSpec(Model):
         description="full extents [m]: box, open_box [x, y, z]; cylinder, cover, container [diameter, "
         "height]; sphere [diameter]",
     )
-    wall: float = Field(0.004, gt=0.0, le=0.05, description="cover, container, open_box: wall thickness [m]")
-    floor: float | None = Field(
-        None, gt=0.0, le=0.05, description="container, open_box: floor thickness [m] (default: the wall's)"
+    wall: Wall = Field(0.004, description="cover, container, open_box: wall thickness [m]")
+    floor: Wall | None = Field(
+        None, description="container, open_box: floor thickness [m] (default: the wall's)"
     )
     pose: Pose | None = Field(None, description="where it stands (not for the hand, the table, a held tool)")
     inside: Role | None = Field(None, alias="in", description="content: the container role it fills")
-    fill: Unit = Field(0.6, description="content: the fraction of its container's inner depth it fills")
-    mass: float = Field(0.1, gt=0.0, le=20.0, description="[kg]")
-    friction: float = Field(0.8, gt=0.0, le=3.0, description="sliding friction coefficient")
+    fill: float = Field(
+        0.6, ge=0.05, le=1.0, description="content: the fraction of its container's inner depth it fills"
+    )
+    mass: float = Field(0.1, ge=MIN_MASS, le=MAX_MASS, description="[kg]")
+    friction: float = Field(0.8, ge=MIN_FRICTION, le=MAX_FRICTION, description="sliding friction coefficient")
     rgba: tuple[Unit, Unit, Unit, Unit] = Field(
         (0.8, 0.3, 0.2, 1.0), description="colour, red green blue alpha"
     )
@@ -135,7 +161,7 @@ class ObjectSpec(Model):
     )
     held: bool = Field(False, description="tool only: in the hand from the start, gripped near its top")
     grip: float = Field(
-        0.025, gt=0.0, le=0.2, description="held: from the tool's top down to the pad centres [m]"
+        0.025, ge=MIN_LENGTH, le=0.2, description="held: from the tool's top down to the pad centres [m]"
     )
     fixed: bool = Field(False, description="static: no free joint (it cannot move)")
 
@@ -172,16 +198,13 @@ class Objects(Model):
         return {role: spec for role in Role if (spec := self.of(role)) is not None}
 
 
-Range = tuple[float, float]
-
-
 class Variation(Model):
     """Uniform ranges a randomised scene draws from, added to (or, for size, multiplied with) the pose."""
 
-    x: Range | None = Field(None, description="added to x [m]")
-    y: Range | None = Field(None, description="added to y [m]")
-    yaw: Range | None = Field(None, description="added to yaw [deg]")
-    size: Range | None = Field(None, description="factor on every size value")
+    x: tuple[Shift, Shift] | None = Field(None, description="added to x [m]")
+    y: tuple[Shift, Shift] | None = Field(None, description="added to y [m]")
+    yaw: tuple[Turn, Turn] | None = Field(None, description="added to yaw [deg]")
+    size: tuple[Scale, Scale] | None = Field(None, description="factor on every size value")
 
 
 class Randomize(Model):
@@ -200,15 +223,15 @@ class Randomize(Model):
 class Camera(Model):
     """The scene camera that decides what is hidden (A); default: the robot scene's ``scene_camera``."""
 
-    pos: tuple[float, float, float] = Field(description="world position [m]")
-    lookat: tuple[float, float, float] = Field(description="the world point it looks at [m]")
+    pos: tuple[Coordinate, Coordinate, Coordinate] = Field(description="world position [m]")
+    lookat: tuple[Coordinate, Coordinate, Coordinate] = Field(description="the world point it looks at [m]")
     fovy: float = Field(50.0, gt=1.0, lt=170.0, description="vertical field of view [deg]")
 
 
 class RobotBase(Model):
     """Where the robot's base plate stands on the table."""
 
-    pos: tuple[float, float, float] = Field((0.0, 0.0, 0.0), description="world position [m]")
+    pos: tuple[Coordinate, Coordinate, Coordinate] = Field((0.0, 0.0, 0.0), description="world position [m]")
     yaw: float = Field(0.0, ge=-360.0, le=360.0, description="turn about the vertical [deg]")
 
 
@@ -218,7 +241,9 @@ class Scene(Model):
     action: str = Field(pattern=_NAME, description="the action this scene serves (its file stem)")
     description: str = Field("", description="what the scene shows, in plain words")
     objects: Objects
-    goal: tuple[float, float] | None = Field(None, description="a point on the place, world x, y [m]")
+    goal: tuple[Coordinate, Coordinate] | None = Field(
+        None, description="a point on the place, world x, y [m]"
+    )
     camera: Camera | None = None
     robot: RobotBase = RobotBase()
     randomize: Randomize = Randomize()

@@ -9,7 +9,16 @@ entries only for objects with a pose of their own, and ranges with low <= high. 
 from __future__ import annotations
 
 from secrun.exceptions import SecrunError
-from secrun.spec.scene import BUILTIN_SHAPES, SIZE_VALUES, SIZE_WORDS, ObjectShape, ObjectSpec, Scene
+from secrun.spec.scene import (
+    BUILTIN_SHAPES,
+    MIN_LENGTH,
+    OPEN_SHAPES,
+    SIZE_VALUES,
+    SIZE_WORDS,
+    ObjectShape,
+    ObjectSpec,
+    Scene,
+)
 from secrun.spec.source import KeyPath, dotted
 from secrun.spec.vocabulary import Role
 
@@ -179,12 +188,37 @@ def _check_object(
                     "stack at most two high",
                 )
             )
-    if spec.inner_radius is not None and spec.inner_radius <= 0.0:
+    if spec.size and len(spec.size) == SIZE_VALUES.get(spec.shape):
+        out += _check_shell(scene, spec, at, where)
+    return out
+
+
+def _check_shell(scene: Scene, spec: ObjectSpec, at: KeyPath, where: str) -> list[SecrunError]:
+    """Walls and floor that leave an inside: thinner than half the width, the floor lower than the rim."""
+    assert spec.size is not None
+    out: list[SecrunError] = []
+    if spec.shape in (ObjectShape.COVER, ObjectShape.CONTAINER, ObjectShape.OPEN_BOX):
+        widths = spec.size[:2] if spec.shape is ObjectShape.OPEN_BOX else spec.size[:1]
+        narrow = min(widths)
+        if 2 * spec.wall >= narrow:
+            out.append(
+                scene.error(
+                    (*at, "wall"),
+                    "bad-value",
+                    f"{where}.wall: {spec.wall} m walls leave no inside in {narrow} m across; "
+                    f"make them thinner than {narrow / 2:.4f} m",
+                )
+            )
+    height = spec.size[-1]
+    cap = spec.wall if spec.shape is ObjectShape.COVER else spec.floor_thickness
+    if spec.shape in (ObjectShape.COVER, *OPEN_SHAPES) and cap >= height:
+        key = "wall" if spec.shape is ObjectShape.COVER or spec.floor is None else "floor"
         out.append(
             scene.error(
-                (*at, "wall"),
+                (*at, key),
                 "bad-value",
-                f"{where}.wall: {spec.wall} m walls leave no inside in a {spec.size[0]} m diameter",
+                f"{where}.{key}: a {cap} m {'top' if spec.shape is ObjectShape.COVER else 'floor'} leaves no "
+                f"inside in {height} m of height; make it thinner than {height} m",
             )
         )
     return out
@@ -206,14 +240,19 @@ def _check_ranges(scene: Scene) -> list[SecrunError]:
                         f"randomize.{target}.{key}: [{bounds[0]}, {bounds[1]}] has low > high",
                     )
                 )
-        if variation.size is not None and variation.size[0] <= 0.0:
-            out.append(
-                scene.error(
-                    ("randomize", target, "size"),
-                    "bad-range",
-                    f"randomize.{target}.size: factors must be > 0, got {variation.size[0]}",
+        spec = scene.objects.of(Role(target)) if target != "goal" else None
+        if variation.size is not None and spec is not None and spec.size:
+            smallest = min(spec.size) * variation.size[0]
+            if smallest < MIN_LENGTH:
+                out.append(
+                    scene.error(
+                        ("randomize", target, "size"),
+                        "bad-range",
+                        f"randomize.{target}.size: a factor of {variation.size[0]} makes {spec.name}'s "
+                        f"{min(spec.size)} m extent {smallest:.4f} m, less than the {MIN_LENGTH} m the "
+                        "simulation carries",
+                    )
                 )
-            )
         if target == "goal" and (variation.yaw is not None or variation.size is not None):
             out.append(
                 scene.error(

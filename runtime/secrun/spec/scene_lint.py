@@ -18,7 +18,7 @@ from secrun.spec.action import Action
 from secrun.spec.binding import check_binding
 from secrun.spec.scene import Scene
 from secrun.spec.scene_checks import check_scene
-from secrun.spec.source import Document, load_file
+from secrun.spec.source import Document, internal_errors_located, load_file
 from secrun.spec.validate import problems_or_model, validate
 
 
@@ -43,11 +43,12 @@ def load_scene_for(path: str | Path, action: Action, action_doc: Document | None
 
     Raises:
         SpecError: the scene's one problem; :class:`secrun.exceptions.SpecErrors` for several (all located
-            in the scene file).
+            in the scene file); ``internal-error`` for an exception secrun did not mean (a bug).
     """
-    doc = load_file(path)
-    scene = _from_file(validate(doc, Scene), doc)
-    raise_all(check_scene(scene) + check_binding(scene, action, action_doc))
+    with internal_errors_located(path):
+        doc = load_file(path)
+        scene = _from_file(validate(doc, Scene), doc)
+        raise_all(check_scene(scene) + check_binding(scene, action, action_doc))
     return scene
 
 

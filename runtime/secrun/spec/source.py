@@ -8,6 +8,10 @@ keys are errors, and (d) every node's line and column is kept for located error 
 
 from __future__ import annotations
 
+import math
+import re
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -15,7 +19,7 @@ from typing import Any
 import yaml
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
-from secrun.exceptions import SpecError
+from secrun.exceptions import SecrunError, SpecError
 
 #: A path into the document: mapping keys and sequence indices, as pydantic reports them.
 KeyPath = tuple[str | int, ...]
@@ -28,19 +32,42 @@ MAX_BYTES = 2_000_000
 #: without a bound `[[[[...` thousands deep would exhaust Python's stack instead of failing cleanly.
 MAX_DEPTH = 50
 
-_STANDARD_TAGS = {
-    "tag:yaml.org,2002:str",
-    "tag:yaml.org,2002:int",
-    "tag:yaml.org,2002:float",
-    "tag:yaml.org,2002:bool",
-    "tag:yaml.org,2002:null",
-    "tag:yaml.org,2002:map",
-    "tag:yaml.org,2002:seq",
+_STR, _INT, _FLOAT, _BOOL, _NULL, _MAP, _SEQ = (
+    f"tag:yaml.org,2002:{name}" for name in ("str", "int", "float", "bool", "null", "map", "seq")
+)
+#: The tags each kind of node may carry: a scalar is never a list, a list never a mapping.
+_TAGS_OF: dict[type[Node], tuple[str, ...]] = {
+    ScalarNode: (_STR, _INT, _FLOAT, _BOOL, _NULL),
+    SequenceNode: (_SEQ,),
+    MappingNode: (_MAP,),
 }
+_STANDARD_TAGS = {tag for tags in _TAGS_OF.values() for tag in tags}
+#: What a value of each tag is, in messages.
+_TAG_WORDS = {
+    _STR: "a string",
+    _INT: "an integer",
+    _FLOAT: "a number",
+    _BOOL: "true or false (yes, no, on, off)",
+    _NULL: "null (~, or nothing)",
+    _MAP: "a mapping",
+    _SEQ: "a list",
+}
+_NULL_TEXTS = ("", "~", "null", "Null", "NULL")
+#: Python reads and prints integers of at most this many decimal digits (its default
+#: ``sys.get_int_max_str_digits()``); no quantity needs more, and a longer one could not even be shown.
+MAX_DIGITS = 4300
+#: Integers below 2**_MAX_BITS have at most MAX_DIGITS decimal digits (hex, octal or binary ones included).
+_MAX_BITS = int(MAX_DIGITS * math.log2(10))
+#: Characters YAML reads as line breaks although editors draw them inside a line (NEL, LS, PS): positions
+#: would no longer match what the user sees, and a key after one would silently start a new line.
+_UNICODE_BREAKS = {"\x85": "next line", "\u2028": "line separator", "\u2029": "paragraph separator"}
 
 
 #: YAML 1.1 turns an unquoted 2026-12-14 into a date; no action field is a date, so say so plainly.
 _TIMESTAMP = "tag:yaml.org,2002:timestamp"
+#: ``1e-3``, ``5E2``, ``.5e3``: numbers to anyone (and to YAML 1.2), but text to YAML 1.1, which wants a dot
+#: and a signed exponent (``1.0e-3``).
+_EXPONENT_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9][0-9_]*)[eE][-+]?[0-9]+$")
 
 
 @dataclass(frozen=True)
@@ -60,12 +87,15 @@ class Document:
         data: the plain tree (dict / list / str / int / float / bool / None).
         values: position of each value, by key path.
         keys: position of each mapping key, by the key path of its value.
+        scalars: the source of each scalar value as written, quotes included (``yes`` for the boolean it
+            became, ``'0.1'`` for a quoted string), by key path.
     """
 
     path: str
     data: Any
     values: dict[KeyPath, Mark] = field(default_factory=dict)
     keys: dict[KeyPath, Mark] = field(default_factory=dict)
+    scalars: dict[KeyPath, str] = field(default_factory=dict)
 
     def locate(self, path: KeyPath, *, key: bool = False) -> Mark:
         """Position of the deepest node on ``path`` that exists (the key itself when ``key``)."""
@@ -116,6 +146,9 @@ class _Loader(yaml.SafeLoader):
             self.depth -= 1
 
 
+_Loader.add_implicit_resolver(_FLOAT, _EXPONENT_FLOAT, list("-+0123456789."))
+
+
 def load_text(text: str | bytes, path: str | Path = "<string>") -> Document:
     """Parse YAML text into a :class:`Document`.
 
@@ -138,14 +171,25 @@ def load_text(text: str | bytes, path: str | Path = "<string>") -> Document:
         raise SpecError(path, 1, 1, "empty-file", "file holds no YAML document (only blanks or comments)")
     control = yaml.reader.Reader.NON_PRINTABLE.search(text)
     if control:
-        line = text.count("\n", 0, control.start()) + 1
-        col = control.start() - (text.rfind("\n", 0, control.start()) + 1) + 1
+        line, col = _position(text, control.start())
         raise SpecError(
             path,
             line,
             col,
             "not-text",
             f"control character {ord(control.group()):#06x} is not allowed in YAML text",
+        )
+    breaks = [i for i in map(text.find, _UNICODE_BREAKS) if i >= 0]
+    if breaks:
+        line, col = _position(text, min(breaks))
+        char = text[min(breaks)]
+        raise SpecError(
+            path,
+            line,
+            col,
+            "not-text",
+            f"character U+{ord(char):04X} ({_UNICODE_BREAKS[char]}) is a line break to YAML but not to most "
+            "editors; use a plain newline (or a space)",
         )
     loader = _Loader(text)
     try:
@@ -177,7 +221,7 @@ def load_text(text: str | bytes, path: str | Path = "<string>") -> Document:
     if node is None:
         raise SpecError(path, 1, 1, "empty-file", "file holds no YAML document")
     doc = Document(path, None)
-    builder = _Builder(doc, loader)
+    builder = _Builder(doc, loader, text)
     doc.data = builder.build(node, ())
     if not isinstance(doc.data, dict):
         mark = _mark(node)
@@ -208,16 +252,59 @@ def load_file(path: str | Path) -> Document:
     return load_text(raw, p)
 
 
+def internal_error(path: str | Path, exc: Exception) -> SpecError:
+    """The located finding for an exception secrun did not mean to raise while checking ``path`` (a bug):
+    ``internal-error`` at 1:1 with the exception's one-line text, so that it reads as the file's finding.
+    Its ``__cause__`` is ``exc``, whose traceback says where the bug is."""
+    text = " ".join(str(exc).split("\n")[0].split())[:200] or "(no message)"
+    error = SpecError(
+        path,
+        1,
+        1,
+        "internal-error",
+        f"secrun failed while checking this file: {type(exc).__name__}: {text}; this is a bug in secrun, "
+        "please report it with the file",
+    )
+    error.__cause__ = exc
+    return error
+
+
+@contextmanager
+def internal_errors_located(path: str | Path) -> Iterator[None]:
+    """Raise any exception but a :class:`SecrunError` from the block as :func:`internal_error` of ``path``."""
+    try:
+        yield
+    except SecrunError:
+        raise
+    except Exception as exc:
+        raise internal_error(path, exc) from exc
+
+
 def _mark(node: Node) -> Mark:
     return Mark(node.start_mark.line + 1, node.start_mark.column + 1)
+
+
+def _tag_name(tag: str) -> str:
+    """``tag:yaml.org,2002:int`` -> ``!!int``, as it is written."""
+    return "!!" + tag.rsplit(":", 1)[1]
+
+
+def _position(text: str, index: int) -> tuple[int, int]:
+    """The 1-based line and column of ``text[index]``."""
+    return text.count("\n", 0, index) + 1, index - (text.rfind("\n", 0, index) + 1) + 1
+
+
+def _short_text(text: str) -> str:
+    return repr(text) if len(text) <= 40 else repr(text[:37]) + "..."
 
 
 class _Builder:
     """Turns composed nodes into plain data, recording positions and enforcing the safety rules."""
 
-    def __init__(self, doc: Document, loader: _Loader) -> None:
+    def __init__(self, doc: Document, loader: _Loader, text: str) -> None:
         self.doc = doc
         self.loader = loader
+        self.text = text
         self.count = 0
         # The collections being built right now: meeting one again means an alias loops back into itself.
         self.open: set[int] = set()
@@ -249,8 +336,16 @@ class _Builder:
                 f"tag {node.tag!r} is not allowed; only plain strings, numbers, booleans, null, "
                 "lists and mappings are (nothing in an action file is ever executed)",
             )
+        if node.tag not in _TAGS_OF[type(node)]:
+            kind = {ScalarNode: "a scalar", SequenceNode: "a list", MappingNode: "a mapping"}[type(node)]
+            raise self._fail(
+                node,
+                "bad-tag",
+                f"tag {_tag_name(node.tag)} asks for {_TAG_WORDS[node.tag]}, but the value is {kind}",
+            )
         if isinstance(node, ScalarNode):
-            return self.loader.construct_object(node, deep=False)
+            self.doc.scalars[path] = self.text[node.start_mark.index : node.end_mark.index]
+            return self._scalar(node)
         if id(node) in self.open:
             raise self._fail(
                 node,
@@ -265,6 +360,47 @@ class _Builder:
             return self._mapping(node, path)
         finally:
             self.open.discard(id(node))
+
+    def _scalar(self, node: ScalarNode) -> Any:
+        """The value of a scalar; a located error when its text is not of its tag's kind (``!!int x``,
+        ``0b_``) or is an integer longer than any quantity."""
+        if node.tag == _INT and sum(c.isdigit() for c in node.value) > MAX_DIGITS:
+            raise self._too_long(node)
+        try:
+            value = self._construct(node)
+        except (ValueError, IndexError, KeyError, TypeError, yaml.YAMLError):
+            text = _short_text(node.value) if node.value else "empty"
+            if self._explicit(node):
+                raise self._fail(
+                    node,
+                    "bad-tag",
+                    f"tag {_tag_name(node.tag)} asks for {_TAG_WORDS[node.tag]}, but the value is {text}; "
+                    "fix the value or drop the tag",
+                ) from None
+            raise self._fail(
+                node, "bad-number", f"{text} reads as a number but is none; quote it if it is text"
+            ) from None
+        if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > _MAX_BITS:
+            raise self._too_long(node)
+        return value
+
+    def _construct(self, node: ScalarNode) -> Any:
+        if node.tag == _NULL and node.value not in _NULL_TEXTS:
+            # PyYAML's constructor takes any text for !!null; the others fail in their own ways.
+            raise ValueError(node.value)
+        return self.loader.construct_object(node, deep=False)
+
+    def _too_long(self, node: ScalarNode) -> SpecError:
+        return self._fail(
+            node,
+            "bad-number",
+            f"integer {_short_text(node.value)} has more than {MAX_DIGITS} digits: longer than any quantity "
+            "(and than Python reads)",
+        )
+
+    def _explicit(self, node: ScalarNode) -> bool:
+        """The scalar's tag was written (``!!int x``), not read from its text (``0b_``)."""
+        return node.tag != self.loader.resolve(ScalarNode, node.value, (node.style is None, False))
 
     def _mapping(self, node: MappingNode, path: KeyPath) -> dict[str, Any]:
         out: dict[str, Any] = {}

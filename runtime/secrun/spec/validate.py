@@ -11,6 +11,7 @@ string" for the position's name.
 
 from __future__ import annotations
 
+import math
 import re
 import types
 import typing
@@ -201,10 +202,12 @@ def _locate(
         return doc.error(path, "bad-length", f"{where}: {err['msg'].lower()}, got {_short(value)}")
     if _type_phrase(kind) is not None:
         what = " or ".join(dict.fromkeys(expected.get(path, [])))
-        return doc.error(path, "bad-type", f"{where}: expected {what}, got {_short(value)}")
+        return doc.error(path, "bad-type", f"{where}: expected {what}, got {_as_written(doc, path, value)}")
     if kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal", "finite_number"):
-        bound = err["msg"].replace("Input should be", "must be")
-        return doc.error(path, "out-of-range", f"{where}: {_short(value)} is out of range: {bound}")
+        bound = _allowed_range(model, loc) or err["msg"].replace("Input should be", "must be")
+        return doc.error(
+            path, "out-of-range", f"{where}: {_as_written(doc, path, value)} is out of range: {bound}"
+        )
     return doc.error(path, "bad-value", f"{where}: {err['msg']} (got {_short(value)})")
 
 
@@ -244,6 +247,80 @@ def _field_models(tp: Any) -> list[tuple[str, type[BaseModel]]]:
         members = [m for m, _ in _members(plain) or [(plain, [])]]
         out += [(name, m) for m in members if isinstance(m, type) and issubclass(m, BaseModel)]
     return out
+
+
+def _allowed_range(model: type[BaseModel], loc: Loc) -> str | None:
+    """``allowed 0.005 to 20``: both bounds of the number at ``loc``, from the model's field or item type
+    (pydantic's message names only the bound that was crossed); None when the model does not say."""
+    parent, _ = _walk(model, loc[:-1])
+    seg = loc[-1]
+    metadata: list[Any] = []
+    if isinstance(parent, type) and issubclass(parent, BaseModel):
+        field = next((f for n, f in parent.model_fields.items() if (f.alias or n) == seg), None)
+        if field is None:
+            return None
+        metadata, annotation = list(field.metadata), field.annotation
+    elif typing.get_origin(parent) in (list, tuple) and isinstance(seg, int):
+        args = [a for a in typing.get_args(parent) if a is not Ellipsis]
+        annotation = args[seg] if len(args) > 1 and seg < len(args) else args[0] if args else None
+    elif typing.get_origin(parent) is dict and seg != "[key]":
+        annotation = typing.get_args(parent)[1]
+    else:
+        return None
+    while typing.get_origin(annotation) is typing.Annotated:
+        annotation, *meta = typing.get_args(annotation)
+        for item in meta:
+            metadata += item.metadata if isinstance(item, FieldInfo) else [item]
+    names = ("ge", "gt", "le", "lt")
+    bounds = {name: getattr(m, name) for m in metadata for name in names if hasattr(m, name)}
+    low = next((("above" if n == "gt" else "from", bounds[n]) for n in ("gt", "ge") if n in bounds), None)
+    high = next((("below" if n == "lt" else "up to", bounds[n]) for n in ("lt", "le") if n in bounds), None)
+    if low and high:
+        if low[0] == "from" and high[0] == "up to":
+            return f"allowed {_number_text(low[1])} to {_number_text(high[1])}"
+        return f"allowed {low[0]} {_number_text(low[1])}, {high[0]} {_number_text(high[1])}"
+    edge = low or high
+    return f"allowed {edge[0]} {_number_text(edge[1])}" if edge else None
+
+
+def _number_text(value: float) -> str:
+    """``0.005``, ``20``: a bound as a reader writes it."""
+    return f"{value:g}"
+
+
+def _as_written(doc: Document, path: KeyPath, value: Any) -> str:
+    """The value an error got, as the user wrote it: ``the boolean 'yes'`` (YAML 1.1 reads yes, no, on,
+    off as booleans), ``the string '0.1'`` (a quoted number), ``nothing`` (an empty value), ``1e999``
+    rather than ``inf``, and ``010 (read as 8)`` where YAML 1.1 reads a number other than it looks."""
+    written = doc.scalars.get(path, "")
+    shown = written if len(written) <= 40 else written[:37] + "..."
+    if isinstance(value, bool):
+        return f"the boolean {shown or str(value).lower()!r}"
+    if value is None:
+        return f"null ({shown})" if written else "nothing (an empty value)"
+    if isinstance(value, str) and _decimal(value) is not None:
+        quoted = written[:1] in ("'", '"')
+        return f"the string {shown if quoted else _short(value)}" + (
+            " (a number in quotes is text: remove the quotes)" if quoted else ""
+        )
+    if isinstance(value, int | float) and written and written != repr(value):
+        same = not math.isfinite(value) or _decimal(written) == value
+        return shown if same else f"{shown} (read as {_short(value)})"
+    return _short(value)
+
+
+#: A number written in decimal digits: ``2``, ``-0.5``, ``1_000``, ``1e-3``, ``.5``.
+_DECIMAL = re.compile(r"[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)?")
+
+
+def _decimal(text: str) -> float | None:
+    """The number ``text`` writes in decimal digits, else None (``nan``, ``0x10`` and words are not)."""
+    if not _DECIMAL.fullmatch(text.strip()):
+        return None
+    try:
+        return float(text.replace("_", ""))
+    except ValueError:
+        return None
 
 
 def _short(value: Any) -> str:

@@ -1,4 +1,4 @@
-# expect: out-of-range 27:38 greater than 0
+# expect: out-of-range 27:38 allowed above 0, up to 120
 # fault: a negative duration
 name: error_negative_duration
 description: A valid action with one fault.

@@ -1,4 +1,4 @@
-# expect: out-of-range 30:8 less than or equal to 10
+# expect: out-of-range 30:8 allowed 0 to 10
 # fault: more retries than allowed
 name: error_out_of_range
 description: A valid action with one fault.

@@ -1,0 +1,29 @@
+# expect: bad-tag 27:36 tag !!int asks for an integer, but the value is 'x'
+# fault: an explicit !!int tag on a word: PyYAML's int() fails on it
+name: error_tag_int_not_an_integer
+description: A valid action with one fault.
+roles: {tool: hand, obj1: graspable, obj2: support, place: surface}
+relations:
+  tool-obj1:  [variable,  tactile]
+  tool-obj2:  [dont_care, vision]
+  tool-place: [dont_care, force]
+  obj1-obj2:  [variable,  vision]
+  obj1-place: [variable,  vision]
+  obj2-place: [constant,  vision]
+sec:
+  tool-obj1:  N T T T N
+  tool-obj2:  N N N N N
+  tool-place: N N N N N
+  obj1-obj2:  N N N T T
+  obj1-place: T T N N N
+  obj2-place: T T T T T
+positions:
+  above_obj1: {over: obj1, height: 0.10}
+  grasp_obj1: {at: obj1}
+  lifted:     {at: obj1, height: 0.15}
+  onto_obj2:  {onto: obj2}
+states:
+  S1: [open, {move: above_obj1}, {move: grasp_obj1}, grasp]
+  S2: [{move: lifted, repetitions: !!int x}]
+  S3: [{move: onto_obj2}]
+  S4: [ungrasp, {move: home}]

@@ -1,0 +1,35 @@
+# expect: out-of-range 9:12 is out of range
+# fault: a spoon 0.2 mm thick: thinner than a contact sinks
+action: stir
+description: A 14 cm bowl of soup on the table; the spoon is gripped near its top, tip 12 cm above the table.
+objects:
+  tool:
+    name: spoon
+    shape: box
+    size: [0.0002, 0.02, 0.16]       # thin along x, 2 cm across the pads, 16 cm long
+    held: true
+    grip: 0.025                     # pads centred 2.5 cm below its top
+    mass: 0.05
+    friction: 0.3
+    rgba: [0.75, 0.75, 0.8, 1]
+    capabilities: [held_tool]
+  obj1:
+    name: soup
+    shape: content
+    in: obj2
+    fill: 0.65
+    mass: 0.25
+    rgba: [0.8, 0.5, 0.15, 0.6]
+  obj2:
+    name: bowl
+    shape: container
+    size: [0.14, 0.06]              # outer diameter, height [m]
+    wall: 0.004
+    pose: {pos: [0.52, 0.12]}
+    mass: 0.4
+    friction: 0.9
+    rgba: [0.9, 0.9, 0.85, 1]
+    capabilities: [container]
+  place: {name: table, shape: table}
+randomize:
+  obj2: {x: [-0.03, 0.03], y: [-0.03, 0.03], size: [0.95, 1.05]}
