@@ -14,7 +14,7 @@ from secrun.report.trace import read_trace
 PUT_ON = ACTIONS / "put_on.yaml"
 
 
-def _copy_put_on(folder: Path, scene_edit: tuple[str, str] | None = None) -> Path:
+def copy_put_on(folder: Path, scene_edit: tuple[str, str] | None = None) -> Path:
     """put_on and its default scene in ``folder``, the scene optionally edited (old, new)."""
     (folder / "scenes").mkdir()
     action = folder / "put_on.yaml"
@@ -71,7 +71,7 @@ def test_a_trace_cut_off_mid_line_is_valid_up_to_its_last_whole_line(tmp_path: P
 def test_a_failed_action_exits_1_with_its_sentence(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    action = _copy_put_on(tmp_path, ("mass: 0.15", "mass: 12.0"))
+    action = copy_put_on(tmp_path, ("mass: 0.15", "mass: 12.0"))
     assert main([str(action), "--scene"]) == 1
     out = " ".join(capsys.readouterr().out.split())
     assert "failed (unexpected_change)" in out
@@ -81,7 +81,7 @@ def test_a_failed_action_exits_1_with_its_sentence(
 def test_a_scene_whose_first_column_does_not_hold_exits_2_located(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    action = _copy_put_on(tmp_path, ("pose: {pos: [0.52, -0.12]}", "pose: {pos: [0.0, 0.0], rests_on: obj2}"))
+    action = copy_put_on(tmp_path, ("pose: {pos: [0.52, -0.12]}", "pose: {pos: [0.0, 0.0], rests_on: obj2}"))
     assert main([str(action), "--scene"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1
@@ -89,7 +89,7 @@ def test_a_scene_whose_first_column_does_not_hold_exits_2_located(
 
 
 def test_a_scene_out_of_reach_exits_2_located(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    action = _copy_put_on(tmp_path, ("pose: {pos: [0.52, -0.12]}", "pose: {pos: [1.30, -0.12]}"))
+    action = copy_put_on(tmp_path, ("pose: {pos: [0.52, -0.12]}", "pose: {pos: [1.30, -0.12]}"))
     assert main([str(action), "--scene"]) == 2
     err = capsys.readouterr().err
     assert "put_on.yaml:11:" in err and "out-of-reach" in err and "Traceback" not in err

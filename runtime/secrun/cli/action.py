@@ -17,27 +17,19 @@ import argparse
 import sys
 from pathlib import Path
 
+from secrun.cli import COMMANDS, options
 from secrun.exceptions import finding_lines
 from secrun.fsm import compile_action
 from secrun.paths import default_scene_path
+from secrun.report.output import output_problem
 from secrun.report.terminal import print_machine
 from secrun.spec import check_action_file
 
 #: ``--scene`` given without a value: use the action's default scene.
 DEFAULT_SCENE = "<default>"
-#: Options that only mean something when the action runs.
-_RUN_OPTIONS = ("trace", "viewer", "record", "inject", "retry")
+#: Options that only mean something when the action runs, as the error names them.
+RUN_OPTIONS = ("trace", "seed", "retry", "inject", "viewer", "record")
 _RECORD_SUFFIXES = (".mp4", ".gif")
-
-
-def _non_negative(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"{value} is negative; give 0 or more")
-    return value
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -53,13 +45,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--trace", metavar="OUT.jsonl", help="write the run's events as JSON lines")
     parser.add_argument(
         "--seed",
-        type=_non_negative,
+        type=options.seed,
         default=None,
-        help="run the scene's randomised variant N (poses and sizes drawn within its ranges); same seed, "
-        "same trace. Default: the nominal scene",
+        help="run the scene's randomised variant N (poses and sizes drawn within its ranges), "
+        f"{options.SEED_RANGE[0]} to {options.SEED_RANGE[1]}; same seed, same trace. "
+        "Default: the nominal scene",
     )
     parser.add_argument(
-        "--retry", type=_non_negative, default=None, help="re-runs of a state after a postcondition failure"
+        "--retry",
+        type=options.retry,
+        default=None,
+        help=f"re-runs of a state after a postcondition failure, {options.RETRY_RANGE[0]} to "
+        f"{options.RETRY_RANGE[1]} (default: the action's own)",
     )
     parser.add_argument(
         "--viewer", action="store_true", help="show the run in the MuJoCo viewer (not available yet)"
@@ -84,13 +81,13 @@ def _usage_error(message: str) -> int:
 def run(args: argparse.Namespace) -> int:
     path = Path(args.action)
     if not path.is_file():
-        return _usage_error(f"{path}: no such action file")
+        return _usage_error(f"{path}: no such action file{_or_command(args.action)}")
     checked = check_action_file(path)
     for line in finding_lines(checked.warnings):
         print(f"secrun: {line}", file=sys.stderr)
     machine = compile_action(checked.action, source=path)
     if args.scene is None:
-        given = [f"--{name}" for name in _RUN_OPTIONS if getattr(args, name) not in (None, False, [])]
+        given = [f"--{name}" for name in RUN_OPTIONS if getattr(args, name) not in (None, False, [])]
         if given:
             verb = "applies" if len(given) == 1 else "apply"
             return _usage_error(f"{', '.join(given)} {verb} only to a run: add --scene [SCENE]")
@@ -102,8 +99,19 @@ def run(args: argparse.Namespace) -> int:
         args.scene = str(default_scene_path(path))
     if not Path(args.scene).is_file():
         return _usage_error(f"--scene {args.scene}: no such scene file")
+    # The trace is checked with the other arguments, before any scene is built.
+    problem = args.trace and output_problem(
+        args.trace, {"the action file": path, "the scene file": args.scene}
+    )
+    if problem:
+        return _usage_error(f"cannot write the trace {args.trace}: {problem}")
     args.machine, args.action_model, args.action_doc = machine, checked.action, checked.doc
     # Imported only for a run, so that showing a machine never loads MuJoCo, Pinocchio or mink.
     from secrun.cli import run as runner
 
     return int(runner.run(args))
+
+
+def _or_command(name: str) -> str:
+    """A word with no file extension may be a mistyped command: say which there are."""
+    return f" (nor a command: {', '.join(COMMANDS)})" if not Path(name).suffix else ""

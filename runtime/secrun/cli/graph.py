@@ -3,7 +3,8 @@
     secrun graph ACTION.yaml -o fsm.svg|fsm.png|fsm.dot
 
 SVG and PNG are drawn with matplotlib (no Graphviz needed); .dot is Graphviz text.
-Exit 0 when the file is written, 2 on bad input or an unknown extension.
+Exit 0 when the file is written; 2 on bad input, an unknown extension, or an output that cannot be written
+or would overwrite the action file.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import sys
 from pathlib import Path
 
 from secrun.fsm import compile_file
+from secrun.report.output import output_problem
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -26,11 +28,11 @@ def run(args: argparse.Namespace) -> int:
     # Imported here so that the other commands never load matplotlib.
     from secrun.report.graph import draw
 
-    out = Path(args.output)
-    if not out.parent.is_dir():
-        print(f"secrun graph: error: -o {out}: the folder {out.parent} does not exist", file=sys.stderr)
+    out, path = Path(args.output), Path(args.action)
+    problem = output_problem(out, {"the action file": path})
+    if problem:
+        print(f"secrun graph: error: -o {out}: {problem}", file=sys.stderr)
         return 2
-    path = Path(args.action)
     if not path.is_file():
         print(f"secrun graph: error: {path}: no such action file", file=sys.stderr)
         return 2

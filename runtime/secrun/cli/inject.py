@@ -6,7 +6,8 @@
         --jobs N  --scene SCENE  --seed N  --json  --cases
 
 ACTION may be a folder (every action in it). Exit 0 when every detectable case that could be made is
-detected and correctly attributed and no undetectable case raises an alarm, 1 otherwise, 2 on bad input.
+detected and correctly attributed and no undetectable case raises an alarm, 1 otherwise (with one line on
+stderr per suite that fails), 2 on bad input.
 """
 
 from __future__ import annotations
@@ -15,23 +16,16 @@ import argparse
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+from secrun.cli import options
 from secrun.spec.library import action_files
 
-
-def _jobs(text: str) -> int:
-    if not text.isascii() or not text.isdigit() or not 1 <= int(text) <= 64:
-        raise argparse.ArgumentTypeError(f"{text!r}: give a whole number of processes, 1 to 64")
-    return int(text)
-
-
-def _seed(text: str) -> int:
-    if not text.isascii() or not text.isdigit():
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number >= 0")
-    return int(text)
+if TYPE_CHECKING:
+    from secrun.sim.faults.coverage import Coverage
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -39,8 +33,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--list", action="store_true", help="list the faults and their parameters")
     parser.add_argument("--all", action="store_true", help="run every generated case")
     parser.add_argument("--scene", metavar="SCENE", help="the scene (one action only; default its own)")
-    parser.add_argument("--seed", type=_seed, default=None, help="the scene's randomised variant")
-    parser.add_argument("--jobs", type=_jobs, default=1, help="processes to run cases in (default 1)")
+    parser.add_argument(
+        "--seed",
+        type=options.seed,
+        default=None,
+        help=f"the scene's randomised variant, {options.SEED_RANGE[0]} to {options.SEED_RANGE[1]}",
+    )
+    parser.add_argument(
+        "--jobs",
+        type=options.jobs,
+        default=1,
+        help=f"processes to run cases in, {options.JOBS_RANGE[0]} to {options.JOBS_RANGE[1]} (default 1)",
+    )
     parser.add_argument("--json", action="store_true", help="print the results as JSON (for CI)")
     parser.add_argument(
         "--cases", action="store_true", help="list every case's verdict, not only the odd ones"
@@ -132,4 +136,20 @@ def run(args: argparse.Namespace) -> int:
                 console.print(table)
         if args.cases:
             console.print(not_covered_table(results))
-    return 0 if all(c.passed and c.nominal.success for c in results) else 1
+    failed = [c for c in results if not (c.passed and c.nominal.success)]
+    for coverage in failed:
+        # A script that reads only stderr learns which suite failed, and how, in one line each.
+        print(f"secrun inject: {coverage.action}: {_verdict(coverage)}", file=sys.stderr)
+    return 1 if failed else 0
+
+
+def _verdict(coverage: Coverage) -> str:
+    """Why a suite failed, in one line: the nominal run's failure, or the counts that are wrong."""
+    if not coverage.nominal.success:
+        return f"the nominal run fails: {' '.join(coverage.nominal.sentence.split())}"
+    s = coverage.summary()
+    made = s["cases"] - s["not_made"]
+    return (
+        f"{s['correct']} of {made} detectable cases correctly attributed ({s['wrong']} wrong, "
+        f"{s['missed']} missed), {s['alarms']} false alarm(s), {s['errors']} error(s)"
+    )

@@ -8,7 +8,8 @@ and time, with its sentence below. Write the trace with ``secrun ACTION.yaml --s
 a trace cut off by a kill still draws, up to its last whole line.
 
 Exit 0 when the file is written, 2 on bad input (a missing, unreadable or non-JSONL trace, one an older
-secrun wrote, a missing output folder or an unknown extension).
+secrun wrote, a missing output folder, an unknown extension, an output that cannot be written or would
+overwrite the trace).
 """
 
 from __future__ import annotations
@@ -25,12 +26,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     # Imported here so that the other commands never load matplotlib.
+    from secrun.report.output import output_problem
     from secrun.report.plot import FORMATS, plot_trace
     from secrun.report.timeline import read_records
 
     out = Path(args.output)
-    if not out.parent.is_dir():
-        print(f"secrun plot: error: -o {out}: the folder {out.parent} does not exist", file=sys.stderr)
+    problem = output_problem(out, {"the trace": args.trace})
+    if problem:
+        print(f"secrun plot: error: -o {out}: {problem}", file=sys.stderr)
         return 2
     # The extension is checked before the trace is read, so a typo costs nothing.
     if out.suffix.lower() not in FORMATS:

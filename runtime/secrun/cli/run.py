@@ -1,7 +1,8 @@
 """``secrun ACTION.yaml --scene [SCENE]``: run the action in MuJoCo, headless (wiring only).
 
 Prints each transition live with the relations that changed, then a summary; ``--trace`` writes the JSONL
-trace, flushed per event. Exit 0 success, 1 the action failed, 2 bad input (the scene cannot serve it).
+trace, a whole line per event. Exit 0 success, 1 the action failed (its diagnosis also one line on stderr),
+2 bad input (the scene cannot serve it) or a trace that cannot be written.
 """
 
 from __future__ import annotations
@@ -60,4 +61,14 @@ def run(args: argparse.Namespace) -> int:
         for writer in writers:
             writer.close()
     console.print(summary_table(result, action=str(args.action), scene=str(Path(args.scene))))
-    return 0 if result.outcome.success else 1
+    if result.outcome.success:
+        return 0
+    # A script that reads only stderr learns why, in one line.
+    failure = result.outcome.failure
+    why = (
+        f"({failure.kind.value}): {' '.join(failure.sentence.split())}"
+        if failure
+        else "before its last state"
+    )
+    print(f"secrun: {action.name} failed {why}", file=sys.stderr)
+    return 1

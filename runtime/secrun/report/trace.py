@@ -1,9 +1,11 @@
-"""JSONL traces of a run (DESIGN.md §7): one JSON object per line, flushed per event.
+"""JSONL traces of a run (DESIGN.md §7): one JSON object per line, written to the OS as each event happens.
 
-A trace cut off by a kill is valid up to its last line, because every line is written whole and flushed before
-the run goes on. Each event line carries the sim time, the state, the relation vector (six letters, R1..R6)
-and the tool's working-point pose; the last line is a ``summary`` record. Nothing wall-clock goes in, so the
-same seed gives a byte-identical trace.
+A trace cut off by a kill is valid up to its last line, because every line goes to the OS in one write
+before the run goes on (nothing waits in a buffer). A write that fails (a full disk, an I/O error) takes
+back what it wrote of its line, so the trace still ends on a whole line, and raises :class:`TraceError`.
+Each event line carries the sim time, the state, the relation vector (six letters, R1..R6) and the tool's
+working-point pose; the last line is a ``summary`` record. Nothing wall-clock goes in, so the same seed
+gives a byte-identical trace.
 
 Line format::
 
@@ -21,7 +23,10 @@ and sentence; ``end`` the outcome. The closing ``summary`` adds the scene, the s
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import json
+import os
 from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import IO, Any
@@ -65,8 +70,12 @@ def relations_text(relations: Any) -> str | None:
     return "".join("-" if r is None else getattr(r, "value", str(r)) for r in relations)
 
 
+class TraceError(SecrunError):
+    """The trace cannot be opened or written (its folder is missing, the disk is full, an I/O error)."""
+
+
 class TraceWriter:
-    """A listener for the executor that appends each event to a JSONL file and flushes it.
+    """A listener for the executor that appends each event to a JSONL file, one whole line per write.
 
     Use as a context manager, or call :meth:`close`; :meth:`summary` writes the closing record.
     """
@@ -75,22 +84,44 @@ class TraceWriter:
         """Opens (truncates) ``path``.
 
         Args:
-            path: the trace file (its folder is created).
+            path: the trace file; its folder must exist.
             pose: where the tool is now, for each event line; None leaves poses out.
+
+        Raises:
+            TraceError: the file cannot be opened for writing.
         """
         self.path = Path(path)
         try:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._file: IO[str] = self.path.open("w", encoding="utf-8")
+            # Unbuffered: each line is one write to the OS, so a kill never leaves half of it in a buffer.
+            self._file: IO[bytes] = self.path.open("wb", buffering=0)
         except OSError as err:
-            raise SecrunError(f"cannot write the trace {self.path}: {err.strerror or err}") from err
+            raise self._error(err) from err
         self._pose = pose
+        self._size = 0
         self.lines = 0
 
+    def _error(self, err: OSError) -> TraceError:
+        return TraceError(f"cannot write the trace {self.path}: {err.strerror or err}")
+
     def write(self, record: dict[str, Any]) -> None:
-        """Writes one whole line and flushes it to the OS."""
-        self._file.write(json.dumps(_plain(record), separators=(",", ":")) + "\n")
-        self._file.flush()
+        """Writes one whole line.
+
+        Raises:
+            TraceError: the write failed; the file is cut back to its last whole line.
+        """
+        line = (json.dumps(_plain(record), separators=(",", ":")) + "\n").encode("utf-8")
+        written = 0
+        try:
+            while written < len(line):
+                count = self._file.write(line[written:])
+                if not count:  # a file that takes nothing more would loop here forever
+                    raise OSError(errno.EIO, os.strerror(errno.EIO))
+                written += count
+        except OSError as err:
+            with contextlib.suppress(OSError):  # a device or a pipe cannot be cut back; a file can
+                self._file.truncate(self._size)
+            raise self._error(err) from err
+        self._size += len(line)
         self.lines += 1
 
     def __call__(self, event: Event) -> None:
