@@ -1,0 +1,249 @@
+"""The similarity of two chains: its defining properties, the orderings the seeds give, and the definition
+itself, written out plainly here with loops and checked against the vectorised code on random chains.
+"""
+
+from __future__ import annotations
+
+import doctest
+import itertools
+import random
+
+import numpy as np
+import pytest
+
+from secrun import ChainError
+from secrun.paths import ACTIONS, ROOT
+from secrun.sec import TYPE_SIMILAR, Pair, RowMatch, Sec, load_sec, similarity, similarity_matrix
+from secrun.sec.generate import random_library
+from secrun.sec.spatial import row_match
+
+FILES = sorted(ACTIONS.glob("*.yaml"))
+LIBRARY = {p.stem: load_sec(p) for p in FILES}
+RANDOM = random_library(60, seed=7)
+MATCHES = list(RowMatch)
+
+
+def _like(first: str, second: str, rows: RowMatch = RowMatch.FREE) -> float:
+    return similarity(LIBRARY[first], LIBRARY[second], rows=rows).percent
+
+
+# -- the definition, plainly --------------------------------------------------------------------------------
+
+
+def _psi(first: tuple[str, ...], second: tuple[str, ...]) -> float:
+    """The shorter row slid along the longer, best count of equal entries over the longer length."""
+    short, long = sorted((first, second), key=len)
+    best = max(sum(s == long[t + u] for u, s in enumerate(short)) for t in range(len(long) - len(short) + 1))
+    return best / len(long)
+
+
+def _aligned(theta: list[list[int]]) -> int:
+    """Largest total of theta over order-preserving one-to-one pairings of columns."""
+    rows, cols = len(theta), len(theta[0])
+    table = [[0] * (cols + 1) for _ in range(rows + 1)]
+    for i in range(rows):
+        for j in range(cols):
+            table[i + 1][j + 1] = max(table[i][j + 1], table[i + 1][j], table[i][j] + theta[i][j])
+    return table[rows][cols]
+
+
+def _reference(first: Sec, second: Sec, rows: RowMatch) -> tuple[float, float]:
+    """ζ_s and ζ_t [0, 1] as docs/sec.md defines them, by brute force."""
+    a, b = first.core().derivative(), second.core().derivative()
+    if not a.pairs or not b.pairs:
+        return (float(a.pairs == b.pairs),) * 2
+    if len(a.pairs) > len(b.pairs):
+        a, b = b, a
+    psi = {(p, q): _psi(a.changes(p), b.changes(q)) for p in a.pairs for q in b.pairs}
+    if rows is RowMatch.LABELS:
+        maps = [{p: (p if p in b.pairs else None) for p in a.pairs}]
+    else:
+        every = [
+            dict(zip(a.pairs, chosen, strict=True))
+            for chosen in itertools.permutations(b.pairs, len(a.pairs))
+        ]
+        totals = [sum(psi[p, q] for p, q in m.items()) for m in every]
+        maps = [m for m, total in zip(every, totals, strict=True) if total >= max(totals) - 1e-9]
+    temporal = []
+    for m in maps:
+        partners = len(a.pairs) + len(b.pairs) - sum(q is not None for q in m.values())
+        spatial = sum(psi[p, q] for p, q in m.items() if q is not None) / partners
+        c1, c2 = len(a.transitions[0]), len(b.transitions[0])
+        theta = [
+            [
+                sum(
+                    a.transitions[i][x] == b.transitions[b.pairs.index(q)][y]
+                    for i, q in enumerate(m.values())
+                    if q is not None
+                )
+                for y in range(c2)
+            ]
+            for x in range(c1)
+        ]
+        temporal.append(_aligned(theta) / (partners * min(c1, c2)))
+    return spatial, max(temporal)
+
+
+PAIRS = [
+    (RANDOM[i], RANDOM[j])
+    for i, j in random.Random(1).sample(list(itertools.product(range(60), repeat=2)), 150)
+]
+PAIRS += [(a, b) for a in LIBRARY.values() for b in LIBRARY.values()]
+
+
+@pytest.mark.parametrize("rows", MATCHES)
+def test_the_code_computes_the_documented_definition(rows: RowMatch) -> None:
+    for first, second in PAIRS:
+        spatial, temporal = _reference(first, second, rows)
+        got = similarity(first, second, rows=rows)
+        assert (got.spatial, got.temporal) == pytest.approx((100 * spatial, 100 * temporal)), (first, second)
+        assert got.percent == pytest.approx(50 * (spatial + temporal))
+
+
+@pytest.mark.parametrize("rows", MATCHES)
+def test_the_matrix_is_every_pair_compared(rows: RowMatch) -> None:
+    chains = RANDOM[:25] + list(LIBRARY.values())
+    matrix = similarity_matrix(chains, rows=rows)
+    pairwise = np.array([[similarity(a, b, rows=rows).percent for b in chains] for a in chains])
+    assert matrix == pytest.approx(pairwise)
+    assert similarity_matrix(chains[:7], chains[3:], rows=rows) == pytest.approx(pairwise[:7, 3:])
+
+
+# -- defining properties ------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("rows", MATCHES)
+@pytest.mark.parametrize(
+    "sec", [*LIBRARY.values(), *RANDOM[:20]], ids=[*LIBRARY, *(s.name for s in RANDOM[:20])]
+)
+def test_a_chain_is_100_percent_like_itself_and_its_row_permutations(sec: Sec, rows: RowMatch) -> None:
+    assert similarity(sec, sec, rows=rows).percent == pytest.approx(100)
+    order = list(range(len(sec.pairs)))
+    random.Random(2).shuffle(order)
+    listed_otherwise = Sec(
+        tuple(sec.pairs[i] for i in order), tuple(sec.rows[i] for i in order), sec.dont_care
+    )
+    assert similarity(sec, listed_otherwise, rows=rows).percent == pytest.approx(100)
+    marks = frozenset(
+        q for p, q in zip(sec.pairs, (sec.pairs[i] for i in order), strict=True) if p in sec.dont_care
+    )
+    relabelled = Sec(tuple(sec.pairs[i] for i in order), sec.rows, marks)  # the rows under other labels
+    assert similarity(sec, relabelled, rows=RowMatch.FREE).percent == pytest.approx(100)
+
+
+@pytest.mark.parametrize("rows", MATCHES)
+def test_the_measure_is_symmetric(rows: RowMatch) -> None:
+    chains = RANDOM + list(LIBRARY.values())
+    matrix = similarity_matrix(chains, chains, rows=rows)  # every ordered pair computed on its own
+    assert matrix == pytest.approx(matrix.T)
+    for first, second in PAIRS[:60]:
+        there, back = similarity(first, second, rows=rows), similarity(second, first, rows=rows)
+        assert (there.percent, there.spatial, there.temporal) == pytest.approx(
+            (back.percent, back.spatial, back.temporal)
+        )
+
+
+@pytest.mark.parametrize("rows", MATCHES)
+def test_names_dont_care_rows_and_static_rows_play_no_part(rows: RowMatch) -> None:
+    put_on = LIBRARY["put_on"]
+    other = Sec(put_on.pairs, ("NTTTN", "NAANN", "TTTTT", "NNNTT", "TTNNN", "AAAAA"), put_on.dont_care, "x")
+    assert similarity(put_on, other, rows=rows).percent == pytest.approx(100)
+
+
+def test_a_chain_without_events_is_like_only_another_without() -> None:
+    still, stiller = Sec.of({"a-b": "TTT"}), Sec.of({"c-d": "NN"})
+    assert similarity(still, stiller).percent == 100
+    assert similarity(still, LIBRARY["put_on"]).percent == similarity(LIBRARY["put_on"], still).percent == 0
+    assert similarity(LIBRARY["put_on"], still).rows == tuple(
+        (p, None) for p in LIBRARY["put_on"].core().pairs
+    )
+
+
+# -- orderings on the library (seed 000: cut~chop 88 %, cut~stir 55 %, τ_E about 65 %) -----------------------
+
+
+@pytest.mark.parametrize("rows", MATCHES)
+def test_cut_and_chop_are_type_similar(rows: RowMatch) -> None:
+    assert _like("cut", "chop", rows) > TYPE_SIMILAR
+
+
+@pytest.mark.parametrize("rows", MATCHES)
+@pytest.mark.xfail(
+    strict=True,
+    reason="cut and stir declare the same events (one row, tool-obj1 N T N: a held tool dips in and out), "
+    "and the paper's measure drops the static rows where they differ (cucumber on the table; milk in the "
+    "bucket on the table). Seed 000's 55 % came from vision chains with more events (the hand taking and "
+    "releasing the tool, the cucumber falling apart into new segments), which cut.yaml does not model. "
+    "See docs/sec.md.",
+)
+def test_cut_and_stir_are_not(rows: RowMatch) -> None:
+    assert _like("cut", "stir", rows) < TYPE_SIMILAR
+
+
+@pytest.mark.parametrize("rows", MATCHES)
+def test_put_on_and_pick_place_lie_between(rows: RowMatch) -> None:
+    between = _like("put_on", "pick_place", rows)
+    assert 0 < between < TYPE_SIMILAR < _like("cut", "chop", rows)
+    assert between > _like("put_on", "chop", rows)
+
+
+def test_put_on_and_take_down_differ_only_when_rows_carry_roles() -> None:
+    assert _like("put_on", "take_down", RowMatch.FREE) == pytest.approx(100)  # reference §3.8
+    assert _like("put_on", "take_down", RowMatch.LABELS) < TYPE_SIMILAR
+    free = similarity(LIBRARY["put_on"], LIBRARY["take_down"])
+    assert {(str(p), str(q)) for p, q in free.rows} == {
+        ("tool-obj1", "tool-obj1"),
+        ("obj1-obj2", "obj1-place"),
+        ("obj1-place", "obj1-obj2"),
+    }
+
+
+def test_the_reference_anchors_that_are_symmetric() -> None:
+    # reference §5.2: the pairs whose both directions agree there
+    for first, second in [("push", "poke"), ("put_on", "take_down"), ("put_on", "put_on")]:
+        result = similarity(LIBRARY[first], LIBRARY[second])
+        assert (result.spatial, result.temporal) == (100, 100)
+
+
+# -- row similarity -----------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("first", "second", "psi"),
+    [
+        (("NT", "TN"), ("NT", "TN"), 1.0),
+        (("NT", "TN"), ("NT", "TN", "NT", "TN"), 0.5),
+        (("NT",), ("TN", "NT"), 0.5),
+        (("NT",), ("TN",), 0.0),
+        (("TN", "NT"), ("NT", "TN"), 0.0),  # same length: no sliding
+        (("NA", "AT"), ("NT", "NA", "AT", "TN"), 0.5),
+    ],
+)
+def test_row_similarity(first: tuple[str, ...], second: tuple[str, ...], psi: float) -> None:
+    assert row_match(first, second) == row_match(second, first) == psi == _psi(first, second)
+
+
+@pytest.mark.parametrize("row", [(), ("NN",), ("NX",), ("NTT",)])
+def test_a_row_of_changes_is_checked(row: tuple[str, ...]) -> None:
+    with pytest.raises(ChainError, match="not a compressed row"):
+        row_match(row, ("NT",))
+
+
+def test_the_result_names_rows_and_aligned_columns() -> None:
+    result = similarity(LIBRARY["put_on"], LIBRARY["take_down"], rows=RowMatch.LABELS)
+    assert all(p == q for p, q in result.rows)
+    assert result.columns == ((0, 0), (1, 2), (3, 3))
+    assert isinstance(result.rows[0][0], Pair)
+
+
+def test_the_examples_in_docs_sec_md(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(ROOT)  # the examples name files from the repository root
+    failed, tried = doctest.testfile(str(ROOT / "docs" / "sec.md"), module_relative=False, report=True)
+    assert tried > 10 and failed == 0, f"{failed} of the examples in docs/sec.md do not give what it says"
+
+
+def test_role_free_matching_of_too_many_rows_says_what_to_do_instead() -> None:
+    wide = Sec.of({f"o{i}-o{i + 1}": "NTN" if i % 2 else "TNT" for i in range(9)})
+    assert similarity(wide, wide, rows=RowMatch.LABELS).percent == 100
+    with pytest.raises(ChainError, match=r"would try 362,880 row correspondences .* RowMatch.LABELS"):
+        similarity(wide, wide)
