@@ -13,7 +13,7 @@ import pytest
 
 from secrun import ChainError
 from secrun.paths import ACTIONS, ROOT
-from secrun.sec import TYPE_SIMILAR, Pair, RowMatch, Sec, load_sec, similarity, similarity_matrix
+from secrun.sec import TYPE_SIMILAR, Derivative, Pair, RowMatch, Sec, load_sec, similarity, similarity_matrix
 from secrun.sec.generate import random_library
 from secrun.sec.spatial import row_match
 
@@ -49,12 +49,17 @@ def _aligned(theta: list[list[int]]) -> int:
 
 def _reference(first: Sec, second: Sec, rows: RowMatch) -> tuple[float, float]:
     """ζ_s and ζ_t [0, 1] as docs/sec.md defines them, by brute force."""
-    a, b = first.core().derivative(), second.core().derivative()
+    form = Sec.core if rows is RowMatch.FREE else Sec.asserted
+    a, b = form(first).derivative(), form(second).derivative()
     if not a.pairs or not b.pairs:
         return (float(a.pairs == b.pairs),) * 2
     if len(a.pairs) > len(b.pairs):
         a, b = b, a
-    psi = {(p, q): _psi(a.changes(p), b.changes(q)) for p in a.pairs for q in b.pairs}
+
+    def changes(d: Derivative, p: Pair) -> tuple[str, ...]:
+        return d.changes(p) or (d.initial[d.pairs.index(p)] * 2,)  # a static row: its value, "TT"
+
+    psi = {(p, q): _psi(changes(a, p), changes(b, q)) for p in a.pairs for q in b.pairs}
     if rows is RowMatch.LABELS:
         maps = [{p: (p if p in b.pairs else None) for p in a.pairs}]
     else:
@@ -80,7 +85,10 @@ def _reference(first: Sec, second: Sec, rows: RowMatch) -> tuple[float, float]:
             ]
             for x in range(c1)
         ]
-        temporal.append(_aligned(theta) / (partners * min(c1, c2)))
+        if min(c1, c2) == 0:  # no transition in one of them: the one columns, if neither has one
+            temporal.append(spatial if c1 == c2 else 0.0)
+        else:
+            temporal.append(_aligned(theta) / (partners * min(c1, c2)))
     return spatial, max(temporal)
 
 
@@ -89,6 +97,12 @@ PAIRS = [
     for i, j in random.Random(1).sample(list(itertools.product(range(60), repeat=2)), 150)
 ]
 PAIRS += [(a, b) for a in LIBRARY.values() for b in LIBRARY.values()]
+STILL = [  # chains that assert nothing changes, for the role-aware variant's static rows
+    Sec.of({"tool-obj1": "TTT", "obj1-place": "NNN"}),
+    Sec.of({"tool-obj1": "TT"}),
+    Sec.of({"tool-obj1": "NTN", "obj1-place": "NNN"}),
+]
+PAIRS += [(a, b) for a in STILL for b in [*STILL, LIBRARY["cut"], LIBRARY["put_on"]]]
 
 
 @pytest.mark.parametrize("rows", MATCHES)
@@ -144,10 +158,24 @@ def test_the_measure_is_symmetric(rows: RowMatch) -> None:
 
 
 @pytest.mark.parametrize("rows", MATCHES)
-def test_names_dont_care_rows_and_static_rows_play_no_part(rows: RowMatch) -> None:
+def test_names_and_dont_care_rows_play_no_part(rows: RowMatch) -> None:
     put_on = LIBRARY["put_on"]
-    other = Sec(put_on.pairs, ("NTTTN", "NAANN", "TTTTT", "NNNTT", "TTNNN", "AAAAA"), put_on.dont_care, "x")
+    other = Sec(put_on.pairs, ("NTTTN", "NAANN", "TTTTT", "NNNTT", "TTNNN", "TTTTT"), put_on.dont_care, "x")
     assert similarity(put_on, other, rows=rows).percent == pytest.approx(100)
+
+
+def test_static_rows_play_no_part_role_free_and_their_value_counts_role_aware() -> None:
+    put_on = LIBRARY["put_on"]
+    # obj2-place (constant): the bucket stays on the table, against: the bucket is never there.
+    absent = Sec(put_on.pairs, (*put_on.rows[:5], "AAAAA"), put_on.dont_care)
+    assert similarity(put_on, absent).percent == pytest.approx(100)
+    role_aware = similarity(put_on, absent, rows=RowMatch.LABELS)
+    assert (role_aware.spatial, role_aware.temporal) == pytest.approx((75, 75))  # 3 of 4 rows agree
+    # A constant row one chain asserts and the other does not care about is a row without a partner.
+    unsure = Sec(put_on.pairs, put_on.rows, put_on.dont_care | {Pair("obj2", "place")})
+    assert similarity(put_on, unsure).percent == pytest.approx(100)
+    assert similarity(put_on, unsure, rows=RowMatch.LABELS).percent == pytest.approx(75)
+    assert dict(similarity(put_on, unsure, rows=RowMatch.LABELS).rows)[Pair("obj2", "place")] is None
 
 
 def test_a_chain_without_events_is_like_only_another_without() -> None:
@@ -167,17 +195,19 @@ def test_cut_and_chop_are_type_similar(rows: RowMatch) -> None:
     assert _like("cut", "chop", rows) > TYPE_SIMILAR
 
 
-@pytest.mark.parametrize("rows", MATCHES)
-@pytest.mark.xfail(
-    strict=True,
-    reason="cut and stir declare the same events (one row, tool-obj1 N T N: a held tool dips in and out), "
-    "and the paper's measure drops the static rows where they differ (cucumber on the table; milk in the "
-    "bucket on the table). Seed 000's 55 % came from vision chains with more events (the hand taking and "
-    "releasing the tool, the cucumber falling apart into new segments), which cut.yaml does not model. "
-    "See docs/sec.md.",
-)
-def test_cut_and_stir_are_not(rows: RowMatch) -> None:
-    assert _like("cut", "stir", rows) < TYPE_SIMILAR
+def test_cut_and_stir_are_not_when_rows_carry_roles() -> None:
+    # Role-aware, constant rows are assertions: the cucumber stays on the board (cut); the milk stays in the
+    # bucket and the bucket on the table (stir). Each is a row the other chain does not care about, so only
+    # tool-obj1 of the four asserted rows has a partner: 25 %, below put_on ~ pick_place.
+    cut_stir = similarity(LIBRARY["cut"], LIBRARY["stir"], rows=RowMatch.LABELS)
+    assert (cut_stir.percent, cut_stir.spatial, cut_stir.temporal) == pytest.approx((25, 25, 25))
+    assert cut_stir.percent < _like("put_on", "pick_place", RowMatch.LABELS) < TYPE_SIMILAR
+
+
+def test_role_free_cut_and_stir_are_one_chain() -> None:
+    # The paper's measure drops static rows, and cut and stir declare the same events (tool-obj1 N T N, a
+    # held tool dipped in and out): role-free they are one, as push and poke are (docs/sec.md).
+    assert _like("cut", "stir") == _like("cut", "push") == _like("push", "poke") == pytest.approx(100)
 
 
 @pytest.mark.parametrize("rows", MATCHES)
@@ -185,6 +215,15 @@ def test_put_on_and_pick_place_lie_between(rows: RowMatch) -> None:
     between = _like("put_on", "pick_place", rows)
     assert 0 < between < TYPE_SIMILAR < _like("cut", "chop", rows)
     assert between > _like("put_on", "chop", rows)
+
+
+def test_the_orderings_role_aware() -> None:
+    # seed 000's ordering cut~chop > τ_E > cut~stir, and put_on ~ pick_place between τ_E and cut ~ stir
+    numbers = {
+        pair: _like(*pair, RowMatch.LABELS)
+        for pair in [("cut", "chop"), ("put_on", "take_down"), ("put_on", "pick_place"), ("cut", "stir")]
+    }
+    assert list(numbers.values()) == pytest.approx([87.5, 50, 37.5, 25])
 
 
 def test_put_on_and_take_down_differ_only_when_rows_carry_roles() -> None:
@@ -232,7 +271,8 @@ def test_a_row_of_changes_is_checked(row: tuple[str, ...]) -> None:
 def test_the_result_names_rows_and_aligned_columns() -> None:
     result = similarity(LIBRARY["put_on"], LIBRARY["take_down"], rows=RowMatch.LABELS)
     assert all(p == q for p, q in result.rows)
-    assert result.columns == ((0, 0), (1, 2), (3, 3))
+    assert result.columns == ((0, 0), (1, 1), (2, 2), (3, 3))
+    assert similarity(LIBRARY["put_on"], LIBRARY["take_down"]).columns == ((0, 0), (1, 1), (2, 2), (3, 3))
     assert isinstance(result.rows[0][0], Pair)
 
 

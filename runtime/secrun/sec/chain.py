@@ -213,6 +213,13 @@ class Sec:
         ``watched().kept_columns(drop_static=True)`` says where each of its columns is in this chain."""
         return self.watched().compressed(drop_static=True)
 
+    def asserted(self) -> Sec:
+        """What the chain asserts: dont_care rows dropped, consecutive equal columns merged
+        (``watched().compressed()``). Unlike :meth:`core` it keeps the rows that never change, a constant
+        relation being an assertion too (the content stays in its container); the role-aware similarity
+        compares these."""
+        return self.watched().compressed()
+
     def derivative(self) -> Derivative:
         """The first column and the transitions between consecutive columns (seed 000 eq. (3)–(4))."""
         from secrun.sec.derivative import Derivative  # it builds on Sec: imported here, not at the top

@@ -1,7 +1,10 @@
 """How alike two chains are, in percent, after Aksoy et al. 2011 (reference §1; docs/sec.md).
 
-Both chains are first reduced to their cores (:meth:`Sec.core`): what they assert happens, with dont_care
-rows and rows that never change dropped and consecutive equal columns merged. Then:
+Both chains are first reduced to what is compared: role-free, their cores (:meth:`Sec.core`: what they
+assert happens, dont_care rows and rows that never change dropped, consecutive equal columns merged, as the
+paper does); role-aware, what they assert (:meth:`Sec.asserted`: the rows that never change kept, since a
+row that carries roles and stays as it is, "the content stays in the container", is part of the action; a
+row that never changes is its one value, equal only to a row of the same value). Then:
 
 1. **spatial** ζ_s (:mod:`secrun.sec.spatial`): rows correspond one to one (how: :class:`RowMatch`); ζ_s is
    the total row similarity Ψ of corresponding rows divided by M, the rows of the two chains with each
@@ -15,7 +18,9 @@ rows and rows that never change dropped and consecutive equal columns merged. Th
 
 Which rows correspond is the variant (:class:`RowMatch`): ``FREE``, the paper's, ignores the labels and
 takes the best correspondence — so put_on and take_down (rows 4 and 5 swapped) are 100 % alike; ``LABELS``
-pairs rows with equal labels (role pairs for action files: the role-aware variant), so they are not.
+pairs rows with equal labels (role pairs for action files: the role-aware variant), so they are not, and a
+row one chain asserts and the other does not care about (or lacks) has no partner — so cut (the cucumber
+stays on the board) and stir (the milk stays in the bucket), one event row alike, are 25 % alike.
 
 The measure is symmetric by construction: the correspondences are one to one and the column alignment is
 order-preserving and one to one, so swapping the chains swaps every correspondence and alignment and
@@ -49,8 +54,9 @@ class RowMatch(str, Enum):
     """The paper's: labels ignored, the one-to-one correspondence of most row similarity (ties resolved by
     the temporal similarity). For chains whose labels mean nothing across scenes (segment ids)."""
     LABELS = "labels"
-    """Rows with equal labels correspond; a row whose label the other chain lacks has no partner. With role
-    pairs as labels (action files) this is the role-aware variant: put_on and take_down differ."""
+    """Rows with equal labels correspond, the rows that never change included; a row whose label the other
+    chain lacks or does not care about has no partner. With role pairs as labels (action files) this is the
+    role-aware variant: put_on and take_down differ, and so do cut and stir."""
 
 
 @dataclass(frozen=True)
@@ -61,11 +67,11 @@ class Similarity:
         percent: the similarity, the mean of ``spatial`` and ``temporal`` [%].
         spatial: ζ_s, how alike the corresponding rows' events are [%].
         temporal: ζ_t, how alike the columns are, in order, under that correspondence [%].
-        rows: each row of the first chain's core with the row of the second's it corresponds to (None: no
-            partner).
+        rows: each compared row of the first chain (its core, or role-aware what it asserts) with the row of
+            the second's it corresponds to (None: no partner).
         columns: the aligned columns, ``(i, j)``: the transition into column i + 1 of the first chain's
-            core is paired with the one into column j + 1 of the second's (pairs that agree on no row left
-            out).
+            compared form is paired with the one into column j + 1 of the second's (pairs that agree on no
+            row left out).
     """
 
     percent: float
@@ -79,22 +85,27 @@ class Similarity:
 
 
 class _Events(NamedTuple):
-    """A chain's core (:meth:`Sec.core`) as integer codes."""
+    """What is compared of a chain (its core, or role-aware :meth:`Sec.asserted`) as integer codes."""
 
     pairs: tuple[Pair, ...]
     changes: tuple[tuple[int, ...], ...]
-    """Per row, its changes alone, each transition coded 3 * before + after (N=0, T=1, A=2)."""
+    """Per row, its changes alone, each transition coded 3 * before + after (N=0, T=1, A=2); a row that
+    never changes, its one no-change code."""
     transitions: np.ndarray
     """Rows x (columns - 1) transition codes."""
 
 
-def _events(sec: Sec) -> _Events:
-    core = sec.core()
-    codes = core.codes
+def _events(sec: Sec, match: RowMatch) -> _Events:
+    compared = sec.core() if match is RowMatch.FREE else sec.asserted()
+    codes = compared.codes
     transitions = 3 * codes[:, :-1] + codes[:, 1:]
     moved = codes[:, 1:] != codes[:, :-1]
-    changes = tuple(tuple(int(t) for t in row[m]) for row, m in zip(transitions, moved, strict=True))
-    return _Events(core.pairs, changes, transitions)
+    # A row that never changes is its one value, coded as the no-change 3 * v + v: equal only to itself.
+    changes = tuple(
+        tuple(int(t) for t in row[m]) if m.any() else (4 * int(values[0]),)
+        for row, m, values in zip(transitions, moved, codes, strict=True)
+    )
+    return _Events(compared.pairs, changes, transitions)
 
 
 class _Scores(NamedTuple):
@@ -165,7 +176,10 @@ def _compare(events: Sequence[_Events], first: np.ndarray, second: np.ndarray, m
     for start in range(0, len(pair_of), _CHUNK):
         pair, maps = pair_of[start : start + _CHUNK], rows_of[start : start + _CHUNK]
         aligned = alignment(_agreements(mine[small[pair]], theirs[large[pair]], maps))[:, -1, -1]
-        score = aligned / (partners[pair] * span[pair])
+        # Two chains without a transition compare their one column (which gives ζ_s again; only static
+        # rows are left, Ψ their equality); a chain without one against a chain with one: nothing agrees.
+        still = np.where(columns[small[pair]] == columns[large[pair]], spatial[todo][pair], 0.0)
+        score = np.where(span[pair] > 0, aligned / (partners[pair] * np.maximum(span[pair], 1)), still)
         # The first candidate of best score wins (a pair's candidates come in lexical order of their maps).
         order = np.lexsort((np.arange(len(pair)), -score, pair))
         lead = order[np.r_[True, pair[order][1:] != pair[order][:-1]]]
@@ -236,11 +250,13 @@ def similarity(first: Sec, second: Sec, *, rows: RowMatch = RowMatch.FREE) -> Si
     """How alike two chains are (module docstring; docs/sec.md).
 
     Args:
-        first, second: the chains; their names, dont_care rows and static rows play no part.
+        first, second: the chains; their names and dont_care rows play no part, nor (role-free) their rows
+            that never change.
         rows: which rows correspond: ``FREE`` (the paper's, role-free) or ``LABELS`` (role-aware).
     """
-    events = [_events(first), _events(second)]
-    scores = _compare(events, np.array([0]), np.array([1]), RowMatch(rows))
+    match = RowMatch(rows)
+    events = [_events(first, match), _events(second, match)]
+    scores = _compare(events, np.array([0]), np.array([1]), match)
     swapped = bool(scores.swapped[0])
     mine, theirs = events[::-1] if swapped else events
     row_map = scores.rows  # (1 x rows of the bigger chain), -1 past the smaller one's rows
@@ -270,16 +286,17 @@ def similarity_matrix(
     """The similarity [%] of every chain with every other: ``matrix[i, j]`` is
     ``similarity(chains[i], others[j]).percent`` (``others`` defaults to ``chains``; the matrix is then
     symmetric and each pair is computed once)."""
-    events = [_events(s) for s in chains]
+    match = RowMatch(rows)
+    events = [_events(s, match) for s in chains]
     if others is None:
         first, second = np.triu_indices(len(chains))
-        scores = _compare(events, first, second, RowMatch(rows))
+        scores = _compare(events, first, second, match)
         matrix = np.zeros((len(chains), len(chains)))
         matrix[first, second] = matrix[second, first] = 50.0 * (scores.spatial + scores.temporal)
         return matrix
-    events += [_events(s) for s in others]
+    events += [_events(s, match) for s in others]
     first, second = np.divmod(np.arange(len(chains) * len(others)), len(others))
-    scores = _compare(events, first, second + len(chains), RowMatch(rows))
+    scores = _compare(events, first, second + len(chains), match)
     return (50.0 * (scores.spatial + scores.temporal)).reshape(len(chains), len(others))
 
 
