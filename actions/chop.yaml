@@ -31,3 +31,5 @@ states:               # Moore outputs Y(i); the last state S5 has none
   S3: [{move: above_obj1}, {exert: {force: 15.0, direction: down, duration: 0.2, approach_speed: 0.1}}]
   S4: [{move: above_obj1}, {move: home}]
 retry: 1
+# cut, push and poke touch obj1 once with this row's events; chop repeats them (lint: type-similar).
+type_similar: [cut, push, poke]

@@ -31,3 +31,5 @@ states:               # Moore outputs Y(i); the last state S3 has none
     - move: above_obj1
     - move: home
 retry: 1
+# push and poke have this chain too: the knife's stroke and force tell cutting apart (lint: type-similar).
+type_similar: [push, poke]

@@ -27,3 +27,5 @@ states:               # Moore outputs Y(i); the last state S3 has none
   # The poke itself: 10 N for half a second, then away.
   S2: [{exert: {force: 10.0, direction: down, duration: 0.5}}, {move: above_obj1}, {move: home}]
 retry: 1
+# push has this chain too: only the motion and the force tell a poke from a push (lint: type-similar).
+type_similar: [push]

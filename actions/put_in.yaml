@@ -31,3 +31,5 @@ states:               # Moore outputs Y(i); the last state S5 has none
   S3: [{move: above_obj2}, {move: {to: in_obj2, speed: 0.05}}]
   S4: [ungrasp, {move: lifted}, {move: home}]
 retry: 1
+# put_on has this chain: that T means inside is no N/T/A value (lint: type-similar).
+type_similar: [put_on]

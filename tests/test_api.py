@@ -91,8 +91,9 @@ def test_errors_are_secrun_errors() -> None:
         ("secrun.spec", FORBIDDEN_FOR_SPEC),
         # The chains are values: numpy and the spec layer, no machine, no physics (DESIGN.md §2).
         ("secrun.sec", tuple(m for m in FORBIDDEN_FOR_SPEC if m != "secrun.sec")),
-        # `secrun lint` runs in pre-commit hooks: it must not pay for loading the physics stack.
-        ("secrun.cli.lint", tuple(m for m in FORBIDDEN_FOR_SPEC if m != "secrun.cli")),
+        # `secrun lint` runs in pre-commit hooks: it must not pay for loading the physics stack (it compares
+        # chains for type-similar, so it loads secrun.sec: numpy and the spec layer).
+        ("secrun.cli.lint", tuple(m for m in FORBIDDEN_FOR_SPEC if m not in ("secrun.cli", "secrun.sec"))),
         # The simulated world is driven by the fsm layer; reporting and wiring sit below it.
         ("secrun.sim", ("secrun.report", "secrun.cli")),
         ("secrun.report", ("secrun.cli",)),

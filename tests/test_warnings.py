@@ -19,7 +19,8 @@ import pytest
 
 from secrun.cli import main
 from secrun.paths import ACTIONS
-from secrun.spec import Action, lint_document, lint_file, load_action, load_text
+from secrun.sec.lint import lint_files
+from secrun.spec import Action, lint_document, load_action, load_text
 from test_invalid import documented_codes, expectation
 
 WARNINGS = Path(__file__).parent / "data" / "warnings"
@@ -45,7 +46,7 @@ def test_fixture_gives_its_one_located_warning(path: Path) -> None:
     expected = expectation(path)
     assert expected is not None, f"{path.name}: the first line must be '# expect: CODE LINE:COL FRAGMENT'"
     assert path.read_text().splitlines()[1].startswith("# fault: ")
-    findings = lint_file(path)
+    findings = lint_files([path])
     assert [(f.code, f.severity) for f in findings] == [(expected.code, "warning")], "\n".join(
         map(str, findings)
     )
@@ -60,7 +61,7 @@ def test_fixture_gives_its_one_located_warning(path: Path) -> None:
 def test_every_warning_code_is_documented_and_has_a_fixture() -> None:
     documented = documented_codes(warnings=True)
     covered = {e.code for p in FIXTURES if (e := expectation(p))}
-    assert documented == covered == {"no-grasp-for-touch", "no-retreat"}
+    assert documented == covered == {"no-grasp-for-touch", "no-retreat", "type-similar"}
 
 
 def test_lint_prints_warnings_and_passes_unless_strict() -> None:
@@ -159,6 +160,5 @@ def test_no_retreat_passes_a_release_and_a_held_object(tmp_path: Path) -> None:
 
 
 def test_the_library_has_no_warnings() -> None:
-    for path in sorted(ACTIONS.glob("*.yaml")):
-        warned = [f for f in lint_file(path) if f.is_warning]
-        assert warned == [], "\n".join(map(str, warned))
+    warned = [f for f in lint_files(sorted(ACTIONS.glob("*.yaml"))) if f.is_warning]
+    assert warned == [], "\n".join(map(str, warned))

@@ -23,6 +23,7 @@ from secrun.fsm import compile_action
 from secrun.paths import default_scene_path
 from secrun.report.output import output_problem
 from secrun.report.terminal import print_machine
+from secrun.sec.lint import library_warnings
 from secrun.spec import check_action_file
 
 #: ``--scene`` given without a value: use the action's default scene.
@@ -83,7 +84,8 @@ def run(args: argparse.Namespace) -> int:
     if not path.is_file():
         return _usage_error(f"{path}: no such action file{_or_command(args.action)}")
     checked = check_action_file(path)
-    for line in finding_lines(checked.warnings):
+    warnings = sorted((*checked.warnings, *library_warnings(path)), key=lambda e: (e.line, e.col, e.code))
+    for line in finding_lines(warnings):
         print(f"secrun: {line}", file=sys.stderr)
     machine = compile_action(checked.action, source=path)
     if args.scene is None:

@@ -2,7 +2,8 @@
 
 Folders are searched recursively: actions, and scenes (a file in a `scenes/` folder, or one with
 `objects:` and no `sec:`) checked as scenes, against the action they name (beside their folder, else in
-the project's actions/); `tasks/` is left out.
+the project's actions/); `tasks/` is left out. An action that repeats another of its folder's actions is
+warned of (type-similar).
 Exit 0 when no file has errors (warnings are printed and counted), 1 when any has, or has warnings under
 --strict; 2 on usage errors or unreadable paths.
 """
@@ -13,7 +14,7 @@ import argparse
 import json
 import sys
 
-from secrun.spec import lint_file
+from secrun.sec.lint import lint_files
 from secrun.spec.library import lint_targets
 
 UNREADABLE = "unreadable"
@@ -33,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"secrun lint: error: {raw}: no such file or directory", file=sys.stderr)
     if missing:
         return 2
-    findings = [f for path in files for f in lint_file(path)]
+    findings = lint_files(files)
     errors = [f for f in findings if not f.is_warning]
     warnings = len(findings) - len(errors)
     if args.format == "json":

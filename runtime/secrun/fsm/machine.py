@@ -16,9 +16,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from secrun.exceptions import CompileError
+from secrun.sec import sec_of_action
 from secrun.spec import Action, Primitive, RelationType, RelationValue, Role, Sensor, load_action, pair_label
 
 Column = tuple[RelationValue, ...]
+#: The relation values by their integer codes in a chain (:attr:`secrun.sec.Sec.codes`: N=0, T=1, A=2).
+_VALUES = tuple(RelationValue)
 
 
 def _picker(rows: Sequence[int]) -> Callable[[Sequence[RelationValue]], tuple[RelationValue, ...]]:
@@ -134,16 +137,16 @@ def compile_action(action: Action, source: str | Path = "<action>") -> Machine:
         CompileError: the machine could not work; the message names ``source`` and the column.
     """
     source = str(source)
-    rows = action.sec.rows()
-    lengths = {len(r) for r in rows}
+    lengths = {len(r) for r in action.sec.rows()}
     if len(lengths) != 1:
         raise CompileError(
             f"{source}: the SEC rows have different lengths {sorted(lengths)}; every row needs "
             "one value per state"
         )
+    chain = sec_of_action(action)
     specs = action.relations.rows()
-    columns = tuple(tuple(c) for c in action.sec.columns())
-    m = len(columns)
+    columns = tuple(tuple(_VALUES[v] for v in column) for column in chain.codes.T)
+    m = chain.n_columns
     machine = Machine(
         name=action.name,
         source=source,
@@ -151,7 +154,7 @@ def compile_action(action: Action, source: str | Path = "<action>") -> Machine:
         columns=columns,
         types=tuple(s.type for s in specs),
         sensors=tuple(s.sensor for s in specs),
-        mask=tuple(s.type is not RelationType.DONT_CARE for s in specs),
+        mask=tuple(p not in chain.dont_care for p in chain.pairs),
         outputs=tuple(action.outputs(i) for i in range(1, m + 1)),
         timeouts=tuple(action.timeout_of(i) for i in range(1, m + 1)),
         settle=action.timing.settle,

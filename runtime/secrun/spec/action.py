@@ -7,6 +7,7 @@ a row can never be misread by its position; the row order R1..R6 is fixed by :da
 from __future__ import annotations
 
 import re
+from functools import cached_property
 from typing import Annotated, NamedTuple
 
 from pydantic import AfterValidator, Field
@@ -90,16 +91,23 @@ class Sec(Model):
     obj2_place: SecRow = Field(alias="obj2-place")
 
     def rows(self) -> tuple[tuple[RelationValue, ...], ...]:
-        """The six rows in order R1..R6, parsed."""
+        """The six rows in order R1..R6, parsed (once: the lint, the machine and ``secrun.sec`` share it)."""
+        return self._rows
+
+    def columns(self) -> tuple[tuple[RelationValue, ...], ...]:
+        """The columns S1..Sm (the shortest row decides m; lint reports unequal rows)."""
+        return self._columns
+
+    @cached_property
+    def _rows(self) -> tuple[tuple[RelationValue, ...], ...]:
         return tuple(
             tuple(RelationValue(v) for v in getattr(self, name.replace("-", "_")).split())
             for name in PAIR_NAMES
         )
 
-    def columns(self) -> tuple[tuple[RelationValue, ...], ...]:
-        """The columns S1..Sm (the shortest row decides m; lint reports unequal rows)."""
-        rows = self.rows()
-        return tuple(zip(*rows, strict=False))
+    @cached_property
+    def _columns(self) -> tuple[tuple[RelationValue, ...], ...]:
+        return tuple(zip(*self._rows, strict=False))
 
 
 class Thresholds(Model):
@@ -142,6 +150,11 @@ class Action(Model):
     timing: Timing = Timing()
     retry: int = Field(
         0, ge=0, le=10, description="re-runs of a state's outputs after a postcondition failure"
+    )
+    type_similar: tuple[Annotated[str, Field(pattern=_NAME)], ...] = Field(
+        (),
+        description="actions of this folder whose chain this one knowingly repeats (told apart by their "
+        "trajectories and forces): lint's type-similar warning is not given for them",
     )
 
     @property

@@ -23,3 +23,5 @@ states:
   # The pads face each other inside the closed hand: pressing down with it, they touch nothing.
   S1: [close, {move: above_obj1}, {exert: {force: 4.0, direction: down, duration: 0.2}}]
   S2: [{move: above_obj1}, {move: home}]
+# warn_no_retreat has this chain too: the two fixtures differ in their outputs (lint: type-similar).
+type_similar: [warn_no_retreat]
