@@ -129,6 +129,11 @@ MISUSES: list[Misuse] = [
     Misuse(("graph", PUT, "-o", "{work}/g.txt"), 2, "cannot write '.txt'; choose .svg, .png, .dot"),
     Misuse(("plot", "{work}/trace.jsonl", "-o", "{work}/trace-link.png"), 2, "would overwrite the trace"),
     Misuse(("plot", "{work}/nowhere.jsonl", "-o", "{work}/p.png"), 2, "nowhere.jsonl: no such trace file"),
+    Misuse(
+        ("plot", "{work}/old.jsonl", "-o", "{work}/p.png"),
+        2,
+        "secrun: {work}/old.jsonl:1:1: old-trace: its first line is not a `header` record",
+    ),
     Misuse((PUT, SCENE), 2, "cannot write to stdout: No space left on device", how="stdout full"),
     # A failure says why on stderr too, in one line.
     Misuse(("{work}/heavy/put_on.yaml", SCENE), 1, HEAVY),
@@ -159,7 +164,7 @@ MISUSES: list[Misuse] = [
 
 
 def make_work(folder: Path) -> Path:
-    """put_on and its scene, in heavy/ a cup too heavy to lift, links to the inputs and a trace."""
+    """put_on and its scene, in heavy/ a cup too heavy to lift, links to the inputs, a trace, an old trace."""
     copy_put_on(folder)
     (folder / "heavy").mkdir()
     copy_put_on(folder / "heavy", ("mass: 0.15", "mass: 12.0"))
@@ -169,6 +174,9 @@ def make_work(folder: Path) -> Path:
     (folder / "full.svg").symlink_to("/dev/full")
     assert main([str(folder / "put_on.yaml"), "--scene", "--trace", str(folder / "trace.jsonl")]) == 0
     os.link(folder / "trace.jsonl", folder / "trace-link.png")
+    # A trace as secrun wrote them before format 2: no header, the start record first.
+    lines = (folder / "trace.jsonl").read_text().splitlines(keepends=True)
+    (folder / "old.jsonl").write_text("".join(line for line in lines[1:] if '"snapshot"' not in line))
     return folder
 
 

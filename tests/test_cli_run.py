@@ -39,14 +39,15 @@ def test_put_on_runs_live_and_writes_a_trace(tmp_path: Path, capsys: pytest.Capt
         assert field in out
     records = list(read_trace(trace))
     kinds = [r["event"] for r in records]
-    assert kinds[0] == "start" and kinds[-2] == "end" and kinds[-1] == "summary"
+    assert kinds[:2] == ["header", "start"] and kinds[-2] == "end" and kinds[-1] == "summary"
     assert kinds.count("transition") == 4
     assert records[-1]["success"] is True and records[-1]["visited"] == ["S1", "S2", "S3", "S4", "S5"]
-    for record in records[:-1]:
-        assert len(record["relations"]) == 6 and len(record["tool"]["pos"]) == 3
+    events = [r for r in records[1:-1] if r["event"] != "snapshot"]
+    for record in events:
+        assert len(record["relations"]) == 6 and len(record["tool"]) == 7
     transitions = [r for r in records if r["event"] == "transition"]
     assert [r["relations"] for r in transitions][-1] == "NNNTNT"
-    times = [r["t"] for r in records[:-1]]
+    times = [r["t"] for r in records[1:-1]]
     assert times == sorted(times)
 
 

@@ -129,11 +129,12 @@ def test_a_trace_cut_mid_line_still_plots(
     cut = tmp_path / "cut.jsonl"
     # What a kill leaves: whole lines, then half of the next one, no newline.
     cut.write_text("".join(lines[:whole]) + lines[whole][: len(lines[whole]) // 2])
-    assert len(read_records(cut)) == whole
+    events = [json.loads(line) for line in lines[1:whole] if '"snapshot"' not in line]
+    assert len(read_records(cut)) == len(events)
     out = tmp_path / "cut.svg"
     _plot(cut, out, capsys)
     texts = _svg_texts(out)
-    last = json.loads(lines[whole - 1])
+    last = events[-1]
     assert f"put_on: CUT OFF in {last['state']} at {last['t']:.2f} s (the trace has no end record)" in texts
     assert not any(t.startswith("failure:") for t in texts)
 
@@ -285,20 +286,35 @@ def _bad_middle_line(knock: Path, folder: Path) -> Path:
 
 
 def _older(knock: Path, folder: Path) -> Path:
+    """A trace as secrun wrote them before format 2: no header, the ``start`` record first."""
     lines = knock.read_text().splitlines(keepends=True)
-    start = json.loads(lines[0])
+    return _write(folder / "older.jsonl", "".join(line for line in lines[1:] if '"snapshot"' not in line))
+
+
+def _other_version(knock: Path, folder: Path) -> Path:
+    lines = knock.read_text().splitlines(keepends=True)
+    header = json.loads(lines[0])
+    header["version"] = 1
+    return _write(folder / "v1.jsonl", json.dumps(header) + "\n" + "".join(lines[1:]))
+
+
+def _no_columns(knock: Path, folder: Path) -> Path:
+    lines = knock.read_text().splitlines(keepends=True)
+    start = json.loads(lines[1])
     del start["columns"]
-    return _write(folder / "older.jsonl", json.dumps(start) + "\n" + "".join(lines[1:]))
+    return _write(folder / "no_columns.jsonl", lines[0] + json.dumps(start) + "\n" + "".join(lines[2:]))
 
 
 BAD_TRACES = {
     "missing": (lambda knock, folder: folder / "nowhere.jsonl", "nowhere.jsonl: no such trace file"),
     "a folder": (lambda knock, folder: folder, "cannot read"),
     "binary": (lambda knock, folder: _write(folder / "t.jsonl", PNG_SIGNATURE + b"\xff\xfe\n"), "not UTF-8"),
-    "a bad line in the middle": (_bad_middle_line, "bad_line.jsonl:3: not a JSON line"),
-    "written by an older secrun": (_older, "older.jsonl:1: the first line is not a `start` record"),
-    "not a trace": (lambda knock, folder: _write(folder / "x.jsonl", '{"a": 1}\n'), "not a secrun trace"),
-    "empty": (lambda knock, folder: _write(folder / "e.jsonl", ""), "not a secrun trace"),
+    "a bad line in the middle": (_bad_middle_line, "bad_line.jsonl:3:33: not-a-trace: not a JSON line"),
+    "written by an older secrun": (_older, "older.jsonl:1:1: old-trace: its first line is not a `header`"),
+    "another version": (_other_version, "v1.jsonl:1:1: old-trace: its header says format 'secrun-trace', "),
+    "no chain in its start": (_no_columns, "no_columns.jsonl:2: the first event is not a `start` record"),
+    "not a trace": (lambda knock, folder: _write(folder / "x.jsonl", '{"a": 1}\n'), "no secrun trace"),
+    "empty": (lambda knock, folder: _write(folder / "e.jsonl", ""), "e.jsonl:1:1: old-trace: it holds no"),
 }
 
 

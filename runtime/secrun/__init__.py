@@ -10,6 +10,7 @@ from secrun.exceptions import (
     SecrunError,
     SpecError,
     SpecErrors,
+    TraceFormatError,
 )
 
 __version__ = "0.1.0"
@@ -24,5 +25,6 @@ __all__ = (
     "SecrunError",
     "SpecError",
     "SpecErrors",
+    "TraceFormatError",
     "__version__",
 )

@@ -124,6 +124,19 @@ class ChainError(SecrunError, ValueError):
     """
 
 
+class TraceFormatError(SecrunError, ValueError):
+    """A file that is not a trace this secrun reads: no ``secrun-trace`` header of the current version on its
+    first line (an older secrun wrote it, or it is no trace at all), or a line that is not a trace record.
+
+    Printed as ``path:line:col: code: message`` on one line (codes ``old-trace``, ``not-a-trace``).
+    """
+
+    def __init__(self, path: str | Path, line: int, col: int, code: str, message: str) -> None:
+        self.path, self.line, self.col, self.code = str(path), line, col, code
+        self.message = one_line(message)
+        super().__init__(f"{one_line(self.path)}:{line}:{col}: {code}: {self.message}")
+
+
 class RobotModelError(SecrunError):
     """The robot model is missing, malformed, or MuJoCo and Pinocchio disagree about it."""
 

@@ -41,7 +41,7 @@ def run(args: argparse.Namespace) -> int:
     def trace(world: MujocoWorld) -> TraceWriter | None:
         if not args.trace:
             return None
-        writers.append(TraceWriter(args.trace, pose=world.tool_pose))
+        writers.append(TraceWriter(args.trace, world, scene=args.scene, seed=args.seed))
         return writers[0]
 
     try:

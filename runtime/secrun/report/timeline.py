@@ -14,7 +14,6 @@ Nothing here imports matplotlib, so reading a trace never loads it; :mod:`secrun
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -124,7 +123,7 @@ class Chain:
         start = records[0] if records else None
         if not isinstance(start, dict) or start.get("event") != "start" or "columns" not in start:
             raise SecrunError(
-                "1: the first line is not a `start` record with the chain's columns: "
+                "the first event is not a `start` record with the chain's columns: "
                 "written by an older secrun, or not a secrun trace"
             )
         return Chain(
@@ -185,45 +184,55 @@ class FaultMark:
 
 
 def read_records(path: str | Path) -> list[dict[str, Any]]:
-    """The records of the trace at ``path``, checked for what the picture needs.
+    """The event records of the trace at ``path`` (its ``start`` first, its ``summary`` last; the header and
+    the snapshots left out), checked for what the picture needs.
 
     A last line cut off mid-write (the run was killed) is dropped, as :func:`read_trace` does.
 
     Raises:
-        SecrunError: the file is missing or unreadable, a line is not a JSON object, or the trace is not one
-            this secrun writes (its first line must be a ``start`` record with the chain's columns).
+        TraceFormatError: ``PATH:1:1: old-trace: ...``: the file is empty or has no header of this trace
+            version (an older secrun wrote it); ``not-a-trace``: a line is not a JSON object.
+        SecrunError: the file is missing or unreadable, or its records lack what the picture reads
+            (``PATH:LINE: what is wrong``).
     """
     path = Path(path)
     if not path.exists():
         raise SecrunError(f"{path}: no such trace file")
     records: list[dict[str, Any]] = []
+    lines: list[int] = []
     try:
-        for record in read_trace(path):
-            records.append(record)
-    except json.JSONDecodeError as err:
-        raise SecrunError(
-            f"{path}:{len(records) + 1}: not a JSON line ({err.msg}): not a JSONL trace"
-        ) from err
+        for line, record in enumerate(read_trace(path), start=1):
+            if record["event"] not in ("header", "snapshot"):
+                records.append(record)
+                lines.append(line)
     except UnicodeDecodeError as err:
         raise SecrunError(f"{path}: cannot read: not UTF-8 text, so not a JSONL trace") from err
     except OSError as err:
         raise SecrunError(f"{path}: cannot read: {err.strerror or err}") from err
     try:
-        check_records(records)
+        check_records(records, lines)
     except SecrunError as err:
         raise SecrunError(f"{path}:{err}") from err
     return records
 
 
-def check_records(records: Sequence[dict[str, Any]]) -> None:
-    """Checks that trace records hold what the picture reads; the functions here assume they do.
+def check_records(records: Sequence[dict[str, Any]], lines: Sequence[int] | None = None) -> None:
+    """Checks that a trace's event records hold what the picture reads; the functions here assume they do.
+
+    Args:
+        records: the event records, ``start`` first (no header, no snapshots).
+        lines: the line of each record in its file (default: numbered from 1).
 
     Raises:
-        SecrunError: ``LINE: what is wrong``, the records numbered from 1 as the lines of their file.
+        SecrunError: ``LINE: what is wrong``.
     """
-    Chain.of(records)
+    numbers = list(lines) if lines is not None else list(range(1, len(records) + 1))
+    try:
+        Chain.of(records)
+    except SecrunError as err:
+        raise SecrunError(f"{numbers[0] if numbers else 1}: {err}") from err
     first = records[0]
-    for line, record in enumerate(records, start=1):
+    for line, record in zip(numbers, records, strict=True):
         if not isinstance(record, dict) or not isinstance(record.get("event"), str):
             raise SecrunError(f"{line}: not a trace record (a JSON object with an `event`)")
         kind = record["event"]
@@ -243,8 +252,10 @@ def check_records(records: Sequence[dict[str, Any]]) -> None:
     states, columns = first["states"], first["columns"]
     six_rows = len(first["types"]) == len(first["sensors"]) == 6
     if len(columns) != len(states) or any(len(c) != 6 for c in columns) or not six_rows:
-        raise SecrunError("1: the `start` record needs one 6-letter column per state, 6 types and 6 sensors")
-    for line, record in enumerate(records, start=1):
+        raise SecrunError(
+            f"{numbers[0]}: the `start` record needs one 6-letter column per state, 6 types and 6 sensors"
+        )
+    for line, record in zip(numbers, records, strict=True):
         if record["event"] == "transition" and record["to"] not in states:
             raise SecrunError(f"{line}: transition to {record['to']!r}, not a state of {', '.join(states)}")
 

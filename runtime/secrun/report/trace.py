@@ -1,24 +1,49 @@
-"""JSONL traces of a run (DESIGN.md §7): one JSON object per line, written to the OS as each event happens.
+"""JSONL traces of a run (DESIGN.md §7; docs/trace.md): one JSON object per line, written to the OS as each
+event happens.
 
 A trace cut off by a kill is valid up to its last line, because every line goes to the OS in one write
 before the run goes on (nothing waits in a buffer). A write that fails (a full disk, an I/O error) takes
 back what it wrote of its line, so the trace still ends on a whole line, and raises :class:`TraceError`.
-Each event line carries the sim time, the state, the relation vector (six letters, R1..R6) and the tool's
-working-point pose; the last line is a ``summary`` record. Nothing wall-clock goes in, so the same seed
-gives a byte-identical trace.
+Nothing wall-clock goes in, so the same seed gives a byte-identical trace.
 
-Line format::
+Format ``secrun-trace``, version 2 (:data:`secrun.sec.trace.TRACE_VERSION`; schemas/trace.schema.json).
+The first line is the header; then, in order, the run's events and its snapshots; the last line is a
+``summary`` record::
 
+    {"event": "header", "format": "secrun-trace", "version": 2, "action": "put_on",
+     "scene": "actions/scenes/put_on.yaml", "seed": 7,
+     "bindings": {"tool": "hand", "obj1": "cup", "obj2": "bucket", "place": "table"},
+     "objects": ["hand", "cup", "bucket", "table"], "snapshot_rate": 20}
+    {"event": "snapshot", "t": 0.04, "state": "S1", "poses": {"hand": [x, y, z, qw, qx, qy, qz], ...},
+     "tool": [x, y, z, qw, qx, qy, qz], "wrench": [fx, fy, fz, tx, ty, tz],
+     "touching": [["bucket", "table"], ["cup", "table"]], "absent": []}
     {"event": "transition", "t": 1.23, "state": "S2", "relations": "TTNNNT",
-     "tool": {"pos": [x, y, z], "quat": [w, x, y, z]}, ...event data...}
+     "tool": [x, y, z, qw, qx, qy, qz], ...event data...}
 
-The event data, by ``event`` (:class:`secrun.fsm.EventKind`): ``start`` the action's name, ``states`` and its
-chain (``columns``, one six-letter string per state; ``types`` and ``sensors`` per row), so a trace can be
-read (``secrun plot``) without the action file; ``relations`` the ``rows`` that changed; ``transition``
-``from``, ``to``, ``rows``; ``primitive_start`` / ``primitive_end`` the ``primitive`` and its ``index``;
-``retry`` the ``attempt``; ``fault`` its ``phase`` (onset, clear or skipped), ``name``, ``fault`` as written,
-``params``, ``trigger``, ``target`` and ``onset`` time; ``failure`` the failure's kind, state, mismatches
-and sentence; ``end`` the outcome. The closing ``summary`` adds the scene, the seed and the faults injected.
+The header names the scene file and seed (null: the nominal scene), binds each role to its object (null:
+unbound) and lists every scene object, hand and table included (a held tool's hand too, as ``hand``).
+
+A snapshot (:class:`secrun.sim.scene_state.SceneState`) is written before a tick whenever the relation of
+any pair of objects changed since the last one, and once in every 1/``snapshot_rate`` s of sim time (on
+the first tick at or after each multiple of 50 ms), and at the start and the end of the run. The relation
+of a pair is A if either object is ``absent``, T if it is listed ``touching``, else N: touching as the
+vision sensor decides it (:meth:`secrun.sim.sensing.Sensing.vision_touching`), whatever the action's
+sensor for that row. ``wrench`` is the environment's force [N] and torque [Nm] on the hand, world frame,
+about the wrist sensor, the gripper's weight removed. Positions are world [m], quaternions (w, x, y, z).
+
+Each event line carries the sim time, the state, the debounced relation vector of the action's six rows
+R1..R6 (letters, ``-`` unsettled) and the tool's working-point pose. The event data, by ``event``
+(:class:`secrun.fsm.EventKind`): ``start`` the action's name, ``states`` and its chain (``columns``, one
+six-letter string per state; ``types`` and ``sensors`` per row), so a trace can be read (``secrun plot``)
+without the action file; ``relations`` the ``rows`` that changed; ``transition`` ``from``, ``to``,
+``rows``; ``primitive_start`` / ``primitive_end`` the ``primitive`` and its ``index``; ``retry`` the
+``attempt``; ``fault`` its ``phase`` (onset, clear or skipped), ``name``, ``fault`` as written, ``params``,
+``trigger``, ``target`` and ``onset`` time; ``failure`` the failure's kind, state, mismatches and sentence;
+``end`` the outcome. The closing ``summary`` adds the scene, the seed and the faults injected.
+
+Every reader (:func:`read_trace`, :func:`secrun.report.timeline.read_records`, ``secrun plot``,
+:mod:`secrun.sec.trace`) refuses a file whose first line is not this header:
+``TRACE:1:1: old-trace: ...`` (:class:`secrun.exceptions.TraceFormatError`).
 """
 
 from __future__ import annotations
@@ -26,22 +51,22 @@ from __future__ import annotations
 import contextlib
 import errno
 import json
+import math
 import os
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from pathlib import Path
 from typing import IO, Any
 
 import numpy as np
 
 from secrun.exceptions import SecrunError
-from secrun.fsm import Event
+from secrun.fsm import Event, EventKind, Execution, Hook
+from secrun.sec.trace import SNAPSHOT_RATE, TRACE_FORMAT, TRACE_VERSION, trace_records
+from secrun.sim.scene_state import SceneReader
+from secrun.sim.world import MujocoWorld
 
 #: Decimals kept for times and poses: enough for 1 µs / 1 µm, short enough to read.
 DECIMALS = 6
-
-
-#: Returns the tool's working-point pose now: position [m] and quaternion (w, x, y, z).
-PoseSource = Callable[[], tuple[np.ndarray, np.ndarray]]
 
 
 def _plain(value: Any) -> Any:
@@ -52,10 +77,15 @@ def _plain(value: Any) -> Any:
         return {str(_plain(k)): _plain(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
         return [_plain(v) for v in value]
+    if isinstance(value, np.ndarray) and value.dtype.kind == "f" and value.ndim in (1, 2):
+        # Straight to rounded floats, without recursing per number: a snapshot holds dozens of them.
+        if value.ndim == 2:
+            return [[round(v, DECIMALS) + 0.0 for v in row] for row in value.tolist()]
+        return [round(v, DECIMALS) + 0.0 for v in value.tolist()]
     if isinstance(value, np.ndarray):
         return _plain(value.tolist())
     if isinstance(value, (np.floating, float)):
-        return round(float(value), DECIMALS)
+        return round(float(value), DECIMALS) + 0.0  # never -0.0
     if isinstance(value, np.integer):
         return int(value)
     if hasattr(value, "value") and isinstance(value.value, (str, int)):
@@ -74,21 +104,36 @@ class TraceError(SecrunError):
     """The trace cannot be opened or written (its folder is missing, the disk is full, an I/O error)."""
 
 
-class TraceWriter:
-    """A listener for the executor that appends each event to a JSONL file, one whole line per write.
+def _slot(time: float) -> int:
+    """The 1/SNAPSHOT_RATE s of sim time that ``time`` [s] falls in (a rounding error short of it counts)."""
+    return math.floor(time * SNAPSHOT_RATE + 1e-9)
+
+
+class TraceWriter(Hook):
+    """A hook for the executor that appends the header, each event and the snapshots to a JSONL file, one
+    whole line per write.
 
     Use as a context manager, or call :meth:`close`; :meth:`summary` writes the closing record.
     """
 
-    def __init__(self, path: str | Path, pose: PoseSource | None = None) -> None:
-        """Opens (truncates) ``path``.
+    def __init__(
+        self,
+        path: str | Path,
+        world: MujocoWorld,
+        *,
+        scene: str | Path | None = None,
+        seed: int | None = None,
+    ) -> None:
+        """Opens (truncates) ``path`` and writes the header.
 
         Args:
             path: the trace file; its folder must exist.
-            pose: where the tool is now, for each event line; None leaves poses out.
+            world: the settled world the run happens in (poses, relations, wrench).
+            scene: the scene file, for the header (None: built in code).
+            seed: the seed that drew the scene's variant (None: the nominal scene).
 
         Raises:
-            TraceError: the file cannot be opened for writing.
+            TraceError: the file cannot be opened or written.
         """
         self.path = Path(path)
         try:
@@ -96,9 +141,28 @@ class TraceWriter:
             self._file: IO[bytes] = self.path.open("wb", buffering=0)
         except OSError as err:
             raise self._error(err) from err
-        self._pose = pose
         self._size = 0
         self.lines = 0
+        self._world = world
+        self._reader = SceneReader(world)
+        self._execution: Execution | None = None
+        self._last: np.ndarray | None = None  # the relations of the last snapshot
+        self._slot = -1  # the last 1/SNAPSHOT_RATE s of sim time a snapshot was written in
+        self._snapped_at = -math.inf
+        action = world.built.action
+        self.write(
+            {
+                "event": "header",
+                "format": TRACE_FORMAT,
+                "version": TRACE_VERSION,
+                "action": action.name if action is not None else "",
+                "scene": str(scene) if scene is not None else None,
+                "seed": seed,
+                "bindings": self._reader.bindings,
+                "objects": list(self._reader.names),
+                "snapshot_rate": SNAPSHOT_RATE,
+            }
+        )
 
     def _error(self, err: OSError) -> TraceError:
         return TraceError(f"cannot write the trace {self.path}: {err.strerror or err}")
@@ -109,7 +173,10 @@ class TraceWriter:
         Raises:
             TraceError: the write failed; the file is cut back to its last whole line.
         """
-        line = (json.dumps(_plain(record), separators=(",", ":")) + "\n").encode("utf-8")
+        self._write_line(_plain(record))
+
+    def _write_line(self, record: dict[str, Any]) -> None:
+        line = (json.dumps(record, separators=(",", ":")) + "\n").encode("utf-8")
         written = 0
         try:
             while written < len(line):
@@ -124,19 +191,51 @@ class TraceWriter:
         self._size += len(line)
         self.lines += 1
 
-    def __call__(self, event: Event) -> None:
+    # -- the run's lifecycle (secrun.fsm.Hook) ------------------------------------------------------------
+
+    def on_start(self, execution: Execution) -> None:
+        self._execution = execution
+
+    def before_tick(self) -> None:
+        """A snapshot when any pair's relation changed since the last one, or a new slot of sim time began."""
+        relations = self._reader.relations()
+        slot = _slot(self._world.time)
+        if slot > self._slot or self._last is None or not np.array_equal(relations, self._last):
+            self._snapshot(relations, slot)
+
+    def on_event(self, event: Event) -> None:
+        if event.kind is EventKind.END and self._world.time > self._snapped_at:
+            self._snapshot(self._reader.relations(), _slot(self._world.time))  # the scene as the run ends
+        pos, quat = self._world.tool_pose()
         record: dict[str, Any] = {
             "event": _plain(event.kind),
             "t": event.time,
             "state": _plain(event.state),
             "relations": relations_text(event.relations),
+            "tool": np.concatenate((pos, quat)),
         }
-        if self._pose is not None:
-            pos, quat = self._pose()
-            record["tool"] = {"pos": pos, "quat": quat}
         if event.data:
             record.update(_plain(event.data))
         self.write(record)
+
+    def _snapshot(self, relations: np.ndarray, slot: int) -> None:
+        scene = self._reader.read(relations)
+        execution = self._execution
+        now = self._world.time
+        # Built plain here (not through _plain's recursion): a snapshot is most of a trace's lines.
+        self._write_line(
+            {
+                "event": "snapshot",
+                "t": _plain(now),
+                "state": execution.machine.states[execution.state] if execution is not None else None,
+                "poses": dict(zip(self._reader.names, _plain(scene.poses), strict=True)),
+                "tool": _plain(scene.tool),
+                "wrench": _plain(scene.wrench),
+                "touching": [list(pair) for pair in scene.touching],
+                "absent": list(scene.absent),
+            }
+        )
+        self._last, self._slot, self._snapped_at = relations, slot, now
 
     def summary(self, record: dict[str, Any]) -> None:
         """Writes the closing ``summary`` record."""
@@ -166,9 +265,10 @@ def run_summary(result: Any, scene: str | Path | None, seed: int | None) -> dict
 
 
 def read_trace(path: str | Path) -> Iterator[dict[str, Any]]:
-    """The records of a trace, in order; a last line cut off mid-write (a kill) is skipped."""
-    with Path(path).open(encoding="utf-8") as file:
-        for line in file:
-            if not line.endswith("\n"):
-                return
-            yield json.loads(line)
+    """The records of a trace, in order, its header first; a last line cut off mid-write (a kill) is skipped.
+
+    Raises:
+        TraceFormatError: ``PATH:1:1: old-trace: ...``: the first line is no header of this version (an
+            older secrun wrote it); ``not-a-trace``: a line that is not a JSON object with an ``event``.
+    """
+    return trace_records(path)

@@ -12,6 +12,7 @@ from secrun.sec.derivative import Derivative, Event
 from secrun.sec.observed import Observed, observe
 from secrun.sec.pair import Pair
 from secrun.sec.similarity import TYPE_SIMILAR, RowMatch, Similarity, similarity, similarity_matrix
+from secrun.sec.trace import observed_chain, read_header, read_samples, trace_bindings
 
 __all__ = (
     "TYPE_SIMILAR",
@@ -24,7 +25,11 @@ __all__ = (
     "Similarity",
     "load_sec",
     "observe",
+    "observed_chain",
+    "read_header",
+    "read_samples",
     "sec_of_action",
     "similarity",
     "similarity_matrix",
+    "trace_bindings",
 )

@@ -324,7 +324,7 @@ def scene_object(
     caps = obj.offers()
     if obj.shape is ObjectShape.HAND:
         body = model.body("gripper").id
-        geoms = _subtree_geoms(model, body, colliding=True)
+        geoms = subtree_geoms(model, body, colliding=True)
         return SceneObject(
             role,
             obj.name,
@@ -333,7 +333,7 @@ def scene_object(
             "box",
             np.array([0.03, 0.075, 0.075]),
             caps,
-            visual_geoms=_subtree_geoms(model, body, colliding=False),
+            visual_geoms=subtree_geoms(model, body, colliding=False),
             kind=obj.shape.value,
         )
     if obj.shape is ObjectShape.TABLE:
@@ -382,7 +382,8 @@ def _opening(obj: ObjectSpec, size: tuple[float, ...]) -> np.ndarray | None:
     return None
 
 
-def _subtree_geoms(model: mujoco.MjModel, root: int, colliding: bool) -> tuple[int, ...]:
+def subtree_geoms(model: mujoco.MjModel, root: int, colliding: bool) -> tuple[int, ...]:
+    """The geoms of body ``root`` and every body below it: the colliding ones, or the others."""
     bodies = [b for b in range(model.nbody) if _descends(model, b, root)]
     mask = np.isin(model.geom_bodyid, bodies)
     collide = (model.geom_contype != 0) | (model.geom_conaffinity != 0)
@@ -421,4 +422,5 @@ __all__ = (
     "prepare_table",
     "scene_object",
     "shell_names",
+    "subtree_geoms",
 )

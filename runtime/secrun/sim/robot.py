@@ -251,7 +251,8 @@ class Robot:
         self.wrist_force_adr, self.wrist_torque_adr = int(sensor[WRIST_FORCE]), int(sensor[WRIST_TORQUE])
         self.tcp_site = _require_id(model, obj.mjOBJ_SITE, TCP_SITE)
         self.wrist_site = _require_id(model, obj.mjOBJ_SITE, WRIST_SITE)
-        self.gripper_mass = float(model.body_subtreemass[_require_id(model, obj.mjOBJ_BODY, GRIPPER_BODY)])
+        self._gripper_body = _require_id(model, obj.mjOBJ_BODY, GRIPPER_BODY)
+        self.gripper_mass = float(model.body_subtreemass[self._gripper_body])
         self.home = model.key_qpos[_require_id(model, obj.mjOBJ_KEY, HOME_KEY), self.qpos_adr].copy()
         self.limits = JointLimits(
             lower=model.jnt_range[self.joint_ids, 0].copy(),
@@ -308,6 +309,16 @@ class Robot:
         rot = data.site_xmat[self.wrist_site].reshape(3, 3)
         # The flange holds the gripper (and its payload) up: what is left over comes from outside.
         return -rot @ force - (self.gripper_mass + payload) * self.model.opt.gravity
+
+    def environment_wrench(self, data: mujoco.MjData) -> np.ndarray:
+        """What the environment applies to the hand, in the world frame: force [N] as
+        :meth:`environment_force` (the gripper's weight removed) and torque [Nm] about the ``wrist_ft`` site,
+        less the moment of that weight; ``[fx, fy, fz, tx, ty, tz]``."""
+        _, torque = self.wrist_wrench(data)
+        rot = data.site_xmat[self.wrist_site].reshape(3, 3)
+        weight = self.gripper_mass * self.model.opt.gravity
+        lever = data.subtree_com[self._gripper_body] - data.site_xpos[self.wrist_site]
+        return np.concatenate((self.environment_force(data), -rot @ torque - np.cross(lever, weight)))
 
     def tcp_pose(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """TCP position [m] and rotation matrix in the world frame, as MuJoCo last computed them."""

@@ -170,7 +170,7 @@ class Sensing:
             i: np.arange(start, start + len(g))
             for (i, g), start in zip(self._members.items(), starts, strict=True)
         }
-        self._boxes_tick = -1
+        self._boxes_at: tuple[int, float] = (-1, -1.0)  # the sense() call and sim time of the boxes
         self._fromto = np.zeros(6)
         self._lo = self._hi = np.zeros((0, 3))
         self._pair_a, self._pair_b = PAIR_INDEX[:, 0].copy(), PAIR_INDEX[:, 1].copy()
@@ -193,6 +193,12 @@ class Sensing:
         # role -> (the call that read it, time, filtered push, pushing)
         self._force: dict[int, tuple[int, float, float, bool]] = {}
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
+        # The rows vision_touching decides by content, and those between two solids (nearness may count).
+        self._content_rows = [row for row, (how, _, _) in enumerate(self._plan) if how is _How.CONTENT]
+        self._solid_rows = np.array(
+            [row for row, (_, a, b) in enumerate(self._plan) if a in self._members and b in self._members],
+            dtype=np.int64,
+        )
         # Only the camera can fail to see: touch, force and proprioception never read an object absent.
         self._seen = [sensor is Sensor.VISION for sensor in sensors]
         # Rows whose T means "the first is inside the second" ([variable, vision, inside]).
@@ -266,6 +272,29 @@ class Sensing:
             else (T if touching[row] else N)
             for row, (how, a, b) in enumerate(self._plan)
         )
+
+    def vision_touching(self, data: mujoco.MjData | None = None) -> np.ndarray:
+        """Per role pair R1..R6, touching as vision decides a pair, whatever sensor the action gives its row
+        and without ``inside``: in contact (a held tool by its own geoms), or closer than ``contact_margin``
+        with nothing in the gap, or content inside its container (the working point inside the content).
+        False for a pair with an unbound role; hiddenness is :attr:`hidden`'s.
+
+        Cheapest right after :meth:`sense` on the same state, whose geom boxes it shares: the traces'
+        snapshots (:mod:`secrun.sim.scene_state`) read it so, before each tick.
+        """
+        data = self.built.data if data is None else data
+        contact, _ = self.contacts(data)
+        a, b = self._pair_a, self._pair_b
+        out = contact[a, b] & self.present[a] & self.present[b]
+        for row in self._content_rows:
+            out[row] = self._content_relation(data, int(a[row]), int(b[row]))
+        open_rows = self._solid_rows[~out[self._solid_rows]]
+        if open_rows.size:
+            far = self._far(data)
+            for row in open_rows[~far[open_rows]]:
+                first, second = int(a[row]), int(b[row])
+                out[row] = self._near(data, first, second, self._touching_both(contact, first, second))
+        return out
 
     def _carried(self, pad_contact: np.ndarray) -> int | None:
         """The role (obj1 or obj2) both pads touch now: what the hand carries, or None."""
@@ -349,9 +378,11 @@ class Sensing:
         The geoms' world AABBs first, ``mj_geomDistance`` only for geom pairs whose boxes come that close.
         """
         margin = self.thresholds.contact_margin
-        if self._boxes_tick != self._ticks:  # every member geom's box, once per tick, in one pass
+        # Every member geom's box, once per tick, in one pass; afresh when the world stepped without a
+        # sense() call (vision_touching as a run ends).
+        if self._boxes_at != (self._ticks, float(data.time)):
             self._lo, self._hi = geom_boxes(self.model, data, self._all_members)
-            self._boxes_tick = self._ticks
+            self._boxes_at = (self._ticks, float(data.time))
         ia, ib = self._member_rows[a], self._member_rows[b]
         lo_a, hi_a, lo_b, hi_b = self._lo[ia], self._hi[ia], self._lo[ib], self._hi[ib]
         gap = np.maximum(lo_b[None] - hi_a[:, None], lo_a[:, None] - hi_b[None]).max(2)

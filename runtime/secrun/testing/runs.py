@@ -65,15 +65,18 @@ def run_action(
     Raises:
         SpecError, SceneError, FaultError: a bad file, a scene that cannot serve the action, a bad fault.
     """
+    from secrun.paths import default_scene_path
     from secrun.report.trace import TraceWriter, run_summary
     from secrun.sim.run import run_files
+
+    scene = scene if scene is not None else default_scene_path(action)
 
     writers: list[TraceWriter] = []
 
     def on_ready(world: Any) -> TraceWriter | None:
         if trace is None:
             return None
-        writers.append(TraceWriter(trace, pose=world.tool_pose))
+        writers.append(TraceWriter(trace, world, scene=scene, seed=seed))
         return writers[0]
 
     try:
