@@ -4,6 +4,8 @@ Measured side by side in one run, repetitions interleaved so machine noise hits 
 
 * runtime: ``execute`` of put_on's machine in the settled scene — sensing, monitor, primitives (ruckig,
   mink IK), the controller's gravity feed-forward and the physics;
+* traced: the same, writing the JSONL trace (format v2: a snapshot of every object's pose, the wrench and
+  every pair's relation at each change and at 20 Hz; the relations of every pair judged before each tick);
 * bare: ``mj_step`` of the very same model from the very same settled state, constant ctrl, for the same
   number of physics steps.
 
@@ -19,6 +21,7 @@ import argparse
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -28,6 +31,7 @@ from rich.table import Table
 
 from secrun.fsm import compile_action, execute
 from secrun.paths import ACTIONS
+from secrun.report.trace import TraceWriter
 from secrun.sim.run import default_scene_path, prepare
 from secrun.sim.world import MujocoWorld
 from secrun.spec import load_action
@@ -36,11 +40,15 @@ from secrun.spec.scene import load_scene_file
 ACTION = ACTIONS / "put_on.yaml"
 
 
-def _runtime(action, scene, machine) -> tuple[float, int, MujocoWorld]:  # noqa: ANN001
+def _runtime(action, scene, machine, trace: Path | None = None) -> tuple[float, int, MujocoWorld]:  # noqa: ANN001
     world = prepare(action, scene)
     steps0 = world.data.time
     began = time.perf_counter()
-    outcome = execute(machine, world)
+    if trace is None:
+        outcome = execute(machine, world)
+    else:
+        with TraceWriter(trace, world) as writer:
+            outcome = execute(machine, world, hooks=[writer])
     wall = time.perf_counter() - began
     if not outcome.success:
         sys.exit(f"put_on failed in its default scene: {outcome.failure.sentence}")
@@ -106,29 +114,39 @@ def main() -> None:
     action, scene = load_action(ACTION), load_scene_file(default_scene_path(ACTION))
     machine = compile_action(action, source=ACTION)
     _runtime(action, scene, machine)  # warm-up: imports, caches, JIT-free but page-cache-full
-    runs, bares, ratios = [], [], []
+    runs, traced, bares, ratios, trace_ratios = [], [], [], [], []
     steps = 0
+    trace = Path(tempfile.mkdtemp()) / "put_on.jsonl"
     for _ in range(args.repeat):
         wall, steps, _world = _runtime(action, scene, machine)
+        with_trace, _, _ = _runtime(action, scene, machine, trace)
         bare = _bare(action, scene, steps)
         runs.append(wall)
+        traced.append(with_trace)
         bares.append(bare)
         ratios.append(wall / bare)
+        trace_ratios.append(with_trace / wall)
     sim_seconds = steps * 0.001
     console = Console()
     table = Table(title=f"put_on, default scene: {sim_seconds:.2f} s simulated, {steps} physics steps")
     for col in ("loop", "wall ms / sim s (median)", "spread", "× bare", "real-time factor"):
         table.add_column(col, justify="right" if col != "loop" else "left")
-    for name, values in (("bare mj_step", bares), ("secrun runtime", runs)):
+    rows = (("bare mj_step", bares, [1.0]), ("secrun runtime", runs, ratios))
+    rows += (("secrun runtime + trace", traced, [t / b for t, b in zip(traced, bares, strict=True)]),)
+    for name, values, against_bare in rows:
         per = [v / sim_seconds * 1e3 for v in values]
         med = statistics.median(per)
-        ratio = 1.0 if name.startswith("bare") else statistics.median(ratios)
+        ratio = statistics.median(against_bare)
         table.add_row(
             name, f"{med:.1f}", f"{min(per):.1f}–{max(per):.1f}", f"{ratio:.2f}", f"{1e3 / med:.1f}×"
         )
     console.print(table)
     ratio = statistics.median(ratios)
     console.print(f"ratio runtime / bare (median of {args.repeat} paired runs): [bold]{ratio:.2f}×[/]")
+    console.print(
+        f"ratio traced / untraced runtime (median of {args.repeat} paired runs): "
+        f"[bold]{statistics.median(trace_ratios):.2f}×[/] ({trace.stat().st_size / 1e3:.0f} kB of trace)"
+    )
 
     spent = _instrumented(action, scene, machine)
     where = Table(title="where the runtime's time goes (one instrumented run)")
