@@ -95,7 +95,19 @@ def test_every_line_meets_the_schema(name: str, traces: dict[str, Path]) -> None
         assert not errors, f"{traces[name]}:{number}: {errors[0]}"
 
 
-def test_the_schema_refuses_what_is_no_trace_line() -> None:
+def test_a_failed_run_with_a_fault_meets_the_schema_and_shows_what_happened(tmp_path: Path) -> None:
+    trace = tmp_path / "knocked.jsonl"
+    run = run_action(ACTIONS / "put_on.yaml", inject=["knock@S3:role=obj2,after=1"], trace=trace)
+    assert not run.outcome.success
+    records = list(read_trace(trace))
+    assert {"fault", "failure", "end", "summary"} <= {r["event"] for r in records}
+    assert all(VALIDATOR.is_valid(r) for r in records)
+    # The knock lifts the bucket off the table: the scene's own bucket-table row shows it.
+    assert "N" in observed_chain(trace).sec.row("bucket-table")
+
+
+def test_the_schema_is_a_2020_12_schema_and_refuses_what_is_no_trace_line() -> None:
+    jsonschema.Draft202012Validator.check_schema(VALIDATOR.schema)
     header = {"event": "header", "format": "secrun-trace", "version": 1}
     assert not VALIDATOR.is_valid(header)
     assert not VALIDATOR.is_valid({"event": "snapshot", "t": 0.0})
@@ -125,7 +137,9 @@ def test_the_observed_role_chain_of_a_run_is_its_actions_core(name: str, traces:
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ALL)
 def test_every_action_is_observed_as_its_chain(name: str, tmp_path: Path) -> None:
-    _assert_core(name, _run(name, tmp_path, seed=1))
+    trace = _run(name, tmp_path, seed=1)
+    assert all(VALIDATOR.is_valid(r) for r in read_trace(trace))
+    _assert_core(name, trace)
 
 
 def _assert_core(name: str, trace: Path) -> None:
