@@ -23,6 +23,8 @@ COMMANDS: dict[str, str] = {
     "graph": "graph",
     "inject": "inject",
     "plot": "plot",
+    "compare": "compare",
+    "library": "library",
 }
 
 #: The module behind ``secrun ACTION.yaml ...``.
@@ -130,5 +132,7 @@ def _usage() -> str:
         "       secrun graph ACTION.yaml -o FILE.svg|.png|.dot     draw the machine and its SEC\n"
         "       secrun inject ACTION.yaml... [--all] | --list      failure injection: the generated suite\n"
         "       secrun plot TRACE.jsonl -o FILE.png|.svg           the chain against what was observed\n"
+        "       secrun compare A B [--roles | --free]              how alike two chains are (files, traces)\n"
+        "       secrun library DIR [-o heatmap.png]                the similarity matrix of a folder\n"
         "run `secrun COMMAND --help` for a command's options"
     )
