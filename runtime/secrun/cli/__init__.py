@@ -25,6 +25,7 @@ COMMANDS: dict[str, str] = {
     "plot": "plot",
     "compare": "compare",
     "library": "library",
+    "learn": "learn",
 }
 
 #: The module behind ``secrun ACTION.yaml ...``.
@@ -134,5 +135,6 @@ def _usage() -> str:
         "       secrun plot TRACE.jsonl -o FILE.png|.svg           the chain against what was observed\n"
         "       secrun compare A B [--roles | --free]              how alike two chains are (files, traces)\n"
         "       secrun library DIR [-o heatmap.png]                the similarity matrix of a folder\n"
+        "       secrun learn TRACE_OR_ACTION... [--library DIR]    grow a library memory (seed 000)\n"
         "run `secrun COMMAND --help` for a command's options"
     )
