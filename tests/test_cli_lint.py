@@ -111,8 +111,10 @@ def test_billion_laughs_is_rejected_fast() -> None:
     (finding,) = lint_file(INVALID / "error_billion_laughs.yaml")
     elapsed = time.perf_counter() - start
     assert finding.code == "too-large"
-    # Expanded, the bomb is 10^10 strings; refusing it must not even begin to expand it.
-    assert elapsed < 0.5, f"took {elapsed:.3f} s"
+    # Expanded, the bomb is 10^10 strings (hours of work): refused at the node limit, it takes well under a
+    # second. The bound is loose on purpose, so a loaded CI machine never fails it (speed: bench/lint.py).
+    assert "20000 nodes" in finding.message
+    assert elapsed < 10.0, f"took {elapsed:.3f} s"
 
 
 def test_folders_lint_scenes_as_scenes_and_skip_tasks(tmp_path: Path) -> None:
