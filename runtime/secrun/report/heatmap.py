@@ -6,18 +6,16 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-import matplotlib
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
-from secrun.exceptions import SecrunError
+from secrun.report.figures import FORMATS, checked_output, save_figure
 from secrun.report.similarity import VARIANT
 from secrun.sec import TYPE_SIMILAR, RowMatch
 
 #: The files a heatmap can be written as.
-FORMATS = (".png", ".svg")
 
 
 def heatmap_figure(names: Sequence[str], matrices: Mapping[RowMatch, np.ndarray]) -> Figure:
@@ -60,18 +58,8 @@ def write_heatmap(names: Sequence[str], matrices: Mapping[RowMatch, np.ndarray],
     Raises:
         SecrunError: an extension other than :data:`FORMATS`, or a path that cannot be written.
     """
-    out = Path(out)
-    suffix = out.suffix.lower()
-    if suffix not in FORMATS:
-        raise SecrunError(f"{out}: cannot write '{suffix or 'no extension'}'; choose {', '.join(FORMATS)}")
-    fig = heatmap_figure(names, matrices)
-    metadata = {"Date": None} if suffix == ".svg" else {}
-    try:
-        with matplotlib.rc_context({"svg.hashsalt": "secrun-library"}):
-            fig.savefig(out, format=suffix[1:], dpi=150, metadata=metadata)
-    except OSError as err:
-        raise SecrunError(f"{out}: cannot write: {err.strerror or err}") from err
-    return out
+    out = checked_output(out)
+    return save_figure(heatmap_figure(names, matrices), out, salt="secrun-library")
 
 
 __all__ = ("FORMATS", "heatmap_figure", "write_heatmap")

@@ -25,7 +25,6 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-import matplotlib
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.legend import Legend
@@ -33,7 +32,7 @@ from matplotlib.legend_handler import HandlerPatch
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 
-from secrun.exceptions import SecrunError
+from secrun.report.figures import FORMATS, checked_output, save_figure
 from secrun.report.lanes import (
     COLOURS,
     LABEL_ROW,
@@ -62,9 +61,6 @@ from secrun.report.timeline import (
 )
 
 __all__ = ("FORMATS", "figure", "plot_trace")
-
-#: What :func:`plot_trace` writes, by file extension.
-FORMATS = (".png", ".svg")
 
 _VALUE_NAMES = {"N": "N  not touching", "T": "T  touching", "A": "A  absent", UNSETTLED: "unsettled"}
 
@@ -120,19 +116,8 @@ def plot_trace(records: Sequence[dict[str, Any]], out: str | Path) -> Path:
         SecrunError: an extension other than :data:`FORMATS`, records that are not a secrun trace, or a path
             that cannot be written.
     """
-    out = Path(out)
-    suffix = out.suffix.lower()
-    if suffix not in FORMATS:
-        raise SecrunError(f"{out}: cannot write '{suffix or 'no extension'}'; choose {', '.join(FORMATS)}")
-    fig = figure(records)
-    # No date and a fixed id salt keep SVG output byte-identical from run to run.
-    metadata = {"Date": None} if suffix == ".svg" else {}
-    try:
-        with matplotlib.rc_context({"svg.hashsalt": "secrun-plot"}):
-            fig.savefig(out, format=suffix[1:], dpi=150, metadata=metadata)
-    except OSError as err:
-        raise SecrunError(f"{out}: cannot write: {err.strerror or err}") from err
-    return out
+    out = checked_output(out)
+    return save_figure(figure(records), out, salt="secrun-plot")
 
 
 def figure(records: Sequence[dict[str, Any]]) -> Figure:
