@@ -41,6 +41,7 @@ from secrun.spec import (
     Move,
     Open,
     Position,
+    RelationValue,
     Role,
     Shape,
     Thresholds,
@@ -511,18 +512,38 @@ def scene_context(name: str, seed: int | None = None) -> tuple[Action, Primitive
     return action, ctx
 
 
+@dataclass
+class _Watch:
+    """Called on every control tick: reads the relations until they are ``expected`` (then ``seen``)."""
+
+    sensing: Sensing | None
+    expected: tuple[RelationValue, ...]
+    seen: bool = False
+
+    def __call__(self, _: object) -> None:
+        if self.sensing is not None and not self.seen:
+            self.seen = self.sensing.sense() == self.expected
+
+
 def run_outputs(action: Action, ctx: PrimitiveContext, built: BuiltScene | None = None) -> None:
-    """Runs each state's outputs in turn. Given the scene, checks after each state that the sensors read the
-    chain's next column: the outputs made the change the state exists for."""
+    """Runs each state's outputs in turn. Given the scene, checks that during each state's outputs the
+    sensors read the chain's next column: the outputs made the change the state exists for.
+
+    The column is read on every control tick, as the machine reads it, and it counts once it is seen: a
+    force-sensed touch (poke's light press) holds only while the hand presses, and the machine moves on
+    the moment it is felt, so after the press has ended it may well read N again.
+    """
     sensing = None if built is None else Sensing(built, hidden_every=1)  # every read casts its rays
     columns = action.sec.columns()
     for i, (state, items) in enumerate(action.states.items()):
-        run_primitives([build(primitive_of(item), ctx) for item in items], ctx.controller, 60.0)
-        if sensing is not None:
+        watch = _Watch(sensing, columns[i + 1])
+        run_primitives([build(primitive_of(item), ctx) for item in items], ctx.controller, 60.0, watch)
+        if sensing is not None and not watch.seen:
             sensed = sensing.sense()
             assert sensed == columns[i + 1], (
-                f"after {state}'s outputs the relations are {' '.join(v.value for v in sensed)}, "
-                f"the chain's column {i + 2} is {' '.join(v.value for v in columns[i + 1])}"
+                f"{state}'s outputs never made the chain's column {i + 2} "
+                f"({' '.join(v.value for v in columns[i + 1])}); after them the relations are "
+                f"{' '.join(v.value for v in sensed)}"
             )
     assert [w.number for w in ctx.data.warning] == [0] * len(ctx.data.warning), "MuJoCo warned"
 
