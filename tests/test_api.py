@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
+import re
 import subprocess
 import sys
 
 import pytest
 
 import secrun
+from secrun.paths import ROOT
 
 #: secrun itself and every module or package directly under it (cli is wiring, not API).
 MODULES = ["secrun"] + sorted(
@@ -114,3 +116,40 @@ def test_layers_import_only_what_they_may(module: str, forbidden: tuple[str, ...
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert result.stdout.strip() == "", f"importing {module} loads {result.stdout.strip()}"
+
+
+def test_import_secrun_offers_load_compile_run_and_loads_them_on_use() -> None:
+    # What a user's script needs is at the top, and `import secrun` alone loads neither models nor physics.
+    code = (
+        "import sys, secrun\n"
+        "heavy = ('mujoco', 'pinocchio', 'mink', 'pydantic', 'secrun.spec', 'secrun.fsm', 'secrun.sim')\n"
+        "def loaded(): return sorted(m for m in heavy if m in sys.modules)\n"
+        "print(' '.join(loaded()) or '-')\n"
+        "machine = secrun.compile(secrun.load('put_on'))\n"
+        "print(' '.join(loaded()), machine.states[-1])\n"
+        "print(secrun.RunResult.__module__, callable(secrun.run), 'mujoco' in sys.modules)\n"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    bare, compiled, resolved = result.stdout.splitlines()
+    assert bare == "-", f"`import secrun` loads {bare}"
+    assert compiled == "pydantic secrun.fsm secrun.spec S5", "loading and compiling loads no physics"
+    assert resolved == "secrun.sim.run True True"
+    assert {"load", "compile", "run", "RunResult"} <= set(dir(secrun))
+    with pytest.raises(AttributeError, match="no attribute 'nothing'"):
+        secrun.nothing  # noqa: B018
+
+
+def test_secrun_run_needs_a_scene_for_a_loaded_action() -> None:
+    action = secrun.load("put_on")
+    with pytest.raises(secrun.SecrunError, match="pass scene="):
+        secrun.run(action)
+
+
+def test_the_readme_example_of_the_python_calls_runs(capsys: pytest.CaptureFixture[str]) -> None:
+    readme = (ROOT / "README.md").read_text()
+    section = readme[readme.index("## From Python") :]
+    block = re.search(r"^```python\n(.*?)^```", section, flags=re.MULTILINE | re.DOTALL)
+    assert block is not None
+    exec(compile(block.group(1), "README.md", "exec"), {})
+    printed = capsys.readouterr().out
+    assert printed.startswith("('S1', 'S2', 'S3', 'S4', 'S5') True "), printed

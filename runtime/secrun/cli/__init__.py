@@ -26,6 +26,7 @@ COMMANDS: dict[str, str] = {
     "compare": "compare",
     "library": "library",
     "learn": "learn",
+    "init": "init",
 }
 
 #: The module behind ``secrun ACTION.yaml ...``.
@@ -136,5 +137,6 @@ def _usage() -> str:
         "       secrun compare A B [--roles | --free]              how alike two chains are (files, traces)\n"
         "       secrun library DIR [-o heatmap.png]                the similarity matrix of a folder\n"
         "       secrun learn TRACE_OR_ACTION... [--library DIR]    grow a library memory (seed 000)\n"
+        "       secrun init DIR                                    copy the shipped actions out to edit\n"
         "run `secrun COMMAND --help` for a command's options"
     )

@@ -3,6 +3,7 @@
     secrun ACTION.yaml                   validate, compile and print the machine
     secrun ACTION.yaml --scene [SCENE]   run it headless; no value: the action's default scene,
                                          scenes/<stem>.yaml beside the action file
+    secrun put_on [--scene]              a shipped action, by name (`secrun init DIR` copies them out)
         --inject knock@S3:role=obj2      with a fault (repeatable; see `secrun inject --list`)
 
 Every error of the action file is printed, one located line each (exit 2); its lint warnings are printed
@@ -20,7 +21,7 @@ from pathlib import Path
 from secrun.cli import COMMANDS, options
 from secrun.exceptions import finding_lines
 from secrun.fsm import compile_action
-from secrun.paths import default_scene_path
+from secrun.paths import action_file, default_scene_path, shipped_actions
 from secrun.report.output import output_problem
 from secrun.report.terminal import print_machine
 from secrun.sec.lint import library_warnings
@@ -34,7 +35,9 @@ _RECORD_SUFFIXES = (".mp4", ".gif")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("action", metavar="ACTION.yaml", help="the action file")
+    parser.add_argument(
+        "action", metavar="ACTION.yaml", help="the action file, or the name of a shipped action (put_on)"
+    )
     parser.add_argument(
         "--scene",
         nargs="?",
@@ -80,7 +83,7 @@ def _usage_error(message: str) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    path = Path(args.action)
+    path = action_file(args.action)
     if not path.is_file():
         return _usage_error(f"{path}: no such action file{_or_command(args.action)}")
     checked = check_action_file(path)
@@ -115,5 +118,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _or_command(name: str) -> str:
-    """A word with no file extension may be a mistyped command: say which there are."""
-    return f" (nor a command: {', '.join(COMMANDS)})" if not Path(name).suffix else ""
+    """A bare word may be a mistyped command or shipped action: say which there are."""
+    if Path(name).suffix or len(Path(name).parts) != 1:
+        return ""
+    return f" (nor a command: {', '.join(COMMANDS)}; nor a shipped action: {', '.join(shipped_actions())})"

@@ -3,14 +3,19 @@
 An action library is a folder of action files; its ``scenes/`` sub-folder holds the scenes they run in
 and ``tasks/`` the chained tasks. ``secrun lint actions/`` checks the actions and the scenes, each with its
 own model (:func:`lint_targets`, :func:`file_kind`); tasks are left out. ``secrun inject actions/`` takes
-the actions only (:func:`action_files`).
+the actions only (:func:`action_files`). ``secrun init DIR`` copies the shipped library out for editing
+(:func:`copy_library`).
 """
 
 from __future__ import annotations
 
+import shutil
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any, Literal
+
+from secrun.exceptions import SecrunError
+from secrun.paths import ACTIONS, SCHEMAS
 
 #: What counts as an action or scene file in a folder.
 ACTION_SUFFIXES = (".yaml", ".yml")
@@ -71,3 +76,32 @@ def _files(paths: Iterable[str | Path], skip: frozenset[str]) -> tuple[list[Path
         else:
             missing.append(str(raw))
     return files, missing
+
+
+def copy_library(folder: str | Path) -> list[Path]:
+    """Copy the shipped library out for editing: ``FOLDER/actions/`` (the actions, their ``scenes/`` and
+    ``tasks/``, the authoring guides) beside ``FOLDER/schemas/``, so that every file's
+    ``$schema=../schemas/...`` line resolves there as it does in the library.
+
+    Args:
+        folder: a new folder (its parent must exist), or an empty one.
+
+    Returns:
+        The files written, in order.
+
+    Raises:
+        SecrunError: ``folder`` is a file, a folder that is not empty, or in a folder that does not exist.
+    """
+    dest = Path(folder)
+    if dest.is_file():
+        raise SecrunError(f"{dest} is a file: name a new or empty folder to copy the library into")
+    if dest.is_dir() and any(dest.iterdir()):
+        raise SecrunError(f"{dest} is not empty: name a new or empty folder to copy the library into")
+    if not dest.parent.is_dir():
+        raise SecrunError(f"{dest.parent} does not exist (none is created): name a folder in one that does")
+    # The library's own folders only: no caches or hidden files a checkout may hold.
+    skip = shutil.ignore_patterns("__pycache__", ".*")
+    dest.mkdir(exist_ok=True)
+    for source in (ACTIONS, SCHEMAS):
+        shutil.copytree(source, dest / source.name, ignore=skip)
+    return sorted(p for p in dest.rglob("*") if p.is_file())
