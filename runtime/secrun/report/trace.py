@@ -48,19 +48,16 @@ Every reader (:func:`read_trace`, :func:`secrun.report.timeline.read_records`, `
 
 from __future__ import annotations
 
-import contextlib
-import errno
-import json
 import math
-import os
 from collections.abc import Iterator
 from pathlib import Path
-from typing import IO, Any
+from typing import Any
 
 import numpy as np
 
 from secrun.exceptions import SecrunError
 from secrun.fsm import Event, EventKind, Execution, Hook
+from secrun.report.jsonl import JsonLines
 from secrun.sec.trace import SNAPSHOT_RATE, TRACE_FORMAT, TRACE_VERSION, trace_records
 from secrun.sim.scene_state import SceneReader
 from secrun.sim.world import MujocoWorld
@@ -136,13 +133,7 @@ class TraceWriter(Hook):
             TraceError: the file cannot be opened or written.
         """
         self.path = Path(path)
-        try:
-            # Unbuffered: each line is one write to the OS, so a kill never leaves half of it in a buffer.
-            self._file: IO[bytes] = self.path.open("wb", buffering=0)
-        except OSError as err:
-            raise self._error(err) from err
-        self._size = 0
-        self.lines = 0
+        self._out = JsonLines(self.path, self._error)
         self._world = world
         self._reader = SceneReader(world)
         self._execution: Execution | None = None
@@ -176,20 +167,12 @@ class TraceWriter(Hook):
         self._write_line(_plain(record))
 
     def _write_line(self, record: dict[str, Any]) -> None:
-        line = (json.dumps(record, separators=(",", ":")) + "\n").encode("utf-8")
-        written = 0
-        try:
-            while written < len(line):
-                count = self._file.write(line[written:])
-                if not count:  # a file that takes nothing more would loop here forever
-                    raise OSError(errno.EIO, os.strerror(errno.EIO))
-                written += count
-        except OSError as err:
-            with contextlib.suppress(OSError):  # a device or a pipe cannot be cut back; a file can
-                self._file.truncate(self._size)
-            raise self._error(err) from err
-        self._size += len(line)
-        self.lines += 1
+        self._out.write(record)
+
+    @property
+    def lines(self) -> int:
+        """Lines written so far."""
+        return self._out.lines
 
     # -- the run's lifecycle (secrun.fsm.Hook) ------------------------------------------------------------
 
@@ -242,8 +225,7 @@ class TraceWriter(Hook):
         self.write({"event": "summary", **record})
 
     def close(self) -> None:
-        if not self._file.closed:
-            self._file.close()
+        self._out.close()
 
     def __enter__(self) -> TraceWriter:
         return self
