@@ -27,6 +27,7 @@ COMMANDS: dict[str, str] = {
     "library": "library",
     "learn": "learn",
     "init": "init",
+    "batch": "batch",
 }
 
 #: The module behind ``secrun ACTION.yaml ...``.
@@ -138,5 +139,6 @@ def _usage() -> str:
         "       secrun library DIR [-o heatmap.png]                the similarity matrix of a folder\n"
         "       secrun learn TRACE_OR_ACTION... [--library DIR]    grow a library memory (seed 000)\n"
         "       secrun init DIR                                    copy the shipped actions out to edit\n"
+        "       secrun batch ACTION.yaml --n N [--jobs J]          randomised episodes: success statistics\n"
         "run `secrun COMMAND --help` for a command's options"
     )

@@ -14,6 +14,8 @@ SEED_RANGE = (0, 2**32 - 1)
 RETRY_RANGE = (0, 10)
 #: ``--jobs N``: worker processes.
 JOBS_RANGE = (1, 64)
+#: ``secrun batch --n N``: episodes of a batch.
+EPISODES_RANGE = (1, 1_000_000)
 
 
 def whole_number(what: str, low: int, high: int) -> Callable[[str], int]:
@@ -36,3 +38,4 @@ def whole_number(what: str, low: int, high: int) -> Callable[[str], int]:
 seed = whole_number("a seed", *SEED_RANGE)
 retry = whole_number("a number of re-runs", *RETRY_RANGE)
 jobs = whole_number("a whole number of processes", *JOBS_RANGE)
+episodes = whole_number("a number of episodes", *EPISODES_RANGE)

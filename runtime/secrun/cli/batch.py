@@ -1,0 +1,160 @@
+"""Run an action in N randomised variants of its scene, across processes, and count how it fares.
+
+    secrun batch ACTION.yaml --n 200 --jobs 2                episodes with seeds 0..199, 2 local processes
+        --scene SCENE  --seed S                              episode k runs the variant of seed S+k
+        --inject knock@S3:role=obj2                          a fault in every episode (repeatable)
+        --out episodes.jsonl  --png success.png  --json      one line per episode; the picture; JSON
+        --engine dask [--address tcp://HOST:8786]            on a Dask scheduler (pip install 'secrun[dask]')
+
+A progress bar on stderr, then a table: episodes, success and each failure kind (count and %), median sim
+and wall time per episode, real-time factor, episodes per second. Episode k is ``secrun ACTION.yaml --scene
+SCENE --seed S+k``, run again alone. Ctrl-C keeps the episodes done: --out has one whole line for each.
+
+Exit 0 every episode succeeded, 1 some failed (one line on stderr with the counts), 2 bad input or usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from rich.console import Console
+from rich.progress import (
+    BarColumn,
+    MofNCompleteColumn,
+    Progress,
+    TextColumn,
+    TimeElapsedColumn,
+    TimeRemainingColumn,
+)
+
+from secrun.cli import options
+from secrun.paths import default_scene_path
+from secrun.report.output import output_problem
+
+if TYPE_CHECKING:
+    from secrun.sim.batch import Episode
+
+#: The engines (secrun.sim.batch.ENGINES), named here so that parsing the options loads no physics.
+ENGINES = ("local", "dask")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("action", metavar="ACTION.yaml", help="the action file")
+    parser.add_argument(
+        "--scene", metavar="SCENE", help="the scene (default: scenes/<action stem>.yaml beside the action)"
+    )
+    parser.add_argument(
+        "--n",
+        type=options.episodes,
+        required=True,
+        help=f"episodes, {options.EPISODES_RANGE[0]} to {options.EPISODES_RANGE[1]}",
+    )
+    parser.add_argument(
+        "--jobs",
+        type=options.jobs,
+        default=1,
+        help=f"worker processes, {options.JOBS_RANGE[0]} to {options.JOBS_RANGE[1]} (default 1)",
+    )
+    parser.add_argument(
+        "--seed",
+        type=options.seed,
+        default=0,
+        help=f"the first episode's seed (episode k: S+k), {options.SEED_RANGE[0]} to {options.SEED_RANGE[1]}"
+        " (default 0)",
+    )
+    parser.add_argument(
+        "--inject",
+        action="append",
+        default=[],
+        metavar="FAULT[@STATE][:k=v,...]",
+        help="inject a fault into every episode (repeatable; `secrun inject --list` lists them)",
+    )
+    parser.add_argument("--json", action="store_true", help="print the results as JSON")
+    parser.add_argument("--out", metavar="EPISODES.jsonl", help="write each episode as a JSON line")
+    parser.add_argument("--png", metavar="SUCCESS.png|svg", help="draw success over the randomised poses")
+    parser.add_argument("--engine", choices=ENGINES, default="local", help="where episodes run")
+    parser.add_argument("--address", metavar="ADDR", help="the Dask scheduler (default: start a local one)")
+
+
+def _usage(message: str) -> int:
+    print(f"secrun batch: error: {message}", file=sys.stderr)
+    return 2
+
+
+def run(args: argparse.Namespace) -> int:
+    action = Path(args.action)
+    if not action.is_file():
+        return _usage(f"{action}: no such action file")
+    scene = Path(args.scene) if args.scene is not None else default_scene_path(action)
+    if not scene.is_file():
+        return _usage(f"--scene {scene}: no such scene file")
+    inputs = {"the action file": action, "the scene file": scene}
+    outputs = {"--out": args.out, "--png": args.png}
+    for option, out in outputs.items():
+        problem = out and output_problem(out, inputs)
+        if problem:
+            return _usage(f"{option} {out}: {problem}")
+    if args.out and args.png and Path(args.out).resolve() == Path(args.png).resolve():
+        return _usage("--out and --png name the same file")
+    # Imported for a batch only, so that `secrun batch --help` never loads MuJoCo.
+    from secrun.report.batch import EpisodeWriter, batch_table, write_success_figure
+    from secrun.report.figures import checked_output
+    from secrun.sim.batch import make_engine, plan_batch, run_batch
+    from secrun.spec import load_scene_file
+
+    if args.png:
+        checked_output(args.png)
+    tasks = plan_batch(
+        action, scene, n=args.n, seed=args.seed, faults=args.inject, max_seed=options.SEED_RANGE[1]
+    )
+    engine = make_engine(args.engine, args.jobs, args.address)
+    writer = EpisodeWriter(args.out) if args.out else None
+    stderr = Console(stderr=True, highlight=False)
+    try:
+        with Progress(
+            TextColumn("{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeElapsedColumn(),
+            TimeRemainingColumn(),
+            console=stderr,
+            transient=True,
+            disable=not stderr.is_terminal,  # a log gets the table, not a bar's last frame
+        ) as bar:
+            task = bar.add_task(f"{action.stem}: starting {args.jobs} worker(s)", total=len(tasks))
+            done = {"ok": 0, "failed": 0}
+
+            def finished(episode: Episode) -> None:
+                if writer is not None:
+                    writer.write(episode)
+                done["ok" if episode.success else "failed"] += 1
+                bar.update(
+                    task, advance=1, description=f"{action.stem}: {done['ok']} ok, {done['failed']} failed"
+                )
+
+            batch = run_batch(tasks, engine, finished)
+    finally:
+        if writer is not None:
+            writer.close()
+    if args.png:
+        write_success_figure(batch, load_scene_file(scene), args.png)
+    if args.json:
+        print(json.dumps(batch.as_dict(), indent=2))
+    else:
+        # Piped into a log, the table keeps its columns rather than shrinking to 80 characters.
+        Console(highlight=False, width=None if sys.stdout.isatty() else 120).print(batch_table(batch))
+    counts = batch.counts()
+    failed = len(batch.episodes) - counts["success"]
+    if failed:
+        kinds = ", ".join(f"{kind} {count}" for kind, count in counts.items() if kind != "success")
+        print(
+            f"secrun batch: {batch.summary()['action']} failed in {failed} of {len(batch.episodes)} "
+            f"episodes ({kinds})",
+            file=sys.stderr,
+        )
+        return 1
+    return 0
