@@ -228,3 +228,11 @@ def test_the_readme_batch_table_is_made_by_the_command_beside_it(tmp_path: Path)
     assert "put_on: 2 randomised episodes" in done.stdout
     picture = next(a for a in shlex.split(command) if a.endswith(".png"))
     assert (ROOT / picture).is_file() and f"]({picture})" in section, "the README shows the picture made"
+
+
+def test_a_shipped_action_runs_by_its_name_from_any_folder(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    code, result, err = _batch(["poke", "--n", "1"], capsys)
+    assert code == 0 and err == "" and result["summary"]["action"] == "poke"

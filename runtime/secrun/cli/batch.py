@@ -32,7 +32,7 @@ from rich.progress import (
 )
 
 from secrun.cli import options
-from secrun.paths import default_scene_path
+from secrun.paths import action_file, default_scene_path
 from secrun.report.output import output_problem
 
 if TYPE_CHECKING:
@@ -43,7 +43,7 @@ ENGINES = ("local", "dask")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("action", metavar="ACTION.yaml", help="the action file")
+    parser.add_argument("action", metavar="ACTION", help="the action file, or a shipped action's name")
     parser.add_argument(
         "--scene", metavar="SCENE", help="the scene (default: scenes/<action stem>.yaml beside the action)"
     )
@@ -86,7 +86,7 @@ def _usage(message: str) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    action = Path(args.action)
+    action = action_file(args.action)
     if not action.is_file():
         return _usage(f"{action}: no such action file")
     scene = Path(args.scene) if args.scene is not None else default_scene_path(action)
