@@ -24,6 +24,9 @@ import pytest
 from secrun.cli import main, options
 from secrun.paths import ACTIONS, ROOT
 from secrun.sim.batch import DASK_INSTALL, SUCCESS, Episode, LocalEngine, plan_batch, run_batch
+from secrun.sim.layout import draw
+from secrun.sim.run import run_files
+from secrun.spec import Role, load_scene_file
 
 SECRUN = str(Path(sys.executable).parent / "secrun")
 POKE = str(ACTIONS / "poke.yaml")
@@ -77,11 +80,16 @@ def test_a_local_batch_counts_every_episode_once(local_run: tuple[int, dict, Pat
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_an_episode_is_a_plain_record() -> None:
+def test_an_episode_is_a_plain_record_of_the_run_its_seed_makes() -> None:
     tasks = plan_batch(POKE, n=1, seed=SEED)
     (episode,) = run_batch(tasks, LocalEngine(1)).episodes
     assert pickle.loads(pickle.dumps(episode)) == episode
     assert Episode.from_dict(json.loads(json.dumps(episode.as_dict()))).as_dict() == episode.as_dict()
+    alone = run_files(POKE, seed=SEED)  # secrun poke.yaml --scene --seed 7
+    assert (episode.outcome, episode.sim_time) == (SUCCESS, alone.sim_time)
+    drawn, nominal = alone.world.built.placements[Role.OBJ1], draw(load_scene_file(tasks[0].scene), None)
+    offset = (drawn.x - nominal[Role.OBJ1].x, drawn.y - nominal[Role.OBJ1].y)
+    assert episode.offsets["obj1"] == pytest.approx(offset, abs=1e-12), "the offsets are the run's own draw"
 
 
 @pytest.fixture(scope="module")

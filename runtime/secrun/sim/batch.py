@@ -39,6 +39,8 @@ from secrun.spec.scene import Scene
 __all__ = (
     "DASK_INSTALL",
     "ENGINES",
+    "ERROR",
+    "INCOMPLETE",
     "SUCCESS",
     "Batch",
     "DaskEngine",
