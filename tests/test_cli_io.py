@@ -103,6 +103,17 @@ MISUSES: list[Misuse] = [
     Misuse(("inject", PUT, "--jobs", "0"), 2, "0 is out of range; give a whole number of processes, 1 to 64"),
     Misuse((PUT, SCENE, "{work}/nowhere.yaml"), 2, "--scene {work}/nowhere.yaml: no such scene file"),
     Misuse((PUT, SCENE, "--record", "out.avi"), 2, "must end in .mp4 or .gif"),
+    Misuse(
+        (PUT, "--fps", "10", "--size", "64x48"), 2, "error: --fps, --size apply only to a run: add --scene"
+    ),
+    Misuse(
+        (PUT, SCENE, "--fps", "10"), 2, "error: --fps applies only to a recording: add --record OUT.mp4|gif"
+    ),
+    Misuse((PUT, SCENE, "--record", "{work}/v.mp4", "--fps", "51"), 2, "51 is out of range; give frames per"),
+    Misuse(
+        (PUT, SCENE, "--record", "{work}/v.mp4", "--size", "321x240"), 2, "321x240 is odd; give WxH in even"
+    ),
+    Misuse((PUT, SCENE, "--record", "{work}/v.gif", "--size", "640"), 2, "'640' is not a size; give WxH"),
     Misuse((PUT, SCENE, "--viewer"), 2, "--viewer not available yet"),
     Misuse(("lint",), 2, "secrun lint: error: the following arguments are required: PATH"),
     Misuse(("lint", "{work}/nowhere"), 2, "secrun lint: error: {work}/nowhere: no such file or directory"),
@@ -122,6 +133,27 @@ MISUSES: list[Misuse] = [
     ),
     Misuse(
         (PUT, SCENE, "--trace", "/dev/full"), 2, "secrun: cannot write the trace /dev/full: No space left"
+    ),
+    Misuse(
+        (PUT, SCENE, "--record", "{work}/action-link.mp4"),
+        2,
+        "cannot write the video {work}/action-link.mp4: would overwrite the action file",
+    ),
+    Misuse((PUT, SCENE, "--record", "{work}/no/v.gif"), 2, "the folder {work}/no does not exist"),
+    Misuse(
+        (PUT, SCENE, "--record", "{work}/v.mp4", "--trace", "{work}/v.mp4"),
+        2,
+        "cannot write the video {work}/v.mp4: it is also the trace",
+    ),
+    Misuse(
+        (PUT, SCENE, "--record", "{work}/full.mp4", "--size", "64x48"),
+        2,
+        "secrun: cannot write the video {work}/full.mp4: ffmpeg stopped writing it",
+    ),
+    Misuse(
+        (PUT, SCENE, "--record", "{work}/full.gif", "--size", "64x48"),
+        2,
+        "secrun: cannot write the video {work}/full.gif: No space left on device",
     ),
     Misuse(("graph", PUT, "-o", "{work}/action-link.svg"), 2, "would overwrite the action file"),
     Misuse(("graph", PUT, "-o", "{work}/no/g.svg"), 2, "-o {work}/no/g.svg: the folder {work}/no does not"),
@@ -156,6 +188,7 @@ MISUSES: list[Misuse] = [
     Misuse((PUT, SCENE, "--trace", "{work}/int.jsonl"), 130, INTERRUPTED, how="SIGINT build"),
     Misuse((PUT, SCENE, "--trace", "{work}/int.jsonl"), 130, INTERRUPTED, how="SIGINT mid-run"),
     Misuse((PUT, SCENE, "--trace", "{work}/term.jsonl"), 143, INTERRUPTED, how="SIGTERM mid-run"),
+    Misuse((PUT, SCENE, "--record", "{work}/int.mp4"), 130, INTERRUPTED, how="SIGINT mid-run"),
     Misuse(("lint", str(ACTIONS)), 130, INTERRUPTED, how="SIGINT start-up"),
     Misuse(("graph", PUT, "-o", "{work}/g.svg"), 143, INTERRUPTED, how="SIGTERM start-up"),
     Misuse(("plot", "{work}/trace.jsonl", "-o", "{work}/p.png"), 130, INTERRUPTED, how="SIGINT start-up"),
@@ -172,6 +205,9 @@ def make_work(folder: Path) -> Path:
     (folder / "action-link.svg").symlink_to(folder / "put_on.yaml")
     os.link(folder / "scenes" / "put_on.yaml", folder / "scene-hard-link.jsonl")
     (folder / "full.svg").symlink_to("/dev/full")
+    (folder / "action-link.mp4").symlink_to(folder / "put_on.yaml")
+    for video in ("full.mp4", "full.gif"):
+        (folder / video).symlink_to("/dev/full")
     assert main([str(folder / "put_on.yaml"), "--scene", "--trace", str(folder / "trace.jsonl")]) == 0
     os.link(folder / "trace.jsonl", folder / "trace-link.png")
     # A trace as secrun wrote them before format 2: no header, the start record first.

@@ -30,7 +30,9 @@ from secrun.spec import check_action_file
 #: ``--scene`` given without a value: use the action's default scene.
 DEFAULT_SCENE = "<default>"
 #: Options that only mean something when the action runs, as the error names them.
-RUN_OPTIONS = ("trace", "seed", "retry", "inject", "viewer", "record")
+RUN_OPTIONS = ("trace", "seed", "retry", "inject", "viewer", "record", "fps", "size")
+#: Options that only mean something with ``--record``.
+RECORD_OPTIONS = ("fps", "size")
 _RECORD_SUFFIXES = (".mp4", ".gif")
 
 
@@ -66,7 +68,26 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--viewer", action="store_true", help="show the run in the MuJoCo viewer (not available yet)"
     )
     parser.add_argument(
-        "--record", metavar="OUT.mp4|gif", help="record a video of the run (not available yet)"
+        "--record",
+        metavar="OUT.mp4|gif",
+        help="record a video of the run from the scene's camera, offscreen (EGL, else OSMesa), with the "
+        "state and the relations written over it",
+    )
+    parser.add_argument(
+        "--fps",
+        type=options.fps,
+        default=None,
+        help=f"frames per second of sim time of --record, {options.FPS_RANGE[0]} to {options.FPS_RANGE[1]} "
+        f"(the control rate; default {options.DEFAULT_FPS})",
+    )
+    parser.add_argument(
+        "--size",
+        type=options.size,
+        default=None,
+        metavar="WxH",
+        help=f"frame size of --record in pixels, even numbers, width {options.WIDTH_RANGE[0]} to "
+        f"{options.WIDTH_RANGE[1]}, height {options.HEIGHT_RANGE[0]} to {options.HEIGHT_RANGE[1]} "
+        f"(default {options.DEFAULT_SIZE[0]}x{options.DEFAULT_SIZE[1]})",
     )
     parser.add_argument(
         "--inject",
@@ -98,6 +119,10 @@ def run(args: argparse.Namespace) -> int:
             return _usage_error(f"{', '.join(given)} {verb} only to a run: add --scene [SCENE]")
         print_machine(machine)
         return 0
+    unrecorded = [f"--{name}" for name in RECORD_OPTIONS if getattr(args, name) is not None]
+    if unrecorded and not args.record:
+        verb = "applies" if len(unrecorded) == 1 else "apply"
+        return _usage_error(f"{', '.join(unrecorded)} {verb} only to a recording: add --record OUT.mp4|gif")
     if args.record and Path(args.record).suffix.lower() not in _RECORD_SUFFIXES:
         return _usage_error(f"--record {args.record}: the video must end in .mp4 or .gif")
     if args.scene == DEFAULT_SCENE:
@@ -110,11 +135,26 @@ def run(args: argparse.Namespace) -> int:
     )
     if problem:
         return _usage_error(f"cannot write the trace {args.trace}: {problem}")
+    if args.record:
+        problem = _video_problem(args.record, path, args.scene, args.trace)
+        if problem:
+            return _usage_error(f"cannot write the video {args.record}: {problem}")
+        # MuJoCo takes its OpenGL backend when it is imported, which it is not yet (see secrun.report.gl).
+        from secrun.report.gl import choose_backend
+
+        choose_backend()
     args.machine, args.action_model, args.action_doc = machine, checked.action, checked.doc
     # Imported only for a run, so that showing a machine never loads MuJoCo, Pinocchio or mink.
     from secrun.cli import run as runner
 
     return int(runner.run(args))
+
+
+def _video_problem(video: str, action: Path, scene: str, trace: str | None) -> str | None:
+    """Why the video cannot be written where it is asked for (an input, the trace), or None."""
+    if trace and Path(video).resolve() == Path(trace).resolve():
+        return "it is also the trace"
+    return output_problem(video, {"the action file": action, "the scene file": scene})
 
 
 def _or_command(name: str) -> str:

@@ -14,6 +14,13 @@ SEED_RANGE = (0, 2**32 - 1)
 RETRY_RANGE = (0, 10)
 #: ``--jobs N``: worker processes.
 JOBS_RANGE = (1, 64)
+#: ``--fps N``: frames of a recording per second of sim time, at most one per 20 ms control tick.
+FPS_RANGE = (1, 50)
+DEFAULT_FPS = 25
+#: ``--size WxH``: a recording's frame size [px]; H.264 takes even sizes only.
+WIDTH_RANGE = (32, 3840)
+HEIGHT_RANGE = (32, 2160)
+DEFAULT_SIZE = (640, 480)
 #: ``secrun batch --n N``: episodes of a batch.
 EPISODES_RANGE = (1, 1_000_000)
 
@@ -39,3 +46,21 @@ seed = whole_number("a seed", *SEED_RANGE)
 retry = whole_number("a number of re-runs", *RETRY_RANGE)
 jobs = whole_number("a whole number of processes", *JOBS_RANGE)
 episodes = whole_number("a number of episodes", *EPISODES_RANGE)
+fps = whole_number("frames per second", *FPS_RANGE)
+
+
+def size(text: str) -> tuple[int, int]:
+    """An argparse ``type`` for ``WxH`` (``640x480``): even widths and heights in ASCII digits, in range."""
+    wanted = (
+        f"give WxH in even pixels, width {WIDTH_RANGE[0]} to {WIDTH_RANGE[1]}, "
+        f"height {HEIGHT_RANGE[0]} to {HEIGHT_RANGE[1]} (e.g. 640x480)"
+    )
+    parts = text.split("x")
+    if len(parts) != 2 or not all(p.isascii() and p.isdigit() for p in parts):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a size; {wanted}")
+    width, height = int(parts[0]), int(parts[1])
+    in_range = WIDTH_RANGE[0] <= width <= WIDTH_RANGE[1] and HEIGHT_RANGE[0] <= height <= HEIGHT_RANGE[1]
+    if not in_range or width % 2 or height % 2:
+        problem = "odd" if in_range else "out of range"
+        raise argparse.ArgumentTypeError(f"{width}x{height} is {problem}; {wanted}")
+    return width, height

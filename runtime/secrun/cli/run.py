@@ -1,8 +1,9 @@
 """``secrun ACTION.yaml --scene [SCENE]``: run the action in MuJoCo, headless (wiring only).
 
 Prints each transition live with the relations that changed, then a summary; ``--trace`` writes the JSONL
-trace, a whole line per event. Exit 0 success, 1 the action failed (its diagnosis also one line on stderr),
-2 bad input (the scene cannot serve it) or a trace that cannot be written.
+trace, a whole line per event; ``--record`` a video (its OpenGL backend chosen by ``secrun.cli.action``
+before MuJoCo was imported). Exit 0 success, 1 the action failed (its diagnosis also one line on stderr),
+2 bad input (the scene cannot serve it) or a trace or video that cannot be written.
 """
 
 from __future__ import annotations
@@ -10,9 +11,12 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rich.console import Console
 
+from secrun.cli import options
+from secrun.fsm import Hook
 from secrun.report.live import LiveView, summary_table
 from secrun.report.trace import TraceWriter, run_summary
 from secrun.sim.faults import build_faults
@@ -20,8 +24,11 @@ from secrun.sim.run import run_in_scene
 from secrun.sim.world import MujocoWorld
 from secrun.spec import load_scene_for
 
+if TYPE_CHECKING:
+    from secrun.report.video import Recorder
+
 #: Options the parser knows (DESIGN.md §6) that this build does not run yet.
-_NOT_YET = {"viewer": "--viewer", "record": "--record"}
+_NOT_YET = {"viewer": "--viewer"}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -36,13 +43,19 @@ def run(args: argparse.Namespace) -> int:
     scene = load_scene_for(args.scene, action, args.action_doc)
     # soft_wrap: live lines stay whole when piped to a log, whatever the terminal width.
     console = Console(highlight=False, soft_wrap=True)
-    writers: list[TraceWriter] = []
+    writers: list[TraceWriter | Recorder] = []
 
-    def trace(world: MujocoWorld) -> TraceWriter | None:
-        if not args.trace:
-            return None
-        writers.append(TraceWriter(args.trace, world, scene=args.scene, seed=args.seed))
-        return writers[0]
+    def outputs(world: MujocoWorld) -> list[Hook]:
+        if args.trace:
+            writers.append(TraceWriter(args.trace, world, scene=args.scene, seed=args.seed))
+        if args.record:
+            # Imported only to record, so that a run without a video never loads imageio.
+            from secrun.report.video import Recorder
+
+            fps = args.fps or options.DEFAULT_FPS
+            size = args.size or options.DEFAULT_SIZE
+            writers.append(Recorder(world, args.record, args.machine, fps=fps, size=size))
+        return list(writers)
 
     try:
         result = run_in_scene(
@@ -52,11 +65,12 @@ def run(args: argparse.Namespace) -> int:
             seed=args.seed,
             retry=args.retry,
             listener=LiveView(args.machine, console),
-            on_ready=trace,
+            on_ready=outputs,
             faults=faults,
         )
         for writer in writers:
-            writer.summary(run_summary(result, args.scene, args.seed))
+            if isinstance(writer, TraceWriter):
+                writer.summary(run_summary(result, args.scene, args.seed))
     finally:
         for writer in writers:
             writer.close()

@@ -7,6 +7,8 @@
 - ``secrun.report.timeline``: a trace read back as a timeline (states, relations, faults, the failure).
 - ``secrun.report.plot`` and ``secrun.report.lanes``: that timeline drawn against the chain (``secrun plot``).
 - ``secrun.report.coverage``: the tables of failure-injection coverage (``secrun inject``).
+- ``secrun.report.video``: a run filmed offscreen (``--record``), ``secrun.report.status`` the text over
+  each frame, ``secrun.report.gl`` the OpenGL backend chosen before MuJoCo is imported.
 
 The submodules are imported on use, so reading a trace does not load matplotlib.
 """

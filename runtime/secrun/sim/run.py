@@ -80,7 +80,7 @@ def run_in_scene(
     listener: Listener | None = None,
     hooks: Sequence[Hook] = (),
     faults: Sequence[FaultLike] = (),
-    on_ready: Callable[[MujocoWorld], Listener | Hook | None] | None = None,
+    on_ready: Callable[[MujocoWorld], Listener | Hook | Sequence[Hook] | None] | None = None,
     max_time: float | None = None,
 ) -> RunResult:
     """Build, settle and execute ``action`` in ``scene``; a failed action is a value, not an exception.
@@ -94,8 +94,8 @@ def run_in_scene(
         listener: gets every event (live view, trace).
         hooks: lifecycle participants (viewers, recorders, your own faults), after the listener.
         faults: faults to inject (:mod:`secrun.sim.faults`), checked before the scene is built.
-        on_ready: called with the settled world before the execution; the listener or hook it returns
-            (e.g. a trace writer that records the tool pose) gets every event after ``listener``.
+        on_ready: called with the settled world before the execution; the listener or hooks it returns
+            (a trace writer that records the tool pose, a video recorder) get every event after ``listener``.
         max_time: longest simulated time of the execution [s] (default: the per-state timeouts only).
 
     Raises:
@@ -110,7 +110,9 @@ def run_in_scene(
     extra = on_ready(world) if on_ready is not None else None
     run_world, bound = inject(world, built_faults, machine, seed=0 if seed is None else seed)
     lifecycle: list[Hook] = []
-    if extra is not None:
+    if isinstance(extra, Sequence):
+        lifecycle += extra
+    elif extra is not None:
         lifecycle.append(extra if isinstance(extra, Hook) else ListenerHook(extra))
     lifecycle += [*hooks, *bound]
     outcome = execute(machine, run_world, listener=listener, hooks=lifecycle, retry=retry, max_time=max_time)
