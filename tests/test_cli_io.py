@@ -114,7 +114,10 @@ MISUSES: list[Misuse] = [
         (PUT, SCENE, "--record", "{work}/v.mp4", "--size", "321x240"), 2, "321x240 is odd; give WxH in even"
     ),
     Misuse((PUT, SCENE, "--record", "{work}/v.gif", "--size", "640"), 2, "'640' is not a size; give WxH"),
-    Misuse((PUT, SCENE, "--viewer"), 2, "--viewer not available yet"),
+    Misuse((PUT, SCENE, "--viewer"), 2, "secrun: error: --viewer: no display to show it on (DISPLAY and"),
+    Misuse(
+        (PUT, SCENE, "--viewer", "--record", "{work}/v.mp4"), 2, "--viewer and --record: use one at a time"
+    ),
     Misuse(("lint",), 2, "secrun lint: error: the following arguments are required: PATH"),
     Misuse(("lint", "{work}/nowhere"), 2, "secrun lint: error: {work}/nowhere: no such file or directory"),
     Misuse(("graph", PUT), 2, "the following arguments are required: -o/--output"),
@@ -248,23 +251,33 @@ def _wait_for(condition: Callable[[int], bool], pid: int, timeout: float = 60.0)
 
 
 def run(misuse: Misuse, work: Path) -> tuple[int, str]:
-    """Runs ``misuse`` as it says; its exit code and stderr."""
+    """Runs ``misuse`` as it says, with no display (as CI has none); its exit code and stderr."""
     argv = [SECRUN, *(a.replace("{work}", str(work)) for a in misuse.args)]
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     how = misuse.how
     if how in ("", "stdout full"):
         with open("/dev/full" if how else os.devnull, "w") as out:
             done = subprocess.run(
-                argv, cwd=ROOT, stdout=out, stderr=subprocess.PIPE, text=True, timeout=120, check=False
+                argv,
+                cwd=ROOT,
+                env=env,
+                stdout=out,
+                stderr=subprocess.PIPE,
+                text=True,
+                timeout=120,
+                check=False,
             )
         return done.returncode, done.stderr
     if how == "stdout closed":
         reader, writer = os.pipe()
         os.close(reader)  # gone before secrun writes a byte
-        proc = subprocess.Popen(argv, cwd=ROOT, stdout=writer, stderr=subprocess.PIPE, text=True)
+        proc = subprocess.Popen(argv, cwd=ROOT, env=env, stdout=writer, stderr=subprocess.PIPE, text=True)
         os.close(writer)
         _, err = proc.communicate(timeout=120)
         return proc.returncode, err
-    proc = subprocess.Popen(argv, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        argv, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
     assert proc.stdout is not None
     if how == "head -1":
         proc.stdout.readline()

@@ -65,7 +65,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         f"{options.RETRY_RANGE[1]} (default: the action's own)",
     )
     parser.add_argument(
-        "--viewer", action="store_true", help="show the run in the MuJoCo viewer (not available yet)"
+        "--viewer",
+        action="store_true",
+        help="watch the run in MuJoCo's viewer, in real time (space pauses, the right arrow steps one "
+        "control tick); needs a display",
     )
     parser.add_argument(
         "--record",
@@ -125,6 +128,15 @@ def run(args: argparse.Namespace) -> int:
         return _usage_error(f"{', '.join(unrecorded)} {verb} only to a recording: add --record OUT.mp4|gif")
     if args.record and Path(args.record).suffix.lower() not in _RECORD_SUFFIXES:
         return _usage_error(f"--record {args.record}: the video must end in .mp4 or .gif")
+    if args.viewer and args.record:
+        # Untried together: the viewer's window and the offscreen renderer each make an OpenGL context.
+        return _usage_error("--viewer and --record: use one at a time")
+    if args.viewer:
+        from secrun.report.viewer import display_problem
+
+        problem = display_problem()
+        if problem:
+            return _usage_error(f"--viewer: {problem}")
     if args.scene == DEFAULT_SCENE:
         args.scene = str(default_scene_path(path))
     if not Path(args.scene).is_file():

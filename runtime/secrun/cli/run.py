@@ -1,9 +1,10 @@
-"""``secrun ACTION.yaml --scene [SCENE]``: run the action in MuJoCo, headless (wiring only).
+"""``secrun ACTION.yaml --scene [SCENE]``: run the action in MuJoCo (wiring only).
 
 Prints each transition live with the relations that changed, then a summary; ``--trace`` writes the JSONL
-trace, a whole line per event; ``--record`` a video (its OpenGL backend chosen by ``secrun.cli.action``
-before MuJoCo was imported). Exit 0 success, 1 the action failed (its diagnosis also one line on stderr),
-2 bad input (the scene cannot serve it) or a trace or video that cannot be written.
+trace, a whole line per event; ``--viewer`` shows the run in MuJoCo's viewer; ``--record`` films it (its
+OpenGL backend chosen by ``secrun.cli.action`` before MuJoCo was imported). Exit 0 success, 1 the action
+failed (its diagnosis also one line on stderr), 2 bad input (the scene cannot serve it), a trace or video
+that cannot be written, or a viewer that cannot open.
 """
 
 from __future__ import annotations
@@ -26,16 +27,10 @@ from secrun.spec import load_scene_for
 
 if TYPE_CHECKING:
     from secrun.report.video import Recorder
-
-#: Options the parser knows (DESIGN.md §6) that this build does not run yet.
-_NOT_YET = {"viewer": "--viewer"}
+    from secrun.report.viewer import Viewer
 
 
 def run(args: argparse.Namespace) -> int:
-    missing = [flag for name, flag in _NOT_YET.items() if getattr(args, name, None) not in (None, False, [])]
-    if missing:
-        print(f"secrun: error: {', '.join(missing)} not available yet; run without it", file=sys.stderr)
-        return 2
     action = args.action_model
     # A misspelt fault is bad input, found before any physics.
     faults = build_faults(args.inject, args.machine)
@@ -44,6 +39,7 @@ def run(args: argparse.Namespace) -> int:
     # soft_wrap: live lines stay whole when piped to a log, whatever the terminal width.
     console = Console(highlight=False, soft_wrap=True)
     writers: list[TraceWriter | Recorder] = []
+    viewers: list[Viewer] = []
 
     def outputs(world: MujocoWorld) -> list[Hook]:
         if args.trace:
@@ -55,7 +51,11 @@ def run(args: argparse.Namespace) -> int:
             fps = args.fps or options.DEFAULT_FPS
             size = args.size or options.DEFAULT_SIZE
             writers.append(Recorder(world, args.record, args.machine, fps=fps, size=size))
-        return list(writers)
+        if args.viewer:
+            from secrun.report.viewer import Viewer
+
+            viewers.append(Viewer(world, args.machine))
+        return [*writers, *viewers]
 
     try:
         result = run_in_scene(
@@ -75,6 +75,8 @@ def run(args: argparse.Namespace) -> int:
         for writer in writers:
             writer.close()
     console.print(summary_table(result, action=str(args.action), scene=str(Path(args.scene))))
+    for viewer in viewers:
+        viewer.close()  # the window stays on the run's end until it is closed
     if result.outcome.success:
         return 0
     # A script that reads only stderr learns why, in one line.
