@@ -244,3 +244,19 @@ def test_a_shipped_action_runs_by_its_name_from_any_folder(
     monkeypatch.chdir(tmp_path)
     code, result, err = _batch(["poke", "--n", "1"], capsys)
     assert code == 0 and err == "" and result["summary"]["action"] == "poke"
+
+
+def test_a_picture_of_a_scene_that_randomises_no_pose_is_refused_before_the_batch(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    scene = (ACTIONS / "scenes" / "poke.yaml").read_text()
+    fixed = tmp_path / "poke_fixed.yaml"
+    fixed.write_text(scene[: scene.index("randomize:")])
+    png = tmp_path / "success.png"
+    assert main(["batch", POKE, "--scene", str(fixed), "--n", "1", "--png", str(png)]) == 2
+    err = capsys.readouterr().err
+    assert (
+        err
+        == f"secrun batch: error: --png {png}: the scene randomises no object's x or y: no range to draw\n"
+    )
+    assert not png.exists()

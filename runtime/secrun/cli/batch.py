@@ -101,13 +101,15 @@ def run(args: argparse.Namespace) -> int:
     if args.out and args.png and Path(args.out).resolve() == Path(args.png).resolve():
         return _usage("--out and --png name the same file")
     # Imported for a batch only, so that `secrun batch --help` never loads MuJoCo.
-    from secrun.report.batch import EpisodeWriter, batch_table, write_success_figure
+    from secrun.report.batch import EpisodeWriter, batch_table, pictured_role, write_success_figure
     from secrun.report.figures import checked_output
-    from secrun.sim.batch import make_engine, plan_batch, run_batch
+    from secrun.sim.batch import SUCCESS, make_engine, plan_batch, run_batch
     from secrun.spec import load_scene_file
 
     if args.png:
         checked_output(args.png)
+        if pictured_role(load_scene_file(scene)) is None:
+            return _usage(f"--png {args.png}: the scene randomises no object's x or y: no range to draw")
     tasks = plan_batch(
         action, scene, n=args.n, seed=args.seed, faults=args.inject, max_seed=options.SEED_RANGE[1]
     )
@@ -140,17 +142,17 @@ def run(args: argparse.Namespace) -> int:
     finally:
         if writer is not None:
             writer.close()
-    if args.png:
-        write_success_figure(batch, load_scene_file(scene), args.png)
     if args.json:
         print(json.dumps(batch.as_dict(), indent=2))
     else:
         # Piped into a log, the table keeps its columns rather than shrinking to 80 characters.
         Console(highlight=False, width=None if sys.stdout.isatty() else 120).print(batch_table(batch))
+    if args.png:
+        write_success_figure(batch, load_scene_file(scene), args.png)
     counts = batch.counts()
-    failed = len(batch.episodes) - counts["success"]
+    failed = len(batch.episodes) - counts[SUCCESS]
     if failed:
-        kinds = ", ".join(f"{kind} {count}" for kind, count in counts.items() if kind != "success")
+        kinds = ", ".join(f"{kind} {count}" for kind, count in counts.items() if kind != SUCCESS)
         print(
             f"secrun batch: {batch.summary()['action']} failed in {failed} of {len(batch.episodes)} "
             f"episodes ({kinds})",
