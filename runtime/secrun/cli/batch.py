@@ -38,7 +38,7 @@ from secrun.report.output import output_problem
 if TYPE_CHECKING:
     from secrun.sim.batch import Episode
 
-#: The engines (secrun.sim.batch.ENGINES), named here so that parsing the options loads no physics.
+#: The engines (secrun.sim.engines.ENGINES), named here so that parsing the options loads no physics.
 ENGINES = ("local", "dask")
 
 

@@ -1,7 +1,7 @@
 """What a batch of randomised episodes leaves (``secrun batch``): the JSONL of its episodes, written as each
 one finishes, its table, and a picture of success over the randomised pose range.
 
-The JSONL file has one line per episode (:meth:`secrun.sim.batch.Episode.as_dict`), in the order they
+The JSONL file has one line per episode (:meth:`secrun.sim.episode.Episode.as_dict`), in the order they
 finished, each whole (:class:`~secrun.report.jsonl.JsonLines`): a batch interrupted at any moment leaves
 a valid file of the episodes done.
 """

@@ -22,33 +22,42 @@ When a descriptor is new (τ_d of Algorithm 1; None, as an action file's d2..d4 
 | d3 trajectory | the cosine of the DMP weights (seed 000 eq. (5)) is at least :data:`SAME_TRAJECTORY` |
 | d4 wrench | forces within :data:`FORCE_DIFFERENCE` and torques within :data:`TORQUE_DIFFERENCE` |
 
-The files (docs/sec.md §5): ``index.json`` lists the models; each model is ``<name>.json``: its chain, the
-inputs it was learnt from, and per event every variant of each descriptor with the input it came from.
+The files (docs/sec.md §5), and the models they hold, are :mod:`secrun.sec.library_files`'s; their names
+are importable from here too.
 """
 
 from __future__ import annotations
 
-import json
 import re
-from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from secrun.exceptions import SecrunError
 from secrun.sec.chain import Sec
 from secrun.sec.derivative import Event
 from secrun.sec.encoder import Descriptors, Encoding
+from secrun.sec.library_files import (
+    DESCRIPTORS,
+    FORMAT,
+    INDEX,
+    VERSION,
+    LibraryError,
+    Model,
+    ModelEvent,
+    Variant,
+    event_record,
+    plain,
+    read_models,
+    write_index,
+    write_model,
+)
 from secrun.sec.pair import Pair
 from secrun.sec.similarity import TYPE_SIMILAR, RowMatch, similarity, similarity_matrix
-from secrun.sec.trajectory import SAME_TRAJECTORY, Trajectory
+from secrun.sec.trajectory import SAME_TRAJECTORY
 from secrun.spec import Role
 
-#: The memory's format, written into every file.
-FORMAT, VERSION = "secrun-library", 1
-INDEX = "index.json"
 #: τ_d for poses: relative positions closer than this are the same [m].
 POSE_DISTANCE = 0.02
 #: τ_d for poses: orientations closer than this angle are the same [rad] (15°).
@@ -57,57 +66,6 @@ POSE_ANGLE = 0.26
 FORCE_DIFFERENCE = 2.0
 #: τ_d for wrenches: torques closer than this are the same [N m].
 TORQUE_DIFFERENCE = 0.2
-#: The descriptors, by their names in the files: seed 000's d1..d4.
-DESCRIPTORS = ("objects", "pose", "trajectory", "wrench")
-
-
-class LibraryError(SecrunError):
-    """A library memory folder that cannot be read or written: a file that is not a model of this format,
-    an index that names a missing model. The message names the file."""
-
-
-@dataclass
-class Variant:
-    """One descriptor as an input gave it.
-
-    Attributes:
-        value: the descriptor: d1 ``{"roles": [..], "objects": [..] | None}``, d2 and d4 a list of six
-            numbers, d3 a :class:`Trajectory`.
-        source: the input it came from.
-    """
-
-    value: Any
-    source: str
-
-
-@dataclass
-class ModelEvent:
-    """An event of a model's chain and every variant of its descriptors that the memory holds."""
-
-    pair: Pair
-    column: int
-    transition: str
-    variants: dict[str, list[Variant]] = field(default_factory=lambda: {d: [] for d in DESCRIPTORS})
-
-
-@dataclass
-class Model:
-    """One action the memory knows: its chain E and the descriptors A, with every variant assimilated.
-
-    Attributes:
-        name: the model's name (the first action learnt into it), also its file's stem.
-        sec: the chain (a core: no dont_care, no static rows).
-        events: its events, column by column.
-        sources: every input learnt into it, in order.
-        extra: events of assimilated inputs the model's chain lacks (no row with that transition), with
-            their descriptors, kept so nothing observed is lost.
-    """
-
-    name: str
-    sec: Sec
-    events: list[ModelEvent]
-    sources: list[str]
-    extra: list[dict[str, Any]] = field(default_factory=list)
 
 
 @dataclass(frozen=True)
@@ -219,20 +177,7 @@ class Memory:
         """
         self.folder = Path(folder)
         self.type_similar = type_similar
-        self.models: list[Model] = []
-        if self.folder.exists() and not self.folder.is_dir():
-            raise LibraryError(f"{self.folder}: a file, not a library memory's folder")
-        index = self.folder / INDEX
-        if not index.is_file():
-            return
-        data = _read(index)
-        for entry in data.get("models", []):
-            path = self.folder / str(entry.get("file", ""))
-            data = _read(path)
-            try:
-                self.models.append(_model_from(data))
-            except (KeyError, TypeError, ValueError, SecrunError) as err:
-                raise LibraryError(f"{path}: not a model of the library memory ({err})") from err
+        self.models: list[Model] = read_models(self.folder)
 
     def learn(self, encoding: Encoding) -> Learned:
         """Adds one action by seed 000's Algorithm 1 and writes the files that changed (module docstring).
@@ -253,7 +198,7 @@ class Memory:
         model = self.models[best]
         added = self._assimilate(model, encoding, source, rows)
         model.sources.append(source)
-        files = (self._write_model(model), self._write_index())
+        files = (write_model(self.folder, model), write_index(self.folder, self.models, self.type_similar))
         return Learned(source, False, model.name, model.name, score, added, files, self.type_similar)
 
     def _accommodate(self, encoding: Encoding, source: str, best: str | None, score: float | None) -> Learned:
@@ -271,7 +216,7 @@ class Memory:
             events.append(event)
         model = Model(name, encoding.sec.named(name), events, [source])
         self.models.append(model)
-        files = (self._write_model(model), self._write_index())
+        files = (write_model(self.folder, model), write_index(self.folder, self.models, self.type_similar))
         return Learned(source, True, name, best, score, {}, files, self.type_similar)
 
     def _assimilate(self, model: Model, encoding: Encoding, source: str, rows: RowMatch) -> dict[str, int]:
@@ -286,8 +231,8 @@ class Memory:
             target = self._partner(model, event, partner.get(event.pair), columns.get(event.column - 1))
             values = _values(encoded.descriptors)
             if target is None:
-                extra = {k: _plain(v) for k, v in values.items() if v is not None}
-                record = _event_record(event.pair, event.column, _transition(event))
+                extra = {k: plain(v) for k, v in values.items() if v is not None}
+                record = event_record(event.pair, event.column, _transition(event))
                 model.extra.append({**record, "source": source, **extra})
                 continue
             for kind, value in values.items():
@@ -309,41 +254,6 @@ class Memory:
             return aligned[0]
         return min(same, key=lambda e: abs(e.column - event.column), default=None)
 
-    # -- files ------------------------------------------------------------------------------------------
-
-    def _write_model(self, model: Model) -> Path:
-        path = self.folder / f"{model.name}.json"
-        record = {
-            "format": FORMAT,
-            "version": VERSION,
-            "model": model.name,
-            "sources": model.sources,
-            "chain": {str(p): " ".join(r) for p, r in zip(model.sec.pairs, model.sec.rows, strict=True)},
-            "events": [
-                {
-                    **_event_record(e.pair, e.column, e.transition),
-                    **{k: [_variant_record(v) for v in vs] for k, vs in e.variants.items()},
-                }
-                for e in model.events
-            ],
-            "extra": model.extra,
-        }
-        _write(path, record)
-        return path
-
-    def _write_index(self) -> Path:
-        path = self.folder / INDEX
-        record = {
-            "format": FORMAT,
-            "version": VERSION,
-            "type_similar": self.type_similar,
-            "models": [
-                {"model": m.name, "file": f"{m.name}.json", "sources": m.sources} for m in self.models
-            ],
-        }
-        _write(path, record)
-        return path
-
 
 def _transition(event: Event) -> str:
     """``"NT"``: the event's values before and after."""
@@ -352,66 +262,6 @@ def _transition(event: Event) -> str:
 
 def _model_event(event: Event) -> ModelEvent:
     return ModelEvent(event.pair, event.column, _transition(event))
-
-
-def _event_record(pair: Pair, column: int, transition: str) -> dict[str, Any]:
-    """An event as the files write it: its row, its column counted from 1, its transition."""
-    return {"pair": str(pair), "column": column + 1, "transition": transition}
-
-
-def _variant_record(variant: Variant) -> dict[str, Any]:
-    return {"source": variant.source, "value": _plain(variant.value)}
-
-
-def _plain(value: Any) -> Any:
-    return value.as_dict() if isinstance(value, Trajectory) else value
-
-
-#: A list of plain values (numbers, short strings, null), which json.dumps(indent=2) spreads one per line.
-_SCALAR = r'(?:-?[\d.e+-]+|"[^"\n]*"|null|true|false)'
-_FLAT_LIST = re.compile(rf"\[\s+((?:{_SCALAR},\s+)*{_SCALAR})\s+\]")
-
-
-def _write(path: Path, record: Mapping[str, Any]) -> None:
-    text = json.dumps(record, indent=2)
-    text = _FLAT_LIST.sub(lambda m: "[" + re.sub(r",\s+", ", ", m.group(1)) + "]", text)
-    if not path.parent.is_dir() and not path.parent.parent.is_dir():
-        raise LibraryError(
-            f"{path.parent}: cannot make the library memory's folder: its folder does not exist"
-        )
-    try:
-        path.parent.mkdir(exist_ok=True)
-        path.write_text(text + "\n")
-    except OSError as err:
-        raise LibraryError(f"{path}: cannot write the library memory: {err.strerror or err}") from err
-
-
-def _read(path: Path) -> dict[str, Any]:
-    try:
-        data = json.loads(path.read_text())
-    except OSError as err:
-        raise LibraryError(f"{path}: cannot read the library memory: {err.strerror or err}") from err
-    except ValueError as err:
-        raise LibraryError(f"{path}: not a library memory file (not JSON: {err})") from err
-    if not isinstance(data, dict) or data.get("format") != FORMAT or data.get("version") != VERSION:
-        raise LibraryError(f"{path}: not a library memory file of format {FORMAT} version {VERSION}")
-    return data
-
-
-def _model_from(data: Mapping[str, Any]) -> Model:
-    name = str(data["model"])
-    sec = Sec.of(dict(data["chain"]), name=name)
-    events = []
-    for record in data["events"]:
-        model_event = ModelEvent(
-            Pair.parse(record["pair"]), int(record["column"]) - 1, str(record["transition"])
-        )
-        for kind in DESCRIPTORS:
-            for v in record.get(kind, []):
-                value = Trajectory.from_dict(v["value"]) if kind == "trajectory" else v["value"]
-                model_event.variants[kind].append(Variant(value, str(v["source"])))
-        events.append(model_event)
-    return Model(name, sec, events, list(data["sources"]), list(data.get("extra", [])))
 
 
 __all__ = (
