@@ -3,7 +3,8 @@
 Every finding is a located :class:`SpecError`; :func:`lint_action` returns them all, in file order: the
 errors, and the warnings of :mod:`secrun.spec.producible` (``severity="warning"``). :func:`lint_file` (and
 :func:`lint_text`, of text not read from disk) lints a scene file as a scene
-(:func:`secrun.spec.library.file_kind` tells them apart).
+(:func:`secrun.spec.library.file_kind` tells them apart). The SEC table's own checks are in
+:mod:`secrun.spec.sec_checks`.
 """
 
 from __future__ import annotations
@@ -13,12 +14,14 @@ from pathlib import Path
 
 from secrun.exceptions import SpecError, SpecErrors
 from secrun.spec.action import Action, state_index
+from secrun.spec.internal import internal_error
 from secrun.spec.library import file_kind
 from secrun.spec.positions import BUILTIN_POSITIONS, Anchor, Position
 from secrun.spec.primitives import CLOSED_SHAPES, Exert, Move, Shape, primitive_of
 from secrun.spec.producible import producible_warnings
 from secrun.spec.scene_lint import lint_scene
-from secrun.spec.source import Document, dotted, internal_error, load_file, load_text
+from secrun.spec.sec_checks import check_columns, check_rows, check_start, row_path
+from secrun.spec.source import Document, dotted, load_file, load_text
 from secrun.spec.targets import move_targets
 from secrun.spec.validate import problems_or_model
 from secrun.spec.vocabulary import (
@@ -30,10 +33,9 @@ from secrun.spec.vocabulary import (
     RelationValue,
     Role,
     Sensor,
-    pair_label,
 )
 
-N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
+A = RelationValue.A
 
 
 def lint_file(path: str | Path) -> list[SpecError]:
@@ -74,9 +76,9 @@ def lint_document(doc: Document) -> list[SpecError]:
 def lint_action(action: Action, doc: Document) -> list[SpecError]:
     """The semantic findings of a schema-valid action."""
     findings: list[SpecError] = []
-    findings += _check_rows(action, doc)
+    findings += check_rows(action, doc)
     if not findings:
-        chain = _check_columns(action, doc) + _check_start(action, doc)
+        chain = check_columns(action, doc) + check_start(action, doc)
         findings += chain + _check_states(action, doc)
         if not chain:
             # Whether the outputs can produce the chain is worth asking only of a chain that is right.
@@ -88,110 +90,6 @@ def lint_action(action: Action, doc: Document) -> list[SpecError]:
     findings += _check_primitives(action, doc)
     findings += _check_name(action, doc)
     return sorted(findings, key=lambda e: (e.line, e.col, e.code))
-
-
-def _row_path(row: int) -> tuple[str, str]:
-    return ("sec", PAIR_NAMES[row])
-
-
-def _check_rows(action: Action, doc: Document) -> list[SpecError]:
-    rows = action.sec.rows()
-    lengths = [len(r) for r in rows]
-    m = max(set(lengths), key=lengths.count)
-    out = []
-    for row, length in enumerate(lengths):
-        if length != m:
-            out.append(
-                doc.error(
-                    _row_path(row),
-                    "row-length",
-                    f"sec.{PAIR_NAMES[row]} has {length} columns; the other rows have {m}: "
-                    "every row needs one value per state",
-                )
-            )
-    if m < 2:
-        out.append(
-            doc.error(
-                ("sec",),
-                "too-few-columns",
-                f"the SEC has {m} column; an action needs at least 2 (a start and an end)",
-                key=True,
-            )
-        )
-    return out
-
-
-def _check_columns(action: Action, doc: Document) -> list[SpecError]:
-    rows = action.sec.rows()
-    types = [spec.type for spec in action.relations.rows()]
-    out = []
-    for row, (values, kind) in enumerate(zip(rows, types, strict=True)):
-        if kind is RelationType.CONSTANT and len(set(values)) > 1:
-            col = next(c for c in range(1, len(values)) if values[c] != values[0])
-            out.append(
-                doc.error(
-                    _row_path(row),
-                    "constant-changes",
-                    f"sec.{PAIR_NAMES[row]} is constant but changes from {values[0].value} to "
-                    f"{values[col].value} at S{col + 1}; make it variable or keep it "
-                    f"{values[0].value}",
-                )
-            )
-        if kind is RelationType.VARIABLE and len(set(values)) == 1:
-            out.append(
-                doc.error(
-                    ("relations", PAIR_NAMES[row]),
-                    "variable-never-changes",
-                    f"relations.{PAIR_NAMES[row]} is variable but its row stays "
-                    f"{values[0].value}; make it constant (or dont_care)",
-                )
-            )
-    watched = [r for r, kind in enumerate(types) if kind is not RelationType.DONT_CARE]
-    columns = action.sec.columns()
-    for c in range(1, len(columns)):
-        if all(columns[c][r] == columns[c - 1][r] for r in watched):
-            out.append(
-                doc.error(
-                    ("sec",),
-                    "no-change",
-                    f"column S{c + 1} equals S{c} on every watched (non-dont_care) row: the machine "
-                    "could never tell the two states apart; merge them or add the relation "
-                    "that changes",
-                    key=True,
-                )
-            )
-    return out
-
-
-def _check_start(action: Action, doc: Document) -> list[SpecError]:
-    """The first column must be a scene the robot can start from."""
-    first = action.sec.columns()[0]
-    out = []
-    for row in (0, 1, 2):
-        if first[row] is T:
-            out.append(
-                doc.error(
-                    _row_path(row),
-                    "cannot-start",
-                    f"{pair_label(row)} is T in S1, but the hand starts free at home: the "
-                    "first column must have the tool touching nothing",
-                )
-            )
-    for role in (Role.OBJ1, Role.OBJ2):
-        if not action.roles.used(role):
-            continue
-        rows = [r for r, pair in enumerate(PAIRS) if role in pair and Role.TOOL not in pair]
-        if all(first[r] is N for r in rows):
-            out.append(
-                doc.error(
-                    _row_path(rows[-1]),
-                    "cannot-start",
-                    f"in S1 {role.value} touches neither the place nor the other object "
-                    f"({', '.join(pair_label(r) for r in rows)} are N): it would float; "
-                    "an object must rest on something (T) or be hidden (A)",
-                )
-            )
-    return out
 
 
 def _check_roles(action: Action, doc: Document) -> list[SpecError]:
@@ -225,7 +123,7 @@ def _check_roles(action: Action, doc: Document) -> list[SpecError]:
             if any(v is not A for v in rows[row]):
                 out.append(
                     doc.error(
-                        _row_path(row),
+                        row_path(row),
                         "unused-role",
                         f"sec.{PAIR_NAMES[row]} involves the unused role {role.value}: an absent "
                         "object's relations are A in every column",

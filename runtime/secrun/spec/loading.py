@@ -11,9 +11,10 @@ from pathlib import Path
 
 from secrun.exceptions import SpecError, raise_all
 from secrun.spec.action import Action
+from secrun.spec.internal import internal_errors_located
 from secrun.spec.library import file_kind
 from secrun.spec.lint import lint_action
-from secrun.spec.source import Document, internal_errors_located, load_file
+from secrun.spec.source import Document, load_file
 from secrun.spec.validate import validate
 
 

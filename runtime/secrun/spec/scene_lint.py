@@ -16,9 +16,10 @@ from secrun.exceptions import SecrunError, SpecError, raise_all
 from secrun.paths import ACTIONS
 from secrun.spec.action import Action
 from secrun.spec.binding import check_binding
+from secrun.spec.internal import internal_errors_located
 from secrun.spec.scene import Scene
 from secrun.spec.scene_checks import check_scene
-from secrun.spec.source import Document, internal_errors_located, load_file
+from secrun.spec.source import Document, load_file
 from secrun.spec.validate import problems_or_model, validate
 
 

@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterator
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -19,7 +17,7 @@ from typing import Any
 import yaml
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
-from secrun.exceptions import SecrunError, SpecError
+from secrun.exceptions import SpecError
 
 #: A path into the document: mapping keys and sequence indices, as pydantic reports them.
 KeyPath = tuple[str | int, ...]
@@ -250,34 +248,6 @@ def load_file(path: str | Path) -> Document:
     except OSError as exc:
         raise SpecError(p, 1, 1, "unreadable", exc.strerror or str(exc)) from None
     return load_text(raw, p)
-
-
-def internal_error(path: str | Path, exc: Exception) -> SpecError:
-    """The located finding for an exception secrun did not mean to raise while checking ``path`` (a bug):
-    ``internal-error`` at 1:1 with the exception's one-line text, so that it reads as the file's finding.
-    Its ``__cause__`` is ``exc``, whose traceback says where the bug is."""
-    text = " ".join(str(exc).split("\n")[0].split())[:200] or "(no message)"
-    error = SpecError(
-        path,
-        1,
-        1,
-        "internal-error",
-        f"secrun failed while checking this file: {type(exc).__name__}: {text}; this is a bug in secrun, "
-        "please report it with the file",
-    )
-    error.__cause__ = exc
-    return error
-
-
-@contextmanager
-def internal_errors_located(path: str | Path) -> Iterator[None]:
-    """Raise any exception but a :class:`SecrunError` from the block as :func:`internal_error` of ``path``."""
-    try:
-        yield
-    except SecrunError:
-        raise
-    except Exception as exc:
-        raise internal_error(path, exc) from exc
 
 
 def _mark(node: Node) -> Mark:

@@ -13,20 +13,18 @@ from __future__ import annotations
 
 import math
 import re
-import types
 import typing
-from enum import Enum
 from typing import Any, TypeVar
 
-from pydantic import BaseModel, Tag, ValidationError
+from pydantic import BaseModel, ValidationError
 from pydantic.fields import FieldInfo
 from pydantic_core import ErrorDetails
 
 from secrun.exceptions import SpecError, SpecErrors
+from secrun.spec.loc import FIELD, MEMBER, Loc, keys_of, models_under, walk
 from secrun.spec.source import Document, KeyPath, dotted
 
 M = TypeVar("M", bound=BaseModel)
-Loc = tuple[str | int, ...]
 
 _TYPE_WORDS = {
     "float": "a number",
@@ -39,8 +37,6 @@ _TYPE_WORDS = {
     "model": "a mapping",
     "model_attributes": "a mapping",
 }
-#: How a segment of pydantic's loc was read by :func:`_walk`.
-FIELD, KEY, ITEM, MEMBER, LOST = "field", "key", "item", "member", "lost"
 
 
 def validate(doc: Document, model: type[M]) -> M:
@@ -88,7 +84,7 @@ def _best_members(model: type[BaseModel], errors: list[ErrorDetails]) -> list[Er
     best: dict[Loc, dict[str | int, tuple[int, int]]] = {}
     for err in errors:
         loc = tuple(err["loc"])
-        _, kinds = _walk(model, loc)
+        _, kinds = walk(model, loc)
         mine = []
         for i, kind in enumerate(kinds):
             if kind != MEMBER:
@@ -217,42 +213,32 @@ def _unknown_key(model: type[BaseModel], loc: Loc, present: list[bool], where: s
     the enclosing model's own keys beside it; when the key belongs to a model one of its keys holds
     (``{move: {height: 0.1}}``: a position's key), under which key it goes."""
     key = loc[-1]
-    target, kinds = _walk(model, loc[:-1])
-    known = _fields(target)
+    target, kinds = walk(model, loc[:-1])
+    known = keys_of(target)
     message = f"{where}: unknown key '{key}'"
     if known:
         message += f"; valid keys: {', '.join(known)}"
     implied = [i for i, k in enumerate(kinds) if k == FIELD and not present[i]]
     if implied:
         i = implied[-1]
-        owner, _ = _walk(model, loc[:i])
-        if key in _fields(owner):
+        owner, _ = walk(model, loc[:i])
+        if key in keys_of(owner):
             name = owner.__name__.lower()
             message += (
                 f" ('{key}' belongs to the {name} itself: written without `{loc[i]}:`, this whole mapping is "
                 f"read as its `{loc[i]}`, so give it as {{{loc[i]}: {{...}}, {key}: ...}})"
             )
             return message
-    holder = next(((name, inner) for name, inner in _field_models(target) if key in _fields(inner)), None)
+    holder = next(((name, inner) for name, inner in models_under(target) if key in keys_of(inner)), None)
     if holder is not None:
         message += f" ('{key}' is a key of the {holder[1].__name__.lower()}: it goes under `{holder[0]}:`)"
     return message
 
 
-def _field_models(tp: Any) -> list[tuple[str, type[BaseModel]]]:
-    """(key, model) for each key of a model whose value may be a model (a union member included)."""
-    out = []
-    for name, field in _fields_of(tp):
-        plain = _plain(field.annotation)
-        members = [m for m, _ in _members(plain) or [(plain, [])]]
-        out += [(name, m) for m in members if isinstance(m, type) and issubclass(m, BaseModel)]
-    return out
-
-
 def _allowed_range(model: type[BaseModel], loc: Loc) -> str | None:
     """``allowed 0.005 to 20``: both bounds of the number at ``loc``, from the model's field or item type
     (pydantic's message names only the bound that was crossed); None when the model does not say."""
-    parent, _ = _walk(model, loc[:-1])
+    parent, _ = walk(model, loc[:-1])
     seg = loc[-1]
     metadata: list[Any] = []
     if isinstance(parent, type) and issubclass(parent, BaseModel):
@@ -335,105 +321,3 @@ def _value_at(data: Any, path: KeyPath) -> Any:
         else:
             return None
     return data
-
-
-def _fields(tp: Any) -> list[str]:
-    """The keys a model accepts (empty when ``tp`` is no model)."""
-    return [name for name, _ in _fields_of(tp)]
-
-
-def _fields_of(tp: Any) -> list[tuple[str, FieldInfo]]:
-    if isinstance(tp, type) and issubclass(tp, BaseModel):
-        return [(f.alias or name, f) for name, f in tp.model_fields.items()]
-    return []
-
-
-def _walk(model: type[BaseModel], loc: Loc) -> tuple[Any, list[str]]:
-    """Follow pydantic's ``loc`` through the model's types.
-
-    Returns:
-        The type validated at the end of ``loc`` (None once it cannot tell), and how each segment was read:
-        a model's field, a mapping's key, a list's item, a union member's label, or lost.
-    """
-    tp: Any = model
-    kinds: list[str] = []
-    for seg in loc:
-        tp = _plain(tp)
-        members = _members(tp)
-        if members is not None:
-            tp = _member_named(members, seg) if isinstance(seg, str) else None
-            kinds.append(MEMBER if tp is not None else LOST)
-        elif isinstance(tp, type) and issubclass(tp, BaseModel):
-            field = next((f for n, f in tp.model_fields.items() if (f.alias or n) == seg), None)
-            tp = field.annotation if field is not None else None
-            kinds.append(FIELD if field is not None else LOST)
-        elif typing.get_origin(tp) is dict:
-            key, item = typing.get_args(tp)
-            tp = key if seg == "[key]" else item
-            kinds.append(KEY)
-        elif typing.get_origin(tp) in (list, tuple) and isinstance(seg, int):
-            args = [a for a in typing.get_args(tp) if a is not Ellipsis]
-            tp = args[seg] if len(args) > 1 and seg < len(args) else args[0] if args else None
-            kinds.append(ITEM)
-        else:
-            tp = None
-            kinds.append(LOST)
-    return _plain(tp), kinds
-
-
-def _plain(tp: Any) -> Any:
-    """``tp`` without Annotated, and an optional ``X | None`` as ``X`` (pydantic labels neither in a loc)."""
-    while True:
-        if typing.get_origin(tp) is typing.Annotated:
-            tp = typing.get_args(tp)[0]
-            continue
-        members = _union_args(tp)
-        real = [m for m in members if m is not type(None)]
-        if members and len(real) == 1:
-            tp = real[0]
-            continue
-        return tp
-
-
-def _union_args(tp: Any) -> tuple[Any, ...]:
-    if typing.get_origin(tp) is typing.Union or isinstance(tp, types.UnionType):
-        return typing.get_args(tp)
-    return ()
-
-
-def _members(tp: Any) -> list[tuple[Any, list[str]]] | None:
-    """A union's members (each without Annotated) with the names a loc may label it by; None: no union."""
-    args = _union_args(tp)
-    if not args:
-        return None
-    out = []
-    for arg in args:
-        names = []
-        while typing.get_origin(arg) is typing.Annotated:
-            base, *meta = typing.get_args(arg)
-            names += [m.tag for m in meta if isinstance(m, Tag)]
-            arg = base
-        origin = typing.get_origin(arg)
-        if isinstance(arg, type):
-            names.append(arg.__name__)
-        elif origin is not None:
-            names.append(getattr(origin, "__name__", str(origin)))
-        out.append((arg, names))
-    return out
-
-
-def _member_named(members: list[tuple[Any, list[str]]], label: str) -> Any:
-    """The member a loc label names: by tag or type name (``str``, ``move``), a generic by its origin
-    (``tuple[...]``), or a model or enum named inside a validator's label (``function-after[.., Position]``).
-    """
-    for member, names in members:
-        if label in names:
-            return member
-    for member, names in members:
-        if any(label.startswith(f"{name}[") for name in names):
-            return member
-    for member, names in members:
-        named = isinstance(member, type) and issubclass(member, BaseModel | Enum)
-        if named and any(re.search(rf"\b{re.escape(n)}\b", label) for n in names):
-            return member
-    return None
