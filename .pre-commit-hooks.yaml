@@ -6,10 +6,9 @@
 #         - id: secrun-lint
 - id: secrun-lint
   name: secrun lint
-  description: Check secrun action files (YAML, schema, the semantic lint of their SECs) and their scenes.
+  description: Check secrun action files (YAML, schema, the semantic lint of their SECs), their scenes and tasks.
   entry: secrun lint
   language: python
   files: ^actions/.*\.ya?ml$
-  # Scenes (actions/scenes/) are linted as scenes, against their action; tasks have no lint yet.
-  exclude: ^actions/tasks/
+  # Scenes (actions/scenes/) are linted as scenes, against their action; tasks (actions/tasks/) as tasks.
   types: [yaml]

@@ -35,13 +35,13 @@ def lint(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
 
 
 def test_the_library_lints_clean() -> None:
-    """Actions and their scenes, with no error and no warning (a warning is a fault to fix in the action)."""
+    """Actions, their scenes and the tasks, with no error and no warning (a warning is a fault to fix)."""
     result = lint("--strict", str(ACTIONS))
     assert result.returncode == 0, result.stdout + result.stderr
     assert result.stdout == ""
     assert "0 finding(s)" in result.stderr and "warning" not in result.stderr
-    actions, scenes = len(list(ACTIONS.glob("*.yaml"))), len(list((ACTIONS / "scenes").glob("*.yaml")))
-    assert f"{actions + scenes} file(s) checked" in result.stderr
+    files = [len(list(folder.glob("*.yaml"))) for folder in (ACTIONS, ACTIONS / "scenes", ACTIONS / "tasks")]
+    assert f"{sum(files)} file(s) checked" in result.stderr
 
 
 def test_invalid_fixtures_give_one_located_line_per_fault() -> None:
@@ -117,7 +117,7 @@ def test_billion_laughs_is_rejected_fast() -> None:
     assert elapsed < 10.0, f"took {elapsed:.3f} s"
 
 
-def test_folders_lint_scenes_as_scenes_and_skip_tasks(tmp_path: Path) -> None:
+def test_folders_lint_scenes_as_scenes_and_tasks_as_tasks(tmp_path: Path) -> None:
     shutil.copy(ACTIONS / "put_on.yaml", tmp_path)
     for sub in ("scenes", "tasks"):
         (tmp_path / sub).mkdir()
@@ -135,16 +135,19 @@ def test_folders_lint_scenes_as_scenes_and_skip_tasks(tmp_path: Path) -> None:
     result = lint(str(tmp_path))
     assert result.returncode == 1
     found = [LOCATED.match(line) for line in result.stdout.splitlines()]
-    assert [(Path(m["path"]).name, m["code"]) for m in found if m] == [
-        ("error_bad_row.yaml", "bad-row"),
-        ("broken.yaml", "unknown-key"),  # read with the scene model: its keys are listed
-        ("put_on.yaml", "unbound-role"),  # and checked against put_on beside the scenes folder
+    assert [(Path(m["path"]).parent.name, Path(m["path"]).name, m["code"]) for m in found if m] == [
+        ("more", "error_bad_row.yaml", "bad-row"),
+        ("scenes", "broken.yaml", "unknown-key"),  # read with the scene model: its keys are listed
+        ("scenes", "put_on.yaml", "unbound-role"),  # and checked against put_on beside the scenes folder
+        *[("tasks", "broken.yaml", "missing-key")] * 3,  # read with the task model: name, scene, steps
+        *[("tasks", "broken.yaml", "unknown-key")] * 3,
     ]
     assert "valid keys: action, description, objects" in result.stdout
-    assert "4 file(s) checked" in result.stderr
+    assert "valid keys: name, description, scene, steps" in result.stdout
+    assert "5 file(s) checked" in result.stderr
 
 
-def test_pre_commit_hook_lints_the_actions_and_scenes_and_skips_tasks() -> None:
+def test_pre_commit_hook_lints_the_actions_scenes_and_tasks() -> None:
     import yaml
 
     (hook,) = [
@@ -156,7 +159,7 @@ def test_pre_commit_hook_lints_the_actions_and_scenes_and_skips_tasks() -> None:
         return bool(re.search(hook["files"], path)) and not re.search(hook.get("exclude", "^$"), path)
 
     assert selected("actions/put_on.yaml") and selected("actions/more/x.yml")
-    assert selected("actions/scenes/put_on.yaml") and not selected("actions/tasks/breakfast.yaml")
+    assert selected("actions/scenes/put_on.yaml") and selected("actions/tasks/breakfast.yaml")
     assert not selected("tests/data/invalid/error_bad_row.yaml")
     # pre-commit passes the selected files as arguments to the entry.
     files = [

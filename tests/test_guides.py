@@ -19,7 +19,7 @@ from secrun.paths import ACTIONS, ROOT
 from secrun.sim.robot import WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
 
 PACKAGE = ROOT / "runtime" / "secrun"
-GUIDES = (ACTIONS / "README.md", ACTIONS / "scenes" / "README.md")
+GUIDES = (ACTIONS / "README.md", ACTIONS / "scenes" / "README.md", ACTIONS / "tasks" / "README.md")
 #: Calls that take a finding code, and the position of the code among their arguments.
 CODE_ARGUMENT = {"error": 1, "_fail": 1, "_warning": 2, "SpecError": 3}
 CODE = re.compile(r"^[a-z]+(-[a-z]+)*$")

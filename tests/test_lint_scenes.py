@@ -39,10 +39,11 @@ def test_every_shipped_scene_lints_clean_as_a_scene(path: Path) -> None:
     assert lint_file(path) == []
 
 
-def test_a_folder_lint_covers_the_actions_and_their_scenes() -> None:
+def test_a_folder_lint_covers_the_actions_their_scenes_and_tasks() -> None:
     files, missing = lint_targets([ACTIONS])
     assert missing == []
-    assert set(SCENE_FILES) | set(ACTIONS.glob("*.yaml")) == {p.resolve() for p in files}
+    tasks = set((ACTIONS / "tasks").glob("*.yaml"))
+    assert set(SCENE_FILES) | set(ACTIONS.glob("*.yaml")) | tasks == {p.resolve() for p in files}
 
 
 @pytest.mark.parametrize(

@@ -36,13 +36,23 @@ class MujocoWorld:
         ctx: what the primitives see. start_time: sim time when the machine took over (after settling).
     """
 
-    def __init__(self, built: BuiltScene, *, seed: int = 0, settle_time: float = 0.5) -> None:
+    def __init__(
+        self,
+        built: BuiltScene,
+        *,
+        seed: int = 0,
+        settle_time: float = 0.5,
+        controller: Controller | None = None,
+    ) -> None:
         """Settles the scene (it must come to rest at home) and prepares sensing and the primitives.
 
         Args:
             built: from :func:`secrun.sim.scene.build_scene`, with the action it serves.
             seed: seeds the primitives' random generator (noise, fault injection).
             settle_time: simulated time to let the scene come to rest before the machine starts [s].
+            controller: the controller of a world that is already running (a task's next step): the scene
+                is then neither settled nor checked against the first column; the run's precondition
+                check says whether the step can start where the previous one left the world.
 
         Raises:
             SpecError: located in the scene file (a :class:`SceneError` for a scene built in code): the
@@ -54,13 +64,17 @@ class MujocoWorld:
             raise SceneError("MujocoWorld needs a scene built for an action (build_scene(scene, action))")
         self.built = built
         self.model, self.data = built.model, built.data
-        self.controller: Controller = settle(built, duration=settle_time)
+        running = controller is not None
+        self.controller: Controller = (
+            controller if controller is not None else settle(built, duration=settle_time)
+        )
         self._warnings = self.data.warning.number  # a live view of MuJoCo's warning counters
         self.start_time = float(self.data.time)
         self.sensing = Sensing(built)
-        # A scene whose first column does not hold cannot serve the action: say so before the run, located
-        # in the scene file, rather than as the run's precondition failure.
-        check_first_column(built, self.sensing)
+        if not running:
+            # A scene whose first column does not hold cannot serve the action: say so before the run,
+            # located in the scene file, rather than as the run's precondition failure.
+            check_first_column(built, self.sensing)
         self.ctx = PrimitiveContext.for_scene(
             built, self.controller, built.action, np.random.default_rng(seed)
         )

@@ -1,4 +1,4 @@
-"""The spec layer: the models of action and scene files, their loading, lint and schemas.
+"""The spec layer: the models of action, scene and task files, their loading, lint and schemas.
 
 Imports no other secrun layer and nothing of MuJoCo, Pinocchio or mink.
 """
@@ -40,6 +40,8 @@ from secrun.spec.scene import (
 from secrun.spec.scene_checks import check_scene
 from secrun.spec.scene_lint import lint_scene, load_scene_for
 from secrun.spec.source import Document, load_file, load_text
+from secrun.spec.task import Step, Task, load_task_file
+from secrun.spec.task_lint import lint_task
 from secrun.spec.validate import validate
 from secrun.spec.vocabulary import (
     PAIR_NAMES,
@@ -90,6 +92,8 @@ __all__ = (
     "Sec",
     "Sensor",
     "Shape",
+    "Step",
+    "Task",
     "Transit",
     "Thresholds",
     "Timing",
@@ -102,11 +106,13 @@ __all__ = (
     "lint_document",
     "lint_file",
     "lint_scene",
+    "lint_task",
     "lint_text",
     "load_action",
     "load_file",
     "load_scene_file",
     "load_scene_for",
+    "load_task_file",
     "load_text",
     "pair_label",
     "primitive_of",

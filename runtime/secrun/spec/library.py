@@ -1,8 +1,8 @@
 """The files of an action library: which files under a folder are action files, which are scenes.
 
 An action library is a folder of action files; its ``scenes/`` sub-folder holds the scenes they run in
-and ``tasks/`` the chained tasks. ``secrun lint actions/`` checks the actions and the scenes, each with its
-own model (:func:`lint_targets`, :func:`file_kind`); tasks are left out. ``secrun inject actions/`` takes
+and ``tasks/`` the chained tasks. ``secrun lint actions/`` checks the actions, the scenes and the tasks,
+each with its own model (:func:`lint_targets`, :func:`file_kind`). ``secrun inject actions/`` takes
 the actions only (:func:`action_files`). ``secrun init DIR`` copies the shipped library out for editing
 (:func:`copy_library`).
 """
@@ -19,26 +19,29 @@ from secrun.paths import ACTIONS, SCHEMAS
 
 #: What counts as an action or scene file in a folder.
 ACTION_SUFFIXES = (".yaml", ".yml")
-#: The sub-folder of an action library that holds its scenes.
-SCENES_FOLDER = "scenes"
+#: The sub-folders of an action library that hold its scenes and its tasks.
+SCENES_FOLDER, TASKS_FOLDER = "scenes", "tasks"
 #: Sub-folders of an action library that hold other kinds of files than actions.
-NOT_ACTIONS = frozenset({SCENES_FOLDER, "tasks"})
-#: Sub-folders a folder lint leaves out: no model checks their files yet.
-NOT_LINTED = frozenset({"tasks"})
+NOT_ACTIONS = frozenset({SCENES_FOLDER, TASKS_FOLDER})
+#: Sub-folders a folder lint leaves out (every kind of file has its model now).
+NOT_LINTED: frozenset[str] = frozenset()
 
-FileKind = Literal["action", "scene"]
+FileKind = Literal["action", "scene", "task"]
 
 
 def file_kind(path: str | Path, data: Any = None) -> FileKind:
-    """Whether a file is a scene or an action.
+    """Whether a file is a task, a scene or an action.
 
-    A scene is a file in a ``scenes/`` folder, or one whose top-level mapping has ``objects:`` and no
-    ``sec:`` (so a scene kept elsewhere is linted as one too); everything else is read as an action.
+    A task is a file in a ``tasks/`` folder, or one whose top-level mapping has ``steps:``; a scene is a
+    file in a ``scenes/`` folder, or one whose top-level mapping has ``objects:`` and no ``sec:`` (so a
+    scene kept elsewhere is linted as one too); everything else is read as an action.
 
     Args:
         path: where the file is.
         data: its loaded top-level mapping (None when it could not be loaded: then the folder decides).
     """
+    if Path(path).parent.name == TASKS_FOLDER or isinstance(data, dict) and "steps" in data:
+        return "task"
     if Path(path).parent.name == SCENES_FOLDER:
         return "scene"
     if isinstance(data, dict) and "objects" in data and "sec" not in data:
@@ -53,8 +56,8 @@ def action_files(paths: Iterable[str | Path]) -> tuple[list[Path], list[str]]:
 
 
 def lint_targets(paths: Iterable[str | Path]) -> tuple[list[Path], list[str]]:
-    """The files ``secrun lint`` checks: files as given, folders searched recursively for action and scene
-    files (skipping :data:`NOT_LINTED` sub-folders), in order; and the paths that do not exist."""
+    """The files ``secrun lint`` checks: files as given, folders searched recursively for action, scene
+    and task files (skipping :data:`NOT_LINTED` sub-folders), in order; and the paths that do not exist."""
     return _files(paths, NOT_LINTED)
 
 

@@ -2,7 +2,7 @@
 
 Every finding is a located :class:`SpecError`; :func:`lint_action` returns them all, in file order: the
 errors, and the warnings of :mod:`secrun.spec.producible` (``severity="warning"``). :func:`lint_file` (and
-:func:`lint_text`, of text not read from disk) lints a scene file as a scene
+:func:`lint_text`, of text not read from disk) lints a scene file as a scene and a task file as a task
 (:func:`secrun.spec.library.file_kind` tells them apart). The SEC table's own checks are in
 :mod:`secrun.spec.sec_checks`.
 """
@@ -56,7 +56,13 @@ def lint_text(text: str | bytes, path: str | Path) -> list[SpecError]:
 def _findings(path: str | Path, load: Callable[[], Document]) -> list[SpecError]:
     try:
         doc = load()
-        return lint_scene(doc) if file_kind(path, doc.data) == "scene" else lint_document(doc)
+        kind = file_kind(path, doc.data)
+        if kind == "task":
+            # Imported here: the task lint loads actions through the loading module, which imports this one.
+            from secrun.spec.task_lint import lint_task
+
+            return lint_task(doc)
+        return lint_scene(doc) if kind == "scene" else lint_document(doc)
     except SpecErrors as exc:
         return list(exc.errors)
     except SpecError as exc:

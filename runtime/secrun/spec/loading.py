@@ -45,6 +45,13 @@ def check_action_file(path: str | Path) -> CheckedAction:
 
 def _checked(path: str | Path) -> CheckedAction:
     doc = load_file(path)
+    if file_kind(path, doc.data) == "task":
+        raise doc.error(
+            (),
+            "not-an-action",
+            f"{doc.path} is a task file (a file in tasks/, or one with steps:), not an action: run it with "
+            f"`secrun task {doc.path}`",
+        )
     if file_kind(path, doc.data) == "scene":
         raise doc.error(
             (),

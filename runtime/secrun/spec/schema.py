@@ -10,9 +10,14 @@ from pydantic import BaseModel
 
 from secrun.spec.action import Action
 from secrun.spec.scene import Scene
+from secrun.spec.task import Task
 
 #: Each schema file and the model it is generated from.
-SCHEMAS: dict[str, type[BaseModel]] = {"action.schema.json": Action, "scene.schema.json": Scene}
+SCHEMAS: dict[str, type[BaseModel]] = {
+    "action.schema.json": Action,
+    "scene.schema.json": Scene,
+    "task.schema.json": Task,
+}
 
 
 def register(filename: str, model: type[BaseModel]) -> None:

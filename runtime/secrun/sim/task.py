@@ -1,0 +1,176 @@
+"""Run a task: its steps one after another in one MuJoCo world, the roles bound anew for each step.
+
+The world (:mod:`secrun.sim.task_scene`) is built once and settled once; then each step's machine runs in
+a :class:`~secrun.sim.world.MujocoWorld` over that step's view of it, with the controller of the step
+before: the objects stay where the previous step left them and the arm goes on from where it is. A step
+that fails ends the task; the later steps do not run. This is the whole of ``secrun task`` below the
+command line.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from secrun.fsm import Hook, Machine, Outcome, compile_action, execute
+from secrun.sim.task_scene import TaskWorld, build_task_world, settle_task_world, step_view
+from secrun.sim.world import MujocoWorld
+from secrun.spec import Action, load_action
+from secrun.spec.task import Task, load_task_file
+from secrun.spec.task_lint import action_path
+
+#: Called as each step is about to run, with its index, its world and its machine; returns the hooks that
+#: watch it (a live view, the task's trace).
+StepHooks = Callable[[int, MujocoWorld, Machine], Sequence[Hook]]
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """One step that ran.
+
+    Attributes:
+        index: the step's 0-based index in the task. action: the action's name.
+        bindings: role -> object name, for the roles the action uses.
+        outcome: the executor's outcome (its times are since the step began).
+        start, end: sim time of the step's start and end since the task's first step began [s].
+        wall_time: wall-clock seconds of the step's execution [s].
+        world: the step's world (its sensing and primitives), for inspection after the run.
+    """
+
+    index: int
+    action: str
+    bindings: dict[str, str]
+    outcome: Outcome
+    start: float
+    end: float
+    wall_time: float
+    world: MujocoWorld
+
+    @property
+    def success(self) -> bool:
+        return self.outcome.success
+
+
+@dataclass(frozen=True)
+class TaskResult:
+    """A finished task.
+
+    Attributes:
+        task: the task's model. seed: the seed that drew the scene's variant, or None (nominal).
+        steps: the steps that ran, in order (they stop at the first that failed).
+        world: the task's one world. setup_time: wall seconds to build and settle it [s].
+    """
+
+    task: Task
+    seed: int | None
+    steps: tuple[StepResult, ...]
+    world: TaskWorld
+    setup_time: float
+
+    @property
+    def success(self) -> bool:
+        """Every step ran and succeeded."""
+        return len(self.steps) == len(self.task.steps) and all(s.success for s in self.steps)
+
+    @property
+    def failed(self) -> StepResult | None:
+        """The step that failed, or None."""
+        return next((s for s in self.steps if not s.success), None)
+
+    @property
+    def sim_time(self) -> float:
+        """Sim time from the first step's start to the last one's end [s]."""
+        return self.steps[-1].end if self.steps else 0.0
+
+    @property
+    def boundaries(self) -> list[tuple[float, float]]:
+        """Each step's (start, end) in sim time since the task began [s]: the ground truth of a parse."""
+        return [(s.start, s.end) for s in self.steps]
+
+
+def step_actions_of(task: Task) -> list[Action]:
+    """The action of every step, loaded and linted (a step names a shipped action or a file)."""
+    where = task.source.path if task.source is not None else "."
+    return [load_action(action_path(step.action, where)) for step in task.steps]
+
+
+def run_task(
+    task: Task,
+    *,
+    seed: int | None = None,
+    actions: Sequence[Action] | None = None,
+    on_step: StepHooks | None = None,
+    max_time: float | None = None,
+) -> TaskResult:
+    """Build the task's world (the variant ``seed`` draws, or the nominal one), settle it, and run its steps
+    in order; a step that fails ends the task (a failure is a value, not an exception).
+
+    Example::
+
+        from secrun.spec.task import load_task_file
+        from secrun.sim.task import run_task
+
+        result = run_task(load_task_file("actions/tasks/tidy_up.yaml"), seed=3)
+        result.success                       # every step succeeded
+        result.boundaries                    # [(0.0, 8.4), (8.4, 17.1), ...] sim seconds, one per step
+        [s.action for s in result.steps]     # ['put_on', 'take_down', ...]
+
+    Args:
+        task: the loaded task (:func:`secrun.spec.task.load_task_file`; lint it first with
+            :func:`secrun.spec.task_lint.lint_task` to find a chain that cannot follow on).
+        seed: draws the scene's randomised variant and seeds each step's run; None runs the nominal scene.
+        actions: the action of each step (default: loaded from the steps' names).
+        on_step: called before each step runs; the hooks it returns watch that step.
+        max_time: longest sim time of one step [s] (default: the per-state timeouts only).
+
+    Returns:
+        The steps that ran, each with its outcome and its start and end in sim time since the task began
+        (the first step starts at 0, once the world has settled).
+
+    Raises:
+        SpecError: the task cannot be built, does not come to rest, or a step's object is out of reach
+            (located in the task file).
+    """
+    actions = list(actions) if actions is not None else step_actions_of(task)
+    machines = [compile_action(a) for a in actions]
+    began = time.perf_counter()
+    world = build_task_world(task, np.random.default_rng(seed) if seed is not None else None)
+    controller = settle_task_world(world)
+    setup = time.perf_counter() - began
+    origin = float(world.data.time)
+    steps: list[StepResult] = []
+    for index, (action, machine) in enumerate(zip(actions, machines, strict=True)):
+        view = step_view(world, index, action)
+        step_world = MujocoWorld(view, seed=(0 if seed is None else seed) + index, controller=controller)
+        hooks = on_step(index, step_world, machine) if on_step is not None else ()
+        start = float(world.data.time) - origin
+        ran = time.perf_counter()
+        outcome = execute(machine, step_world, hooks=hooks, max_time=max_time)
+        bindings = {role.value: obj.name for role, obj in view.objects.items()}
+        steps.append(
+            StepResult(
+                index,
+                action.name,
+                bindings,
+                outcome,
+                start,
+                float(world.data.time) - origin,
+                time.perf_counter() - ran,
+                step_world,
+            )
+        )
+        if not outcome.success:
+            break
+    return TaskResult(task, seed, tuple(steps), world, setup)
+
+
+def run_task_file(path: str | Path, **kwargs: object) -> TaskResult:
+    """:func:`run_task` of a task file, loaded with its checks."""
+    return run_task(load_task_file(path), **kwargs)  # type: ignore[arg-type]
+
+
+__all__ = ("StepHooks", "StepResult", "TaskResult", "run_task", "run_task_file", "step_actions_of")

@@ -1,0 +1,332 @@
+"""The one MuJoCo world of a task: every object of the task built once, settled once, and a view of it per
+step in which the step's roles are bound to the task's objects.
+
+The world is built like a scene (:mod:`secrun.sim.scene`, the same bodies of :mod:`secrun.sim.bodies`), but
+its objects are keyed by name, and it has a MuJoCo contact sensor for *every* pair of task objects (hand and
+table included) and for each pad with every object, keyed by names: whatever roles a step binds, the
+sensors it needs are there. :func:`step_view` is a :class:`~secrun.sim.scene.BuiltScene` over the same
+model and data with the step's objects, contact sensors, goal and action re-keyed by role, so
+:class:`~secrun.sim.sensing.Sensing` and :class:`~secrun.sim.primitives.PrimitiveContext` read it as they
+read a scene built for one action. Nothing is rebuilt or reset between steps.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from itertools import combinations
+
+import mujoco
+import numpy as np
+
+from secrun.exceptions import SecrunError
+from secrun.sim.bodies import (
+    CONTACT_SENSOR,
+    TABLE_BODY,
+    add_camera,
+    add_content,
+    add_object,
+    place_robot,
+    prepare_table,
+    scene_object,
+)
+from secrun.sim.controller import Controller
+from secrun.sim.fixtures import Fixtures, add_fixtures
+from secrun.sim.ik import IK
+from secrun.sim.layout import COVER_CLEARANCE, Placement, fits_inside, half_extents, scaled
+from secrun.sim.objects import SceneObject
+from secrun.sim.robot import HOME_KEY, TABLE_TOP_Z, Robot, scene_spec
+from secrun.sim.scene import BuiltScene
+from secrun.sim.scene_checks import check_reach
+from secrun.spec import Action, Role
+from secrun.spec.scene import OPEN_SHAPES, ObjectShape, ObjectSpec, Variation
+from secrun.spec.task import HAND, Task, step_scene, world_scene
+
+#: The pads' names as contact sensors' first side.
+PADS = ("left_pad", "right_pad")
+
+
+@dataclass
+class TaskWorld:
+    """A task's one MuJoCo world.
+
+    Attributes:
+        task: the task file's model. spec, model, data: the MjSpec, MuJoCo model and state.
+        robot: the robot bound to ``model``. ik: IK on the arm-only model. camera: the hidden-deciding camera.
+        objects: every task object by name, the hand and the table first (each SceneObject's ``role`` is
+            meaningless here; :func:`step_view` gives it its step's).
+        specs: every object's scene-file model by name. placements: each placed object's drawn pose.
+        contact_sensors: ``data.sensordata`` index of the contact sensor "first touches second", keyed by
+            ``(first, second)`` names (``first`` also ``left_pad`` / ``right_pad``), task order.
+        fixtures: the inactive pins and locks faults switch on.
+        randomised: the world is a seed's variant.
+    """
+
+    task: Task
+    spec: mujoco.MjSpec
+    model: mujoco.MjModel
+    data: mujoco.MjData
+    robot: Robot
+    ik: IK
+    camera: int
+    objects: dict[str, SceneObject]
+    specs: dict[str, ObjectSpec]
+    placements: dict[str, Placement] = field(default_factory=dict)
+    contact_sensors: dict[tuple[str, str], int] = field(default_factory=dict)
+    fixtures: Fixtures | None = None
+    randomised: bool = False
+
+
+def build_task_world(task: Task, rng: np.random.Generator | None = None) -> TaskWorld:
+    """Compile every object of ``task`` into the robot's scene (randomised when ``rng`` is given).
+
+    Raises:
+        SpecError: located in the task file: an object named like a part of the robot scene, a cover too
+            small for what it covers, MuJoCo refusing a value.
+    """
+    names = task.names()
+    specs = {name: task.object_spec(name) for name in names}
+    placements = _draw(task, specs, rng)
+    sizes = {name: scaled(s, placements.get(name)) for name, s in specs.items()}
+    spec = scene_spec()
+    _check_names(task, spec)
+    scene = world_scene(task)
+    place_robot(spec, scene)
+    table = prepare_table(spec)
+    rests = _rest_heights(task, specs, sizes, placements)
+    try:
+        for name, obj in specs.items():
+            if name in placements:
+                add_object(spec, obj, sizes[name], placements[name], rests[name])
+        for name, entry in task.scene.objects.items():
+            if entry.shape is ObjectShape.CONTENT:
+                add_content(spec, specs[name], specs[entry.inside], sizes[entry.inside])
+        camera = add_camera(spec, scene)
+        sensed = _sensed(specs)
+        for first, second, *sides in _contact_sides(sensed):
+            sensor = spec.add_sensor(
+                name=CONTACT_SENSOR.format(first=first, second=second), type=mujoco.mjtSensor.mjSENS_CONTACT
+            )
+            sensor.objtype, sensor.objname, sensor.reftype, sensor.refname = sides
+            sensor.intprm = [1, 0, 1]  # data = found, no reduction, one slot
+        add_fixtures(spec, [n for n in placements if not specs[n].fixed])
+        model = spec.compile()
+    except ValueError as err:
+        if isinstance(err, SecrunError):
+            raise
+        raise task.error(("scene", "objects"), "cannot-build", f"MuJoCo refuses the scene: {err}") from err
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, HOME_KEY))
+    robot = Robot(model)
+    objects = {name: scene_object(model, Role.OBJ1, s, sizes[name], table) for name, s in specs.items()}
+    sensors = {
+        (first, second): int(
+            model.sensor_adr[model.sensor(CONTACT_SENSOR.format(first=first, second=second)).id]
+        )
+        for first, second, *_ in _contact_sides(sensed)
+    }
+    mujoco.mj_forward(model, data)
+    return TaskWorld(
+        task,
+        spec,
+        model,
+        data,
+        robot,
+        IK(robot),
+        mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera),
+        objects,
+        specs,
+        placements,
+        sensors,
+        Fixtures.of(model, data),
+        rng is not None,
+    )
+
+
+def settle_task_world(world: TaskWorld, duration: float = 0.5) -> Controller:
+    """Let the world come to rest at ``home``, the gripper open, and check that it did.
+
+    Raises:
+        SpecError: located at the task file's object: MuJoCo warned (``mujoco-warning``), or an object
+            still moves (``unstable-object``).
+    """
+    controller = Controller(world.robot, world.data)
+    controller.set_reference(world.robot.home, label="settle")
+    controller.set_gripper(world.robot.opening(world.data))
+    controller.run(duration)
+    if any(stat.number for stat in world.data.warning):
+        raise world.task.error(
+            ("scene", "objects"),
+            "mujoco-warning",
+            "MuJoCo warned while the scene settled: check that no object overlaps another or the robot",
+        )
+    velocity = np.zeros(6)
+    for name, obj in world.objects.items():
+        if name not in world.placements:
+            continue
+        mujoco.mj_objectVelocity(world.model, world.data, mujoco.mjtObj.mjOBJ_BODY, obj.body, velocity, 0)
+        speed = float(np.linalg.norm(velocity[3:]))
+        if speed > 0.01:
+            raise world.task.error(
+                ("scene", "objects", name),
+                "unstable-object",
+                f"objects.{name}: still moves at {speed:.3f} m/s after settling for {duration} s: it does "
+                "not come to rest where the task puts it; check its pose, size and mass",
+            )
+    return controller
+
+
+def step_view(world: TaskWorld, index: int, action: Action) -> BuiltScene:
+    """The world as step ``index`` sees it: its roles bound to the task's objects, the step's goal and
+    action, the contact sensors of its role pairs; the same model and data (nothing is copied).
+
+    Raises:
+        SpecError: located at the step: a bound object or the step's goal is out of reach.
+    """
+    step = world.task.steps[index]
+    bound = {role: name for role, name in step.roles().items() if action.roles.used(role)}
+    objects = {role: dataclasses.replace(world.objects[name], role=role) for role, name in bound.items()}
+    sensors: dict[tuple[str, Role], int] = {}
+    roles = list(bound)
+    for i, a in enumerate(roles):
+        for b in roles[i + 1 :]:
+            key = _key(world, bound[a], bound[b])
+            if key is not None:
+                sensors[(a.value, b)] = world.contact_sensors[key]
+    if bound.get(Role.TOOL) == HAND:
+        for pad in PADS:
+            for b in roles[1:]:
+                if (pad, bound[b]) in world.contact_sensors:
+                    sensors[(pad, b)] = world.contact_sensors[(pad, bound[b])]
+    goal = np.array([*step.goal, TABLE_TOP_Z]) if step.goal is not None else None
+    view = BuiltScene(
+        step_scene(world.task, index, action.name),
+        action,
+        world.spec,
+        world.model,
+        world.data,
+        world.robot,
+        world.ik,
+        objects,
+        goal,
+        world.camera,
+        gripper_opening=world.robot.opening(world.data),
+        contact_sensors=sensors,
+        fixtures=world.fixtures,
+    )
+    check_reach(view, randomised=False)
+    return view
+
+
+def _key(world: TaskWorld, a: str, b: str) -> tuple[str, str] | None:
+    """The contact sensor key of two objects, in whichever order it was built (None: content, no sensor)."""
+    for key in ((a, b), (b, a)):
+        if key in world.contact_sensors:
+            return key
+    return None
+
+
+def _sensed(specs: dict[str, ObjectSpec]) -> dict[str, tuple[mujoco.mjtObj, str]]:
+    """The MuJoCo side of each object that collides: the gripper's subtree, the table body, its own body."""
+    obj = mujoco.mjtObj
+    out: dict[str, tuple[mujoco.mjtObj, str]] = {}
+    for name, s in specs.items():
+        if s.shape is ObjectShape.HAND:
+            out[name] = (obj.mjOBJ_XBODY, "gripper")
+        elif s.shape is ObjectShape.TABLE:
+            out[name] = (obj.mjOBJ_BODY, TABLE_BODY)
+        elif s.shape is not ObjectShape.CONTENT:
+            out[name] = (obj.mjOBJ_BODY, name)
+    return out
+
+
+def _contact_sides(sensed: dict[str, tuple[mujoco.mjtObj, str]]) -> list[tuple]:
+    """(first, second, objtype 1, name 1, objtype 2, name 2) of every pair, then every pad x object."""
+    out: list[tuple] = [(a, b, *sensed[a], *sensed[b]) for a, b in combinations(sensed, 2)]
+    for pad in PADS:
+        out += [(pad, b, mujoco.mjtObj.mjOBJ_GEOM, pad, *sensed[b]) for b in sensed if b != HAND]
+    return out
+
+
+def _draw(task: Task, specs: dict[str, ObjectSpec], rng: np.random.Generator | None) -> dict[str, Placement]:
+    """Each placed object's pose and scale, in file order (nominal without ``rng``)."""
+    out: dict[str, Placement] = {}
+    for name, entry in task.scene.objects.items():
+        if entry.pose is None:
+            continue
+        variation = task.scene.randomize.get(name) or Variation()
+        offsets = [
+            float(rng.uniform(*bounds)) if rng is not None and bounds is not None else default
+            for bounds, default in (
+                (variation.x, 0.0),
+                (variation.y, 0.0),
+                (variation.yaw, 0.0),
+                (variation.size, 1.0),
+            )
+        ]
+        dx, dy, dyaw, scale = offsets
+        out[name] = Placement(
+            entry.pose.pos[0] + dx, entry.pose.pos[1] + dy, np.radians(entry.pose.yaw + dyaw), scale
+        )
+    for name, entry in task.scene.objects.items():
+        below = entry.pose.rests_on if entry.pose is not None else None
+        if below is not None:  # offsets from the object below
+            under, own = out[below], out[name]
+            out[name] = Placement(under.x + own.x, under.y + own.y, own.yaw, own.scale)
+    return out
+
+
+def _rest_heights(
+    task: Task,
+    specs: dict[str, ObjectSpec],
+    sizes: dict[str, tuple[float, ...]],
+    placements: dict[str, Placement],
+) -> dict[str, float]:
+    """World z of each placed object's bottom, as :func:`secrun.sim.layout.rest_heights` finds it."""
+    out: dict[str, float] = {}
+    for name in placements:
+        entry = task.scene.objects[name]
+        below = entry.pose.rests_on
+        obj = specs[name]
+        if below is None:
+            out[name] = TABLE_TOP_Z
+            continue
+        under = half_extents(specs[below], sizes[below])
+        if obj.shape is ObjectShape.COVER:
+            inner = sizes[name][0] / 2 - obj.wall
+            reach = (
+                float(np.hypot(under[0], under[1]))
+                if specs[below].shape is ObjectShape.BOX
+                else float(under[0])
+            )
+            if inner < reach + COVER_CLEARANCE or sizes[name][1] - obj.wall < 2 * under[2] + COVER_CLEARANCE:
+                raise task.error(
+                    ("scene", "objects", name, "size"),
+                    "cover-too-small",
+                    f"objects.{name}: the cover cannot stand over {below}",
+                )
+            out[name] = TABLE_TOP_Z
+        elif specs[below].shape in OPEN_SHAPES and fits_inside(
+            obj, sizes[name], placements[name], specs[below], sizes[below], placements[below]
+        ):
+            out[name] = TABLE_TOP_Z + specs[below].floor_thickness
+        else:
+            out[name] = TABLE_TOP_Z + 2 * float(under[2])
+    return out
+
+
+def _check_names(task: Task, spec: mujoco.MjSpec) -> None:
+    """No object takes a name the robot scene uses (``gripper``, ``link_3``, ...) or the builder's prefix."""
+    taken = {e.name for kind in (spec.bodies, spec.geoms, spec.sites, spec.joints) for e in kind if e.name}
+    for name in task.scene.objects:
+        if name in taken or name.startswith("secrun_"):
+            raise task.error(
+                ("scene", "objects", name),
+                "reserved-name",
+                f"objects.{name}: {name!r} is already a name of the robot scene or the builder; call it "
+                "something else",
+                key=True,
+            )
+
+
+__all__ = ("PADS", "TaskWorld", "build_task_world", "settle_task_world", "step_view")

@@ -1,0 +1,96 @@
+"""Tasks run: every task file on disk runs to success in its one world, nominal and in seeds; a step's
+failure names the step and ends the task.
+
+The world persists from step to step (one model, settled once; the objects stay where a step leaves them),
+and each step's start is the previous one's end in sim time. More seeds under ``-m slow``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from secrun.paths import TASKS
+from secrun.sim.task import run_task, run_task_file
+from secrun.spec import lint_file
+from secrun.spec.task import load_task_file
+
+TASK_FILES = sorted(TASKS.glob("*.yaml"))
+SEEDS = (None, 1)
+SLOW_SEEDS = range(2, 8)
+
+
+def _check_success(path: Path, seed: int | None) -> None:
+    result = run_task_file(path, seed=seed)
+    failed = result.failed
+    why = f"step {failed.index} {failed.action}: {failed.outcome.failure}" if failed else "a step did not run"
+    assert result.success, why
+    assert [s.action for s in result.steps] == [Path(s.action).stem for s in result.task.steps]
+
+
+@pytest.mark.parametrize("seed", SEEDS, ids=lambda s: f"seed{s}")
+@pytest.mark.parametrize("path", TASK_FILES, ids=[p.stem for p in TASK_FILES])
+def test_every_task_runs_to_success(path: Path, seed: int | None) -> None:
+    _check_success(path, seed)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", SLOW_SEEDS, ids=lambda s: f"seed{s}")
+@pytest.mark.parametrize("path", TASK_FILES, ids=[p.stem for p in TASK_FILES])
+def test_every_task_runs_to_success_in_more_seeds(path: Path, seed: int) -> None:
+    _check_success(path, seed)
+
+
+def test_one_world_persists_through_the_steps() -> None:
+    result = run_task_file(TASKS / "cup_round_trip.yaml")
+    assert result.success
+    world = result.world
+    # One model and one state for every step: nothing was rebuilt.
+    assert all(s.world.model is world.model and s.world.data is world.data for s in result.steps)
+    starts, ends = zip(*result.boundaries, strict=True)
+    assert starts[0] == 0.0 and all(b > a for a, b in result.boundaries)
+    assert np.allclose(starts[1:], ends[:-1])  # each step starts where the one before ended
+    # The roles are re-bound per step: pick_place leaves obj2 unused, so the bucket plays no role in it.
+    assert result.steps[1].bindings == {"tool": "hand", "obj1": "cup", "obj2": "bucket", "place": "table"}
+    assert result.steps[2].bindings == {"tool": "hand", "obj1": "cup", "place": "table"}
+    # The cup stands where the last step put it: the goal of pick_place, on the table.
+    cup = world.objects["cup"].position(world.data)
+    goal = result.task.steps[2].goal
+    assert goal is not None and np.hypot(cup[0] - goal[0], cup[1] - goal[1]) < 0.02
+
+
+def test_a_failing_step_names_itself_and_ends_the_task(tmp_path: Path) -> None:
+    path = tmp_path / "onto_the_bucket.yaml"
+    path.write_text(
+        "name: onto_the_bucket\n"
+        "scene:\n"
+        "  objects:\n"
+        "    cup: {shape: cylinder, size: [0.05, 0.08], pose: {pos: [0.52, -0.12]}, mass: 0.15,\n"
+        "          capabilities: [graspable]}\n"
+        "    bucket: {shape: cylinder, size: [0.10, 0.05], pose: {pos: [0.55, 0.12]}, mass: 0.8,\n"
+        "             capabilities: [support]}\n"
+        "steps:\n"
+        "  - {action: pick_place, bind: {tool: hand, obj1: cup, place: table}, goal: [0.55, 0.12]}\n"
+        "  - {action: put_on, bind: {tool: hand, obj1: cup, obj2: bucket, place: table}}\n"
+    )
+    # The chain follows on (lint knows no geometry), but the goal is where the bucket stands.
+    result = run_task(load_task_file(path))
+    assert not result.success and len(result.steps) == 1  # put_on never ran
+    failed = result.failed
+    assert failed is not None and (failed.index, failed.action) == (0, "pick_place")
+    failure = failed.outcome.failure
+    assert failure is not None and failure.state == "S3"
+    assert [m.row for m in failure.mismatches] == [4]  # obj1-place: the cup never reached the table
+
+
+def test_the_guides_example_lints_and_runs(tmp_path: Path) -> None:
+    guide = (TASKS / "README.md").read_text()
+    example = guide.split("```yaml\n", 1)[1].split("```", 1)[0]
+    (tmp_path / "tasks").mkdir()
+    path = tmp_path / "tasks" / "up_and_down.yaml"
+    path.write_text(example)
+    assert lint_file(path) == []
+    result = run_task_file(path)
+    assert result.success and [s.action for s in result.steps] == ["put_on", "take_down"]
