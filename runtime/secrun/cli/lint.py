@@ -3,8 +3,8 @@
 Folders are searched recursively: actions, scenes (a file in a `scenes/` folder, or one with `objects:` and
 no `sec:`) checked as scenes, against the action they name (beside their folder, else in the project's
 actions/), and tasks (a file in a `tasks/` folder, or one with `steps:`) checked as tasks: each step's
-binding, and that each step's first column holds where the steps before it leave the scene. An action that repeats another of its folder's actions is
-warned of (type-similar).
+binding, and that each step's first column holds where the steps before it leave the scene. An action
+that repeats another of its folder's actions is warned of (type-similar).
 Exit 0 when no file has errors (warnings are printed and counted), 1 when any has, or has warnings under
 --strict; 2 on usage errors or unreadable paths.
 """
@@ -23,7 +23,10 @@ UNREADABLE = "unreadable"
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "paths", nargs="+", metavar="PATH", help="action, scene or task files, or folders (searched recursively)"
+        "paths",
+        nargs="+",
+        metavar="PATH",
+        help="action, scene or task files, or folders (searched recursively)",
     )
     parser.add_argument("--format", choices=("text", "json"), default="text", help="output format")
     parser.add_argument("--strict", action="store_true", help="warnings fail the lint too (exit 1)")
