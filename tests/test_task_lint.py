@@ -44,6 +44,12 @@ TASK_CODES = {
 }
 
 
+def test_three_tasks_or_more_one_of_four_different_actions_or_more() -> None:
+    assert len(TASK_FILES) >= 3, [p.name for p in TASK_FILES]
+    kinds = [len({Path(s.action).stem for s in load_task_file(p).steps}) for p in TASK_FILES]
+    assert max(kinds) >= 4, dict(zip([p.stem for p in TASK_FILES], kinds, strict=True))
+
+
 @pytest.mark.parametrize("path", TASK_FILES, ids=[p.stem for p in TASK_FILES])
 def test_every_shipped_task_lints_clean_as_a_task(path: Path) -> None:
     assert file_kind(path, None) == "task"
@@ -99,3 +105,16 @@ def test_the_chain_is_tracked_by_object_pair_through_the_bindings() -> None:
     assert known[pair("cup", "table")].value is RelationValue.N
     # dont_care rows say nothing: put_on's tool-obj2 row leaves hand-bucket as the scene had it.
     assert known[pair("hand", "bucket")].by == "the scene"
+
+
+def test_what_a_last_column_sees_is_no_longer_hidden() -> None:
+    task = load_task_file(TASKS / "move_the_hidden_block.yaml")
+    known = start_values(task)
+    assert known[pair("block", "table")].value is RelationValue.A  # under the cover
+    assert pair("block", "hand") not in known  # touch never reads A: unknown
+    uncover = load_action(ACTIONS / "uncover.yaml")
+    leave(
+        known, {Role.TOOL: "hand", Role.OBJ1: "cover", Role.OBJ2: "block", Role.PLACE: "table"}, uncover, "s0"
+    )
+    assert known[pair("block", "table")] == Known(RelationValue.T, "s0")
+    assert all(k.value is not RelationValue.A for names, k in known.items() if "block" in names)

@@ -11,7 +11,9 @@ its two roles are bound to. A step's first column must hold where the steps befo
 each of its rows that is not ``dont_care``, on a pair whose value is known, must have that value
 (``chain-mismatch``, located at the step, naming the pair, the value expected and the step that left it).
 An object a step moves (one of its rows changes) loses what was known of it with objects the step does not
-bind: it may have been moved away from them.
+bind: it may have been moved away from them. An object the last column sees (one of its pairs not A) is in
+view, so what said it was hidden (A) is forgotten; the hand's relations to a hidden object are not known
+from the scene (touch never reads A, the camera does).
 """
 
 from __future__ import annotations
@@ -189,7 +191,9 @@ def start_values(task: Task) -> dict[Pair, Known]:
             out[pair(name, below)] = Known(RelationValue.T, "the scene")
             out[pair(name, TABLE)] = Known(RelationValue.N, "the scene")
     for name in hidden:
-        for other in [HAND, TABLE, *solid]:
+        # The hand's relations to it are left unknown: touch and force never read A, the camera does.
+        out.pop(pair(HAND, name), None)
+        for other in [TABLE, *solid]:
             if other != name:
                 out[pair(name, other)] = Known(RelationValue.A, "the scene")
     return out
@@ -233,8 +237,11 @@ def leave(known: dict[Pair, Known], bind: dict[Role, str], action: Action, by: s
         for name in names
         if name not in BUILTIN_OBJECTS
     }
-    for names in list(known):
-        if any(n in moved for n in names) and not set(names) <= bound:
+    # An object the last column sees (a pair of it not A) is in view: what said it was hidden is stale.
+    seen = {n for row, names in rows if columns[row][-1] is not RelationValue.A for n in names}
+    for names, was in list(known.items()):
+        stale = was.value is RelationValue.A and bool(seen & set(names))
+        if stale or any(n in moved for n in names) and not set(names) <= bound:
             del known[names]
     for row, names in rows:
         known[names] = Known(columns[row][-1], by)
