@@ -1,0 +1,183 @@
+"""Seed 001's parser without physics (secrun.sec.manipulator, decompose, streams, otsu, recognise, parse,
+evaluation): hand-built matrices and made-up chained tasks from the library's own chains."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from secrun.paths import ACTIONS
+from secrun.sec.chain import Sec
+from secrun.sec.chained import action_sample, chained_task, held_tool_actions
+from secrun.sec.decompose import candidate_fragments, decompose, low_pass, merge_fragments
+from secrun.sec.evaluation import evaluate
+from secrun.sec.files import library_chains
+from secrun.sec.long_chain import LongChain
+from secrun.sec.manipulator import estimate_manipulator, touch_blocks
+from secrun.sec.otsu import high_mean, otsu_threshold
+from secrun.sec.parse import parse, sample_chain
+from secrun.sec.recognise import UNKNOWN, library_models, model_of, recognise, recognition_threshold
+from secrun.sec.streams import partitions, stream_hypotheses
+
+LIBRARY = library_chains(ACTIONS)
+HELD = held_tool_actions(ACTIONS)
+MODELS = library_models(LIBRARY)
+BY_NAME = {s.name: s for s in LIBRARY}
+
+
+def _chain(rows: dict[str, str], times: list[float] | None = None) -> LongChain:
+    sec = Sec.of(rows)
+    t = tuple(times) if times is not None else tuple(float(j) for j in range(sec.n_columns))
+    return LongChain(sec, t, t[-1] + 1.0)
+
+
+# -- manipulator (Algorithm 1) --------------------------------------------------------------------------
+
+
+def test_touch_blocks_are_algorithm_1s() -> None:
+    assert list(touch_blocks("NTTNNTN")) == [(0, 3), (4, 6)]
+    assert list(touch_blocks("NTTT")) == []  # a touch that never ends
+    assert list(touch_blocks("TTNT")) == []
+
+
+def test_the_segment_whose_blocks_stretch_widest_is_the_manipulator() -> None:
+    # Segment 7 (the hand) touches 2, then 5, then 8; 2 and 5 touch each other once.
+    rows = {
+        "2-7": "NTTTNNNNN",
+        "5-7": "NNNNTTNNN",
+        "7-8": "NNNNNNTTN",
+        "2-5": "NNTTTTTTT",
+        "5-8": "TTTTTTTTT",
+    }
+    estimate = estimate_manipulator(Sec.of(rows))
+    assert estimate.segment == "7"
+    assert estimate.probability["7"] == 1.0
+    assert estimate.probability["8"] < 1.0
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_the_hand_is_found_in_noisy_chained_tasks(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    chain = chained_task(LIBRARY, int(rng.integers(3, 9)), rng, held=HELD).long_chain(noise=0.03, seed=seed)
+    found = estimate_manipulator(chain.sec, chain.durations()).segment
+    assert chain.names[found] == "hand"
+
+
+# -- decomposition ----------------------------------------------------------------------------------------
+
+
+def test_low_pass_takes_a_short_flicker_back() -> None:
+    chain = _chain({"1-2": "NTNTTN", "1-3": "NNNNNN"}, [0.0, 1.0, 1.05, 1.1, 2.0, 3.0])
+    assert low_pass(chain, 0.18).sec.row("1-2") == "NTN"
+
+
+def test_an_enclosed_fragment_is_merged() -> None:
+    # The hand holds 2 from column 1 to 6 and touches 3 briefly inside it (the bucket as it sets a cup down).
+    chain = _chain({"1-2": "NTTTTTN", "1-3": "NNNTNNN"})
+    found = candidate_fragments(chain, "1")
+    assert len(found) == 2
+    merged = merge_fragments(found)
+    assert len(merged) == 1 and (merged[0].first, merged[0].last) == (0, 6)
+    assert set(merged[0].touched) == {"2", "3"}
+
+
+def test_a_fragment_of_little_real_touch_is_dropped() -> None:
+    raw = _chain({"1-2": "NTNTN"}, [0.0, 1.0, 1.1, 2.9, 3.0])  # T for 0.2 s of 2 s
+    filtered = _chain({"1-2": "NTN"}, [0.0, 1.0, 3.0])
+    assert decompose(filtered, "1", raw, min_confidence=0.5) == []
+    assert len(decompose(filtered, "1", raw, min_confidence=0.1)) == 1
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_fragments_align_with_the_steps(seed: int) -> None:
+    rng = np.random.default_rng(100 + seed)
+    chain = chained_task(LIBRARY, int(rng.integers(3, 9)), rng, held=HELD).long_chain(noise=0.02, seed=seed)
+    result = parse(chain, MODELS)
+    assert len(result.fragments) == len(chain.steps)
+    for fragment, step in zip(result.fragments, chain.steps, strict=True):
+        assert step.start <= fragment.fragment.begin < fragment.fragment.end <= step.end + 1e-9
+    assert evaluate(result).frame_accuracy > 0.85
+
+
+# -- primary, secondary, streams --------------------------------------------------------------------------
+
+
+def test_primary_and_secondary_objects_of_a_put_on() -> None:
+    # 1 hand, 2 cup, 3 bucket, 4 table: the cup goes off the table onto the bucket.
+    chain = _chain({"1-2": "NTTTN", "2-3": "NNNTT", "2-4": "TTNNN", "3-4": "TTTTT", "1-4": "NNNNN"})
+    (fragment,) = decompose(chain, "1")
+    hypotheses = stream_hypotheses(chain, fragment, "1")
+    # {bucket, table} together or one stream each; the same again with the cup as a tool held by the hand
+    assert [len(h) for h in hypotheses] == [1, 2, 1, 2]
+    assert {s.held_tool for h in hypotheses[2:] for s in h} == {True}
+    assert hypotheses[0][0].primary == "2" and hypotheses[0][0].secondary == ("3", "4")
+    result = parse(chain, MODELS)
+    assert result.fragments[0].label == model_of("put_on", MODELS)
+    assert len(result.fragments[0].streams) == 1
+
+
+def test_a_held_tool_acts_in_its_stream() -> None:
+    # 1 hand pushes 5, then takes up 2 (a knife) and cuts 3 (a cucumber on the table, 4) with it.
+    chain = _chain({"1-5": "NTNNNNN", "1-2": "NNNTTTN", "2-3": "NNNNTNN", "3-4": "TTTTTTT", "4-5": "TTTTTTT"})
+    result = parse(chain, MODELS)
+    assert result.manipulator.segment == "1"
+    ((stream, recognition),) = result.fragments[1].streams
+    assert stream.held_tool and stream.manipulator == "2"
+    assert recognition.label == model_of("cut", MODELS) and recognition.similarity == 100.0
+
+
+def test_partitions_are_bell_numbers() -> None:
+    assert [sum(1 for _ in partitions(list("abcde"[:n]))) for n in range(6)] == [1, 1, 2, 5, 15, 52]
+
+
+# -- Otsu and recognition ---------------------------------------------------------------------------------
+
+
+def test_otsu_splits_bimodal_similarities_between_the_modes() -> None:
+    rng = np.random.default_rng(0)
+    low, high = rng.normal(30, 5, 200).clip(0, 100), rng.normal(90, 3, 100).clip(0, 100)
+    threshold = otsu_threshold(np.concatenate([low, high]))
+    assert low.max() < threshold < high.min()
+    assert high_mean(np.concatenate([low, high])) == pytest.approx(high.mean(), abs=0.5)
+
+
+def test_otsu_of_two_far_clusters_is_half_way() -> None:
+    assert otsu_threshold([10, 12, 11, 90, 91]) == pytest.approx(51.0, abs=1.0)
+    assert otsu_threshold([70, 70]) < 70
+
+
+def test_models_merge_the_actions_a_role_free_chain_cannot_tell_apart() -> None:
+    names = {m.name for m in MODELS}
+    assert "cut/poke/push/stir" in names and "put_in/put_on/take_down" in names
+    assert sum(len(m.members) for m in MODELS) == len(LIBRARY)
+
+
+@pytest.mark.parametrize("name", sorted(BY_NAME))
+def test_every_library_action_is_recognised_when_chained(name: str) -> None:
+    rng = np.random.default_rng(7)
+    plan = [None, BY_NAME[name]] if name == "uncover" else [BY_NAME[name]]
+    task = chained_task(LIBRARY, len(plan) + 2, rng, plan=[*plan, None, None][: len(plan) + 2], held=HELD)
+    chain = task.long_chain(noise=0.01, seed=1)
+    result = evaluate(parse(chain, MODELS))
+    step = next(s for s in result.steps if s.step.action == name)
+    assert step.predicted == model_of(name, MODELS)
+
+
+@pytest.mark.parametrize("missing", ["hide", "pick_place", "chop", "push_to"])
+def test_an_action_missing_from_the_library_comes_out_unknown(missing: str) -> None:
+    models = library_models([s for s in LIBRARY if s.name != missing])
+    rng = np.random.default_rng(11)
+    plan = [None, BY_NAME[missing]]
+    task = chained_task(LIBRARY, 4, rng, plan=plan, held=HELD)
+    result = evaluate(parse(task.long_chain(noise=0.01, seed=2), models))
+    assert [s.predicted for s in result.steps if s.step.action == missing] == [UNKNOWN]
+    assert result.recognition_accuracy == 1.0  # the known ones around it are still recognised
+    again = evaluate(parse(task.long_chain(noise=0.01, seed=2), MODELS))
+    assert [s.predicted for s in again.steps if s.step.action == missing] == [model_of(missing, MODELS)]
+
+
+def test_a_sample_of_a_missing_action_is_no_model() -> None:
+    models = library_models([s for s in LIBRARY if s.name != "hide"])
+    sample = sample_chain(action_sample(LIBRARY, BY_NAME["hide"], np.random.default_rng(3), held=HELD))
+    assert recognise(sample, models, recognition_threshold(models)).label == UNKNOWN
+    assert recognise(sample, MODELS, recognition_threshold(MODELS)).label == "hide"
