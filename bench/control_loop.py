@@ -6,8 +6,13 @@ Measured side by side in one run, repetitions interleaved so machine noise hits 
   mink IK), the controller's gravity feed-forward and the physics;
 * traced: the same, writing the JSONL trace (format v2: a snapshot of every object's pose, the wrench and
   every pair's relation at each change and at 20 Hz; the relations of every pair judged before each tick);
-* bare: ``mj_step`` of the very same model from the very same settled state, constant ctrl, for the same
-  number of physics steps.
+* bare, same motion: ``mj_step`` of the very same model from the very same settled state, with the ``ctrl``
+  the runtime sent replayed tick by tick (recorded in the same run): MuJoCo is deterministic, so it is the
+  same physics — the same motion, contacts and solver iterations — without anything secrun adds. This is
+  the baseline of the ratio (the issue-5 target is runtime ≤ 1.5× it).
+* bare, held still: the same number of ``mj_step`` with constant ``ctrl`` (the robot holds its settled pose).
+  It is cheaper than the motion itself (a resting scene's warm-started solver needs no iteration), so its
+  ratio also counts the physics of moving; printed beside, for comparison with earlier runs.
 
 Then where the runtime's time goes (one instrumented run), and the whole-process time of
 ``secrun actions/put_on.yaml --scene`` beside ``python -c "import mujoco, pinocchio, mink"``.
@@ -26,6 +31,7 @@ import time
 from pathlib import Path
 
 import mujoco
+import numpy as np
 from rich.console import Console
 from rich.table import Table
 
@@ -40,8 +46,23 @@ from secrun.spec.scene import load_scene_file
 ACTION = ACTIONS / "put_on.yaml"
 
 
-def _runtime(action, scene, machine, trace: Path | None = None) -> tuple[float, int, MujocoWorld]:  # noqa: ANN001
+def _runtime(
+    action,
+    scene,
+    machine,
+    trace: Path | None = None,
+    ctrls: list[np.ndarray] | None = None,  # noqa: ANN001
+) -> tuple[float, int, MujocoWorld]:
+    """Wall time and physics steps of one execution; ``ctrls`` (if given) collects the ctrl of every tick."""
     world = prepare(action, scene)
+    if ctrls is not None:
+        ctl, step = world.controller, world.controller.step
+
+        def recording_step(n: int | None = None) -> None:
+            ctrls.append(ctl.data.ctrl.copy())
+            step(n)
+
+        ctl.step = recording_step
     steps0 = world.data.time
     began = time.perf_counter()
     if trace is None:
@@ -57,10 +78,24 @@ def _runtime(action, scene, machine, trace: Path | None = None) -> tuple[float, 
 
 
 def _bare(action, scene, steps: int) -> float:  # noqa: ANN001
+    """``mj_step`` holding the settled pose (constant ctrl) for ``steps`` steps."""
     world = prepare(action, scene)  # the same model, settled to the same state as the runtime started from
     began = time.perf_counter()
     mujoco.mj_step(world.model, world.data, nstep=steps)
     return time.perf_counter() - began
+
+
+def _replayed(action, scene, ctrls: list[np.ndarray], steps_per_tick: int) -> tuple[float, np.ndarray]:  # noqa: ANN001
+    """``mj_step`` of the runtime's own motion: its ctrl replayed tick by tick. Wall time, and the final
+    ``qpos`` (the runtime's own, to the last digit: MuJoCo is deterministic)."""
+    world = prepare(action, scene)
+    model, data = world.model, world.data
+    began = time.perf_counter()
+    for ctrl in ctrls:
+        data.ctrl[:] = ctrl
+        mujoco.mj_step(model, data, nstep=steps_per_tick)
+    wall = time.perf_counter() - began
+    return wall, data.qpos.copy()
 
 
 def _instrumented(action, scene, machine) -> dict[str, float]:  # noqa: ANN001
@@ -114,35 +149,55 @@ def main() -> None:
     action, scene = load_action(ACTION), load_scene_file(default_scene_path(ACTION))
     machine = compile_action(action, source=ACTION)
     _runtime(action, scene, machine)  # warm-up: imports, caches, JIT-free but page-cache-full
-    runs, traced, bares, ratios, trace_ratios = [], [], [], [], []
-    steps = 0
+    runs, traced, replays, bares, trace_ratios = [], [], [], [], []
+    steps, drift = 0, 0.0
     trace = Path(tempfile.mkdtemp()) / "put_on.jsonl"
     for _ in range(args.repeat):
-        wall, steps, _world = _runtime(action, scene, machine)
+        ctrls: list[np.ndarray] = []
+        wall, steps, world = _runtime(action, scene, machine, ctrls=ctrls)
         with_trace, _, _ = _runtime(action, scene, machine, trace)
-        bare = _bare(action, scene, steps)
+        replay, qpos = _replayed(action, scene, ctrls, world.controller.steps_per_tick)
+        drift = max(drift, float(np.abs(qpos - world.data.qpos).max()))
         runs.append(wall)
         traced.append(with_trace)
-        bares.append(bare)
-        ratios.append(wall / bare)
+        replays.append(replay)
+        bares.append(_bare(action, scene, steps))
         trace_ratios.append(with_trace / wall)
     sim_seconds = steps * 0.001
-    console = Console()
+    console = Console(width=120)  # the tables are read whole, in a terminal or a note
     table = Table(title=f"put_on, default scene: {sim_seconds:.2f} s simulated, {steps} physics steps")
-    for col in ("loop", "wall ms / sim s (median)", "spread", "× bare", "real-time factor"):
+    for col in ("loop", "wall ms / sim s (median)", "spread", "× bare, same motion", "× bare, held still"):
         table.add_column(col, justify="right" if col != "loop" else "left")
-    rows = (("bare mj_step", bares, [1.0]), ("secrun runtime", runs, ratios))
-    rows += (("secrun runtime + trace", traced, [t / b for t, b in zip(traced, bares, strict=True)]),)
-    for name, values, against_bare in rows:
+    table.add_column("real-time factor", justify="right")
+    rows = (
+        ("bare mj_step, the same motion", replays),
+        ("bare mj_step, held still", bares),
+        ("secrun runtime", runs),
+        ("secrun runtime + trace", traced),
+    )
+    for name, values in rows:
         per = [v / sim_seconds * 1e3 for v in values]
         med = statistics.median(per)
-        ratio = statistics.median(against_bare)
+        # Paired: each repetition's runtime against that repetition's baselines, then the median.
+        same = statistics.median(v / r for v, r in zip(values, replays, strict=True))
+        still = statistics.median(v / b for v, b in zip(values, bares, strict=True))
         table.add_row(
-            name, f"{med:.1f}", f"{min(per):.1f}–{max(per):.1f}", f"{ratio:.2f}", f"{1e3 / med:.1f}×"
+            name,
+            f"{med:.1f}",
+            f"{min(per):.1f}–{max(per):.1f}",
+            f"{same:.2f}",
+            f"{still:.2f}",
+            f"{1e3 / med:.1f}×",
         )
     console.print(table)
-    ratio = statistics.median(ratios)
-    console.print(f"ratio runtime / bare (median of {args.repeat} paired runs): [bold]{ratio:.2f}×[/]")
+    console.print(
+        f"the replay ends {drift:.1e} rad/m from the runtime's final qpos (0: the very same physics)"
+    )
+    ratio = statistics.median(r / b for r, b in zip(runs, replays, strict=True))
+    console.print(
+        f"ratio runtime / bare mj_step of the same motion (median of {args.repeat} paired runs): "
+        f"[bold]{ratio:.2f}×[/]"
+    )
     console.print(
         f"ratio traced / untraced runtime (median of {args.repeat} paired runs): "
         f"[bold]{statistics.median(trace_ratios):.2f}×[/] ({trace.stat().st_size / 1e3:.0f} kB of trace)"

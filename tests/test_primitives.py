@@ -330,6 +330,30 @@ def test_orientation_is_interpolated_with_the_position() -> None:
     assert np.abs(np.diff(angles)).max() * np.radians(60) / CONTROL_PERIOD <= ANGULAR_LIMITS[0] * 1.001
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_a_planned_line_has_the_very_samples_of_stepping_it(seed: int) -> None:
+    """``samples()`` (ruckig offline, read at its own clock, positions and rotations at once) returns what
+    ``step()`` returns call after call: same count, same poses, the goal at rest last."""
+    rng = np.random.default_rng(seed)
+    for _ in range(25):
+        start_pos = rng.uniform(-0.5, 0.5, 3)
+        goal_pos = start_pos + rng.uniform(-0.4, 0.4, 3) * (rng.random() < 0.9)  # some only turn
+        start_rot = tcp_down(rng.uniform(-np.pi, np.pi))
+        goal_rot = start_rot @ tcp_down(rng.uniform(-np.pi, np.pi)) @ tcp_down(0.0).T
+        speed = None if rng.random() < 0.5 else float(rng.uniform(0.05, 0.4))
+        planned = CartesianLine(start_pos, start_rot, goal_pos, goal_rot, CONTROL_PERIOD, speed)
+        stepped = CartesianLine(start_pos, start_rot, goal_pos, goal_rot, CONTROL_PERIOD, speed)
+        positions, rotations = planned.samples()
+        steps = []
+        while not stepped.finished:
+            steps.append(tuple(np.copy(x) for x in stepped.step()))
+        assert len(positions) == len(steps) > 0
+        assert positions == pytest.approx(np.array([p for p, _ in steps]), abs=1e-12)
+        assert rotations == pytest.approx(np.array([r for _, r in steps]), abs=1e-12)
+        assert positions[-1] == pytest.approx(goal_pos, abs=1e-12)
+        assert planned.finished and planned.duration == pytest.approx(stepped.duration)
+
+
 def test_unreachable_target_fails_before_motion() -> None:
     world = make_world(cube())
     q0 = world.ctx.robot.q(world.ctx.data).copy()

@@ -20,8 +20,8 @@ def geom_boxes(
     """World axis-aligned boxes of some geoms: low and high corners, one row per geom [m]."""
     rot = data.geom_xmat[geoms].reshape(-1, 3, 3)
     aabb = model.geom_aabb[geoms]
-    centre = data.geom_xpos[geoms] + np.einsum("gij,gj->gi", rot, aabb[:, :3])
-    half = np.einsum("gij,gj->gi", np.abs(rot), aabb[:, 3:])
+    centre = data.geom_xpos[geoms] + (rot @ aabb[:, :3, None])[:, :, 0]
+    half = (np.abs(rot) @ aabb[:, 3:, None])[:, :, 0]
     return centre - half, centre + half
 
 

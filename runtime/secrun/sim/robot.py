@@ -114,6 +114,10 @@ class JointLimits:
 
     def violations(self, q: np.ndarray) -> list[str]:
         """Names each joint of ``q`` [rad] outside its position limits, with value and range in degrees."""
+        if (
+            (self.lower <= q) & (q <= self.upper)
+        ).all():  # the case of every control tick, in two numpy calls
+            return []
         out = []
         for name, qi, lo, hi in zip(ARM_JOINTS, q, self.lower, self.upper, strict=True):
             if not lo <= qi <= hi:
@@ -233,6 +237,7 @@ class Robot:
         self.finger_qpos_adr = model.jnt_qposadr[
             [_require_id(model, obj.mjOBJ_JOINT, n) for n in FINGER_JOINTS]
         ]
+        self._full_qpos_adr = np.concatenate((self.qpos_adr, self.finger_qpos_adr))  # Pinocchio's order
         self.ctrl_ids = np.array([_require_id(model, obj.mjOBJ_ACTUATOR, n) for n in ARM_ACTUATORS])
         self.gripper_ctrl = _require_id(model, obj.mjOBJ_ACTUATOR, GRIPPER_ACTUATOR)
         self.stiffness = model.actuator_gainprm[self.ctrl_ids, 0].copy()
@@ -282,7 +287,7 @@ class Robot:
 
     def full_q(self, data: mujoco.MjData) -> np.ndarray:
         """Arm angles [rad] followed by the two finger positions [m], in Pinocchio's order."""
-        return np.concatenate((data.qpos[self.qpos_adr], data.qpos[self.finger_qpos_adr]))
+        return data.qpos[self._full_qpos_adr]
 
     def opening(self, data: mujoco.MjData) -> float:
         """The current opening between the pads [m]."""

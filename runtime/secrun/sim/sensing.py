@@ -193,6 +193,10 @@ class Sensing:
         # role -> (the call that read it, time, filtered push, pushing)
         self._force: dict[int, tuple[int, float, float, bool]] = {}
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
+        # The rows a sensor decides (an absent role's row reads A whatever the sensors say).
+        self._decided = [
+            (row, how, a, b) for row, (how, a, b) in enumerate(self._plan) if how is not _How.ABSENT
+        ]
         # The rows vision_touching decides by content, and those between two solids (nearness may count).
         self._content_rows = [row for row, (how, _, _) in enumerate(self._plan) if how is _How.CONTENT]
         self._solid_rows = np.array(
@@ -308,33 +312,31 @@ class Sensing:
     ) -> list[bool | None]:
         """Per row, whether its sensor says touching (None for a row whose role is absent)."""
         far: np.ndarray | None = None
-        out: list[bool | None] = []
-        for row, (how, a, b) in enumerate(self._plan):
-            if how is _How.ABSENT:
-                out.append(None)
-                continue
-            if how is _How.PADS:
+        out: list[bool | None] = [None] * 6
+        members, inside = self._members, self._inside
+        for row, how, a, b in self._decided:
+            if how is _How.VISION or how is _How.FORCE:  # vision, or force gated by vision
+                value = bool(contact[a, b])
+                if not value and a in members and b in members:
+                    if far is None:
+                        far = self._far(data)
+                    value = not far[row] and self._near(data, a, b, self._touching_both(contact, a, b))
+                if how is _How.FORCE:
+                    value = value and self._pushes(data, b)
+                if value and inside[row]:
+                    holder, held = self.objects[b], self.objects[a]
+                    value = holder is not None and held is not None and holder.holds(data, held)
+            elif how is _How.PADS:
                 touch = data.sensordata[self.touch_adr] > self.thresholds.touch_force
                 value = bool((touch & pad_contact[:, b]).any())
             elif how is _How.CONTACT:
                 value = bool(contact[a, b])
             elif how is _How.CONTENT:
                 value = self._content_relation(data, a, b)
-            elif how is _How.POSITION:
+            else:  # position
                 obj, margin = self.objects[b], self.thresholds.contact_margin
                 value = obj is not None and obj.contains(data, self.working_point(data), margin)
-            else:  # vision, or force gated by vision
-                value = bool(contact[a, b])
-                if not value and a in self._members and b in self._members:
-                    if far is None:
-                        far = self._far(data)
-                    value = not far[row] and self._near(data, a, b, self._touching_both(contact, a, b))
-                if how is _How.FORCE:
-                    value = value and self._pushes(data, b)
-                if value and self._inside[row]:
-                    holder, held = self.objects[b], self.objects[a]
-                    value = holder is not None and held is not None and holder.holds(data, held)
-            out.append(value)
+            out[row] = value
         return out
 
     def _touching_both(self, contact: np.ndarray, a: int, b: int) -> list[int]:
@@ -358,16 +360,18 @@ class Sensing:
 
         One vectorised test for all six pairs; only pairs it cannot rule out go to :meth:`_near`.
         """
-        # Squared distances against squared reach (radii + margin): no square roots, few numpy calls.
-        centre = data.xpos[self._body] + np.einsum(
-            "bij,bj->bi", data.xmat[self._body].reshape(-1, 3, 3), self._centre_local
+        # Squared distances against squared reach (radii + margin): no square roots, few numpy calls (each
+        # costs about a microsecond on arrays this small, whatever it computes).
+        body = self._body
+        centre = (
+            data.xpos[body] + (data.xmat[body].reshape(-1, 3, 3) @ self._centre_local[:, :, None])[:, :, 0]
         )
         apart = centre[self._pair_a] - centre[self._pair_b]
-        distance2 = np.einsum("ij,ij->i", apart, apart)
+        distance2 = (apart * apart).sum(1)
         if self._place_box is not None:
             lo, hi = self._place_box
             outside = np.maximum(np.maximum(lo - centre, centre - hi), 0.0)
-            distance2[self._place_rows] = np.einsum("ij,ij->i", outside, outside)[self._place_other]
+            distance2[self._place_rows] = (outside * outside).sum(1)[self._place_other]
         return distance2 >= self._reach2
 
     def _near(self, data: mujoco.MjData, a: int, b: int, between: list[int]) -> bool:

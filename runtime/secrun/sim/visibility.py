@@ -75,13 +75,17 @@ class Visibility:
         self._content_in = {i: containers[0] for i in content if containers}
         self.ray_owner = np.concatenate([np.full(len(p), i) for i, p in seen]) if seen else np.zeros(0, int)
         self._ray_samples = np.vstack([p for _, p in seen]) if seen else np.zeros((0, 3))
+        self._ray_body = self._body[self.ray_owner]
+        self._ray_count = np.bincount(self.ray_owner, minlength=4)
+        self._ray_roles = np.flatnonzero(self._ray_count)
         self._ray_geom = np.zeros(len(self.ray_owner), dtype=np.int32)
         self._ray_dist = np.zeros(len(self.ray_owner))
         self.ray_blocked = np.zeros(len(self.ray_owner), dtype=bool)
         # A held tool is the robot's, like its arm: it never hides an object (a spoon in the soup).
         tool = objects[0]
         self._ray_exclude = int(tool.body) if tool is not None and tool.held else -1
-        self._visual_role = np.full(model.ngeom, -1, dtype=np.int64)
+        # One entry more than there are geoms, -1: a ray that hits nothing (geom id -1) reads it.
+        self._visual_role = np.full(model.ngeom + 1, -1, dtype=np.int64)
         for i, obj in enumerate(objects):
             if obj is not None:
                 # A ray meeting the content has reached the inside of its container.
@@ -141,14 +145,15 @@ class Visibility:
         hidden = np.zeros(4, dtype=bool)
         if not len(self.ray_owner):
             return hidden
+        # Few numpy calls on arrays this small (each costs about a microsecond, whatever it computes).
         cam_pos = data.cam_xpos[self._camera]
         cam_rot = data.cam_xmat[self._camera].reshape(3, 3)
-        bodies = self._body[self.ray_owner]
-        points = data.xpos[bodies] + np.einsum(
-            "kij,kj->ki", data.xmat[bodies].reshape(-1, 3, 3), self._ray_samples
+        bodies = self._ray_body
+        points = (
+            data.xpos[bodies] + (data.xmat[bodies].reshape(-1, 3, 3) @ self._ray_samples[:, :, None])[:, :, 0]
         )
         rays = points - cam_pos
-        length = np.linalg.norm(rays, axis=1)
+        length = np.sqrt((rays * rays).sum(1))
         local = rays @ cam_rot
         depth = -local[:, 2]
         in_view = (depth > 0) & (
@@ -170,7 +175,7 @@ class Visibility:
             float(length.max() + 1.0),
         )
         hit = self._ray_geom
-        owner = np.where(hit >= 0, self._visual_role[hit], -1)
+        owner = self._visual_role[hit]  # -1 where no geom was hit (hit = -1 reads the guard at the end)
         self.looked_past = 0
         if carried is not None and self._ray_exclude < 0:
             past = (owner == carried) & (self.ray_owner != carried) & ~self._covers(data, carried)
@@ -178,12 +183,12 @@ class Visibility:
             if past.any():
                 self._cast_past(data, cam_pos, rays, length, past, int(self._body[carried]))
                 hit = self._ray_geom
-                owner = np.where(hit >= 0, self._visual_role[hit], -1)
+                owner = self._visual_role[hit]
         blocked = (hit >= 0) & (owner != self.ray_owner) & (self._ray_dist < length - 1e-6)
         self.ray_blocked = ~in_view | blocked
-        for role in (1, 2):
-            mine = self.ray_owner == role
-            hidden[role] = bool(mine.any() and (~self.ray_blocked[mine]).mean() < VISIBLE_FRACTION)
+        # Per role, the fraction of its rays that reach it (obj1 and obj2 are the only owners).
+        seen = np.bincount(self.ray_owner, weights=~self.ray_blocked, minlength=4)
+        hidden[self._ray_roles] = seen[self._ray_roles] < VISIBLE_FRACTION * self._ray_count[self._ray_roles]
         for content, container in self._content_in.items():
             hidden[content] = hidden[container]
         return hidden

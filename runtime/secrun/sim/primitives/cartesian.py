@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import mujoco
 import numpy as np
-from ruckig import InputParameter, OutputParameter, Result, Ruckig, Synchronization
+from ruckig import InputParameter, OutputParameter, Result, Ruckig, Synchronization, Trajectory
 
 #: Default limits of the TCP reference: linear [m/s, m/s², m/s³] and angular [rad/s, rad/s², rad/s³].
 #: The jerk is low on purpose: a held object slips under a step in acceleration (lwr4_facts.md §4).
@@ -117,12 +117,30 @@ class CartesianLine:
         return self.pos, self.rot
 
     def samples(self) -> tuple[np.ndarray, np.ndarray]:
-        """The whole motion, one sample per period after the start: positions (n, 3), rotations (n, 3, 3)."""
-        positions, rotations = [], []
-        while not self._finished:
-            pos, rot = self.step()
-            positions.append(pos)
-            rotations.append(rot)
-        if not positions:
+        """The whole motion, one sample per period after the start: positions (n, 3), rotations (n, 3, 3).
+
+        The very samples :meth:`step` would return one call after another, computed at once: ruckig plans
+        the trajectory offline and is read at the same times (its clock advances by the period on each
+        update, and the update whose time passes the duration returns the goal and finishes), and the
+        positions and rotations are evaluated for all samples in a few numpy calls rather than one
+        exp map per sample (a move plans hundreds of them when it starts).
+        """
+        if self._finished:
             return np.empty((0, 3)), np.empty((0, 3, 3))
-        return np.array(positions), np.array(rotations)
+        trajectory = Trajectory(2)
+        result = self._otg.calculate(self._inp, trajectory)
+        if result not in (Result.Working, Result.Finished):
+            raise RuntimeError(f"ruckig failed: {result}")  # only on invalid limits, never on user input
+        self.duration = trajectory.duration
+        dt = self._otg.delta_time
+        times = dt * np.arange(1, int(self.duration // dt) + 2)
+        distance, angle = np.array([trajectory.at_time(t)[0] for t in times]).T
+        positions = self._start_pos + distance[:, None] * self._direction
+        # Rodrigues' formula for all samples at once: R(θ) = I + sin θ K + (1 − cos θ) K², K = [axis]×.
+        x, y, z = self._axis
+        k = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+        turns = np.eye(3) + np.sin(angle)[:, None, None] * k + (1.0 - np.cos(angle))[:, None, None] * (k @ k)
+        rotations = self._start_rot @ turns
+        self.pos, self.rot, self.speed = positions[-1].copy(), rotations[-1].copy(), 0.0
+        self._finished = True
+        return positions, rotations

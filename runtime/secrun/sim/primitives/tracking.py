@@ -1,18 +1,22 @@
-"""The joint reference a primitive drives toward a Cartesian pose: sent every control tick, IK every 40 ms.
+"""The joint reference a primitive drives toward a Cartesian pose: sent every control tick, IK every 80 ms
+along a planned path and every 40 ms for a reactive one.
 
 Why a velocity feed-forward: the controller's law τ = K(q_ref − q) − D q̇ + g damps the *absolute* joint
 velocity, so a moving reference is followed with a lag of (D/K) q̇ (0.06–0.1 s on the LWR: 2–3 cm at
 0.3 m/s). Commanding q_ref + (D/K) q̇_ref turns the law into K(q_ref − q) + D(q̇_ref − q̇), which tracks a
 moving reference without that lag and is exactly the plain law once the reference stops.
 
-Why IK is not solved every tick: the mink QP costs 120–170 µs per call in Python, which at 100 Hz alone
-would be about 0.5–0.7× bare physics (control_loop_prototype.md), while the whole runtime must stay
-within 2×. The Cartesian reference and the controller's references run at the control tick (50 Hz); the
-IK runs slower:
+Why IK is not solved every tick: one mink QP costs 100–200 µs in Python (the more after a 20 ms physics
+step has cooled the caches), several physics steps' worth, while the whole runtime must stay within 1.5×
+bare physics (bench/control_loop.py). The Cartesian reference and the controller's references run at the
+control tick (50 Hz); the IK runs slower:
 
 - a *planned* path (a move: its whole Cartesian reference is known at start) is solved at waypoints every
-  PATH_IK_PERIOD (25 Hz) and the joints are interpolated linearly between them; the chord error is
-  a·Δt²/8 (0.2 mm at 1 m/s², 40 ms), far below the controller's tracking error;
+  PATH_IK_PERIOD (12.5 Hz, 2 cm apart at the default 0.25 m/s) and the joints are interpolated linearly
+  between them. The interpolation runs slightly off the Cartesian reference's timing (a·Δt²/8 along the
+  path, 0.8 mm at 1 m/s²): measured on put_on, pick_place, hide and push, the joint reference's TCP stays
+  within 0.9–1.5 mm of the Cartesian reference (0.25 mm at 40 ms, 2–4.7 mm at 120 ms), while the arm itself
+  follows within 3.8–4.4 mm at either period: the controller's tracking error dominates, not the IK rate;
 - a *reactive* reference (exert: it depends on the measured force) is solved every REACTIVE_IK_PERIOD
   (25 Hz) and extrapolated in between with the last solve's joint velocity; exact at the constant speed of
   a guarded approach, and within a·Δt² (0.2 mm at the 0.1 m/s² of a saw stroke) otherwise.
@@ -28,8 +32,8 @@ from secrun.exceptions import PrimitiveError
 from secrun.sim.ik import describe_pose
 from secrun.sim.primitives.base import PrimitiveContext
 
-#: Time between IK waypoints of a planned path [s] (25 Hz), rounded to whole control ticks.
-PATH_IK_PERIOD = 0.04
+#: Time between IK waypoints of a planned path [s] (12.5 Hz), rounded to whole control ticks.
+PATH_IK_PERIOD = 0.08
 #: Time between IK solves of a reactive reference [s] (25 Hz), rounded to whole control ticks.
 REACTIVE_IK_PERIOD = 0.04
 
@@ -102,7 +106,8 @@ class JointReference:
     def command(self, q: np.ndarray, velocity: np.ndarray) -> None:
         """Sends ``q`` with its velocity feed-forward to the controller (clipped into the joint limits)."""
         self.q, self.velocity = q, velocity
-        lead = np.clip(q + self._lead * velocity, self._lower, self._upper)
+        # minimum(maximum()) rather than np.clip: the same result at a third of the cost on 7 values.
+        lead = np.minimum(np.maximum(q + self._lead * velocity, self._lower), self._upper)
         self.ctx.controller.set_reference(lead, self.label)
 
     def track(self, pos: np.ndarray, rot: np.ndarray) -> None:
