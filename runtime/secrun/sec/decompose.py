@@ -3,12 +3,13 @@
 Every manipulation starts when the manipulator touches a thing (N → T on one of its rows) and ends when it
 lets go (T → N). The seed's tracker makes spurious relations (and :mod:`secrun.sec.long_chain` its label
 noise), so the chain is first low-pass filtered (:func:`low_pass`): on every row, a value that holds for
-less than :data:`LOW_PASS` seconds is taken back to the value before it (the first run: after it), and
-columns that became equal are merged. The manipulator's rows then give the candidate fragments, each from
-the N before a T to the N that ends it, with a confidence: the share of its time the unfiltered row was
-really T. Fragments below :data:`MIN_CONFIDENCE` are dropped; a fragment inside another, or sharing more
-than :data:`MERGE_OVERLAP` of the shorter one's time with it, is merged into it (the manipulator touching
-the bucket as it sets a cup on it is part of putting the cup on).
+less than :data:`LOW_PASS` seconds (an absence: :data:`LOW_PASS_ABSENT`) is taken back to the value
+before it (the first run: after it), and columns that became equal are merged. The manipulator's rows
+then give the candidate fragments, each from the N before a T to the N that ends it, with a confidence:
+the share of its time the unfiltered row was really T. Fragments below :data:`MIN_CONFIDENCE` are
+dropped; a fragment inside another, or sharing more than :data:`MERGE_OVERLAP` of the shorter one's time
+with it, is merged into it (the manipulator touching the bucket as it sets a cup on it is part of
+putting the cup on).
 """
 
 from __future__ import annotations
@@ -25,6 +26,9 @@ from secrun.sec.manipulator import touch_blocks
 #: A value must hold this long to count [s]: longer than a label switch of a few samples (≤ 0.15 s at
 #: 20 snapshots per second), shorter than the shortest real touch (a chop's, about 0.2 s).
 LOW_PASS = 0.18
+#: An absence must hold this long to count [s]: a thing that vanishes for less is a tracking glitch (a
+#: segment id switched and back, once or twice in a row); a real hiding lasts seconds.
+LOW_PASS_ABSENT = 0.5
 #: Fragments whose row was T for less than this share of their time are spurious.
 MIN_CONFIDENCE = 0.5
 #: Fragments sharing more than this share of the shorter one's time are one manipulation.
@@ -67,16 +71,20 @@ def _runs(row: Sequence[str]) -> list[tuple[str, int, int]]:
     return runs
 
 
-def low_pass(chain: LongChain, min_duration: float = LOW_PASS) -> LongChain:
-    """The chain with every value shorter than ``min_duration`` [s] taken back to its neighbour's, and
-    the columns that became equal merged (times kept for the columns that remain)."""
+def low_pass(
+    chain: LongChain, min_duration: float = LOW_PASS, min_absent: float = LOW_PASS_ABSENT
+) -> LongChain:
+    """The chain with every value shorter than ``min_duration`` [s] (an A shorter than ``min_absent``)
+    taken back to its neighbour's, and the columns that became equal merged (times kept for the columns
+    that remain)."""
     durations = chain.durations()
     rows = []
     for row in chain.sec.rows:
         cells = list(row)
         runs = _runs(cells)
-        for k, (_, a, b) in enumerate(runs):
-            if float(durations[a:b].sum()) >= min_duration or len(runs) == 1:
+        for k, (value, a, b) in enumerate(runs):
+            shortest = min_absent if value == "A" else min_duration
+            if float(durations[a:b].sum()) >= shortest or len(runs) == 1:
                 continue
             fill = cells[a - 1] if a > 0 else runs[k + 1][0]
             cells[a:b] = [fill] * (b - a)
@@ -153,6 +161,7 @@ def decompose(
 
 __all__ = (
     "LOW_PASS",
+    "LOW_PASS_ABSENT",
     "MERGE_OVERLAP",
     "MIN_CONFIDENCE",
     "Fragment",

@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from secrun.exceptions import ChainError
+from secrun.exceptions import ChainError, TraceFormatError
 from secrun.sec.chain import Sec
 from secrun.sec.observed import observe
 from secrun.sec.pair import Pair
@@ -202,18 +202,47 @@ def task_steps(records: Sequence[Mapping[str, Any]], end: float) -> tuple[Step, 
     )
 
 
+def _check_snapshot(record: Mapping[str, Any], path: str | Path, line: int, objects: set[str]) -> None:
+    """A snapshot that the chain can be read from: a time, touching pairs and absent objects of the header's.
+
+    Raises:
+        TraceFormatError: ``bad-snapshot``, located at its line.
+    """
+    touching, absent = record.get("touching"), record.get("absent")
+    problem = None
+    if not isinstance(record.get("t"), (int, float)) or isinstance(record.get("t"), bool):
+        problem = "its `t` is not a number of seconds"
+    elif not isinstance(touching, list) or not all(
+        isinstance(p, list) and len(p) == 2 and set(p) <= objects and p[0] != p[1] for p in touching
+    ):
+        problem = "its `touching` is not a list of pairs of the header's objects"
+    elif not isinstance(absent, list) or not set(absent) <= objects:
+        problem = "its `absent` is not a list of the header's objects"
+    if problem:
+        raise TraceFormatError(path, line, 1, "bad-snapshot", f"a snapshot that cannot be read: {problem}")
+
+
 def read_long_chain(path: str | Path, *, noise: float = 0.0, seed: int = 0) -> LongChain:
     """The long chain of a trace (a task's, or a single action's), with its ground truth.
 
     Raises:
-        TraceFormatError: not a trace of this version (located).
-        ChainError: a trace with no snapshots, or a bad noise rate.
+        TraceFormatError: not a trace of this version, a header without objects, a snapshot that cannot
+            be read, no snapshots at all (located: ``TRACE:line:col: code: message``).
+        ChainError: a bad noise rate.
     """
     records = list(trace_records(path))
     header = records[0]
+    objects = header.get("objects")
+    if not isinstance(objects, list) or not all(isinstance(o, str) for o in objects):
+        raise TraceFormatError(path, 1, 1, "bad-header", "the header's `objects` is not a list of names")
+    for line, record in enumerate(records, start=1):  # a record per whole line: its index is its line
+        if record["event"] == "snapshot":
+            _check_snapshot(record, path, line, set(objects))
     samples = samples_of(records)
     if not samples:
-        raise ChainError(f"{path}: the trace has no snapshots, so it shows no chain")
+        raise TraceFormatError(
+            path, len(records), 1, "no-snapshots", "the trace has no snapshot lines, so it shows no chain"
+        )
     end = float(samples[-1][0])
     steps = task_steps(records, end)
     if not steps and header.get("action"):  # a single action's trace: the header says what ran
