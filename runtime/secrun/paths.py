@@ -55,3 +55,14 @@ def action_file(name_or_path: str | Path) -> Path:
         return path
     shipped = ACTIONS / f"{path.name}.yaml"
     return shipped if shipped.is_file() else path
+
+
+def task_file(name_or_path: str | Path) -> Path:
+    """The task file a user names: a path as given, or the shipped task a bare name names
+    (``tidy_table`` is ``actions/tasks/tidy_table.yaml`` unless a file of that name is in the working
+    folder)."""
+    path = Path(name_or_path)
+    if path.exists() or path.suffix or len(path.parts) != 1:
+        return path
+    shipped = TASKS / f"{path.name}.yaml"
+    return shipped if shipped.is_file() else path

@@ -28,6 +28,7 @@ COMMANDS: dict[str, str] = {
     "learn": "learn",
     "init": "init",
     "batch": "batch",
+    "task": "task",
 }
 
 #: The module behind ``secrun ACTION.yaml ...``.
@@ -140,5 +141,6 @@ def _usage() -> str:
         "       secrun learn TRACE_OR_ACTION... [--library DIR]    grow a library memory (seed 000)\n"
         "       secrun init DIR                                    copy the shipped actions out to edit\n"
         "       secrun batch ACTION.yaml --n N [--jobs J]          randomised episodes: success statistics\n"
+        "       secrun task TASK.yaml [--seed N] [--trace OUT]     run a chained task, step by step\n"
         "run `secrun COMMAND --help` for a command's options"
     )

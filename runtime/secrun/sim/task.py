@@ -104,6 +104,7 @@ def run_task(
     seed: int | None = None,
     actions: Sequence[Action] | None = None,
     on_step: StepHooks | None = None,
+    on_ready: Callable[[TaskWorld], StepHooks | None] | None = None,
     max_time: float | None = None,
 ) -> TaskResult:
     """Build the task's world (the variant ``seed`` draws, or the nominal one), settle it, and run its steps
@@ -125,6 +126,9 @@ def run_task(
         seed: draws the scene's randomised variant and seeds each step's run; None runs the nominal scene.
         actions: the action of each step (default: loaded from the steps' names).
         on_step: called before each step runs; the hooks it returns watch that step.
+        on_ready: called with the settled world before the first step; the step hooks it returns (a
+            trace of the task, :meth:`secrun.report.task_trace.TaskTraceWriter.step_hooks`) watch every
+            step after ``on_step``'s.
         max_time: longest sim time of one step [s] (default: the per-state timeouts only).
 
     Returns:
@@ -141,12 +145,13 @@ def run_task(
     world = build_task_world(task, np.random.default_rng(seed) if seed is not None else None)
     controller = settle_task_world(world)
     setup = time.perf_counter() - began
+    watchers = [f for f in (on_step, on_ready(world) if on_ready is not None else None) if f is not None]
     origin = float(world.data.time)
     steps: list[StepResult] = []
     for index, (action, machine) in enumerate(zip(actions, machines, strict=True)):
         view = step_view(world, index, action)
         step_world = MujocoWorld(view, seed=(0 if seed is None else seed) + index, controller=controller)
-        hooks = on_step(index, step_world, machine) if on_step is not None else ()
+        hooks = [hook for watch in watchers for hook in watch(index, step_world, machine)]
         start = float(world.data.time) - origin
         ran = time.perf_counter()
         outcome = execute(machine, step_world, hooks=hooks, max_time=max_time)

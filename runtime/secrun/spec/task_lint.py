@@ -22,14 +22,16 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from secrun.exceptions import SecrunError, SpecError
+from secrun.exceptions import SecrunError, SpecError, raise_all
 from secrun.paths import ACTIONS
 from secrun.spec.action import Action
 from secrun.spec.binding import check_binding
+from secrun.spec.internal import internal_errors_located
+from secrun.spec.library import file_kind
 from secrun.spec.loading import check_action_file
 from secrun.spec.scene import ObjectShape
-from secrun.spec.source import Document
-from secrun.spec.task import BUILTIN_OBJECTS, HAND, TABLE, Task, check_task, step_scene
+from secrun.spec.source import Document, load_file
+from secrun.spec.task import BUILTIN_OBJECTS, HAND, TABLE, Task, check_task, step_scene, task_of
 from secrun.spec.validate import problems_or_model
 from secrun.spec.vocabulary import PAIR_NAMES, PAIRS, RelationType, RelationValue, Role
 
@@ -81,6 +83,29 @@ def lint_task(doc: Document) -> list[SpecError]:
             problems += check_steps(task, actions)
     located = [p for p in problems if isinstance(p, SpecError)]
     return sorted(located, key=lambda e: (e.line, e.col, e.code))
+
+
+def check_task_file(path: str | Path) -> Task:
+    """Load a task file and lint it: the task, ready to run.
+
+    Raises:
+        SpecError: its one error; :class:`secrun.exceptions.SpecErrors` when it has several (every one, in
+            file order); ``not-a-task`` for an action or scene file; ``internal-error`` for an exception
+            secrun did not mean (a bug), located in the file like the others.
+    """
+    with internal_errors_located(path):
+        doc = load_file(path)
+        kind = file_kind(path, doc.data)
+        if kind != "task":
+            raise doc.error(
+                (),
+                "not-a-task",
+                f"{doc.path} is {'an action' if kind == 'action' else 'a scene'} file, not a task (a file in "
+                "tasks/, or one with steps:)"
+                + (f": run it with `secrun {doc.path} --scene`" if kind == "action" else ""),
+            )
+        raise_all([f for f in lint_task(doc) if not f.is_warning])
+        return task_of(doc)
 
 
 def step_actions(task: Task, task_path: str | Path) -> tuple[list[Action], list[SecrunError]]:

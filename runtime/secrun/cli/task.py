@@ -1,0 +1,98 @@
+"""Run a task: its steps one after another in one MuJoCo world, the roles bound anew for each step.
+
+    secrun task actions/tasks/tidy_table.yaml          the nominal scene
+    secrun task tidy_table --seed 3                    a shipped task by name; the scene's variant 3
+        --trace task.jsonl                             one trace of the whole task (docs/trace.md, "Tasks")
+
+The task is linted first (its steps' bindings, the chain from step to step): every error one located line,
+exit 2, before anything is built. Each step prints its transitions as it runs and a report when it ends;
+the task's summary comes last. A step that fails ends the task (the later steps do not run): its diagnosis,
+naming the step, its action, the state and the relation, is also one line on stderr.
+
+Exit 0 every step succeeded, 1 a step failed, 2 bad input or usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from secrun.cli import options
+from secrun.paths import TASKS, task_file
+from secrun.report.output import output_problem
+from secrun.spec.task_lint import check_task_file
+
+if TYPE_CHECKING:
+    from secrun.report.task_trace import TaskTraceWriter
+    from secrun.sim.task import StepHooks
+    from secrun.sim.task_scene import TaskWorld
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("task", metavar="TASK.yaml", help="the task file, or the name of a shipped task")
+    parser.add_argument(
+        "--seed",
+        type=options.seed,
+        default=None,
+        help="run the scene's randomised variant N (poses and sizes drawn within its ranges), "
+        f"{options.SEED_RANGE[0]} to {options.SEED_RANGE[1]}; same seed, same trace. "
+        "Default: the nominal scene",
+    )
+    parser.add_argument("--trace", metavar="OUT.jsonl", help="write the whole task's events as JSON lines")
+
+
+def _usage_error(message: str) -> int:
+    print(f"secrun task: error: {message}", file=sys.stderr)
+    return 2
+
+
+def run(args: argparse.Namespace) -> int:
+    path = task_file(args.task)
+    if not path.is_file():
+        shipped = ", ".join(sorted(p.stem for p in TASKS.glob("*.yaml"))) or "none"
+        return _usage_error(f"{path}: no such task file (nor a shipped task: {shipped})")
+    problem = args.trace and output_problem(args.trace, {"the task file": path})
+    if problem:
+        return _usage_error(f"cannot write the trace {args.trace}: {problem}")
+    # Every error of the task file (its steps' bindings, the chain) at once, before anything is built.
+    task = check_task_file(path)
+    # Imported only to run, so that a bad task file is refused without loading MuJoCo.
+    from rich.console import Console
+
+    from secrun.report.task_live import TaskLiveView, task_table
+    from secrun.report.task_trace import TaskTraceWriter
+    from secrun.sim.task import run_task
+
+    console = Console(highlight=False, soft_wrap=True)
+    writers: list[TaskTraceWriter] = []
+
+    def trace(world: TaskWorld) -> StepHooks | None:
+        if not args.trace:
+            return None
+        writers.append(TaskTraceWriter(args.trace, world, task_file=path, seed=args.seed))
+        return writers[0].step_hooks
+
+    live = TaskLiveView(task, console)
+    try:
+        result = run_task(task, seed=args.seed, on_step=live.step_hooks, on_ready=trace)
+        for writer in writers:
+            writer.summary(result)
+    finally:
+        for writer in writers:
+            writer.close()
+    shown = os.path.relpath(path) if Path(path).resolve().is_relative_to(Path.cwd()) else str(path)
+    console.print(task_table(result, task=shown))
+    failed = result.failed
+    if failed is None:
+        return 0
+    failure = failed.outcome.failure
+    why = (
+        f"({failure.kind.value}): {' '.join(failure.sentence.split())}"
+        if failure
+        else "before its last state"
+    )
+    print(f"secrun: {task.name} failed at step {failed.index + 1} ({failed.action}) {why}", file=sys.stderr)
+    return 1

@@ -1,0 +1,226 @@
+"""The whole task world at one moment, for a task's trace: every object's pose, and which of *every* pair of
+the task's objects touch and which objects the camera cannot see — the ground truth of the task's chain.
+
+The pairs the current step binds to roles are judged by that step's own sensing, exactly as a single
+action's trace judges them (:meth:`secrun.sim.sensing.Sensing.vision_touching`, :attr:`Sensing.hidden`), so
+a task's trace and its steps agree where both speak. Every other pair is judged the same way from the task
+world's contact sensors (one per pair of objects, :mod:`secrun.sim.task_scene`): in contact, or closer than
+the step's ``contact_margin`` with no third object filling the gap; content touches its container and the
+hand while the TCP is inside it. An object no step binds now is hidden when the camera's rays find fewer
+than half of its sample points (:class:`secrun.sim.visibility.Visibility`, checked every
+:data:`RAY_PERIOD` reads and at once when a pair changes); the hand and the table are never hidden.
+"""
+
+from __future__ import annotations
+
+from itertools import combinations
+
+import mujoco
+import numpy as np
+
+from secrun.sim.objects import SceneObject, geom_boxes
+from secrun.sim.scene_state import SceneState
+from secrun.sim.sensing import PAIR_INDEX, ROLES
+from secrun.sim.task_scene import PADS, TaskWorld
+from secrun.sim.visibility import Visibility
+from secrun.sim.world import MujocoWorld
+from secrun.spec import Role
+
+#: Reads between two ray checks of the objects no step binds (the step's sensing checks its own).
+RAY_PERIOD = 5
+#: How far inside a third object's box the middle of a gap must lie for it to fill the gap [m].
+GAP_INSIDE = 0.0005
+
+
+class TaskSceneReader:
+    """Reads :class:`~secrun.sim.scene_state.SceneState` of a task world over all its objects, step by step.
+
+    Attributes:
+        names: every task object, the hand and the table first (the trace header's ``objects``).
+        pairs: every pair of objects, as index pairs into ``names`` (``combinations`` order).
+    """
+
+    def __init__(self, world: TaskWorld) -> None:
+        self.world = world
+        self.names: tuple[str, ...] = tuple(world.objects)
+        self.pairs: tuple[tuple[int, int], ...] = tuple(combinations(range(len(self.names)), 2))
+        index = {name: i for i, name in enumerate(self.names)}
+        objects = [world.objects[n] for n in self.names]
+        self._objects = objects
+        self._bodies = np.array([o.body for o in objects], dtype=np.int64)
+        self._content = [i for i, o in enumerate(objects) if o.kind == "content"]
+        containers = {n: world.task.scene.objects[n].inside for n in world.task.scene.objects}
+        self._container = {i: index[containers[self.names[i]]] for i in self._content}
+        # Per pair, the contact sensor's address (-1: content, which has none).
+        self._adr = np.array(
+            [world.contact_sensors.get((self.names[a], self.names[b]), -1) for a, b in self.pairs],
+            dtype=np.int64,
+        )
+        pads = [
+            np.array([world.contact_sensors.get((pad, n), -1) for n in self.names], dtype=np.int64)
+            for pad in PADS
+        ]
+        self._pads = np.stack(pads)
+        # Every object's colliding geoms in one array, so that one pass finds all their world boxes a tick.
+        self._geoms = np.concatenate([np.array(o.geoms, dtype=np.int64) for o in objects])
+        self._rows = np.split(np.arange(len(self._geoms)), np.cumsum([len(o.geoms) for o in objects])[:-1])
+        self._solid = [i for i, o in enumerate(objects) if o.geoms]
+        self._step: MujocoWorld | None = None
+        self._role_pairs = np.zeros(0, dtype=np.int64)
+        self._role_rows = np.zeros(0, dtype=np.int64)
+        self._role_objects: dict[int, int] = {}
+        self._visibility: list[tuple[Visibility, list[int]]] = []
+        self._absent = np.zeros(len(self.names), dtype=bool)
+        self._last: np.ndarray | None = None
+        self._reads = 0
+
+    def begin(self, step: MujocoWorld) -> None:
+        """The step whose sensing judges its role pairs from now on; the others are judged here."""
+        self._step = step
+        index = {name: i for i, name in enumerate(self.names)}
+        role_object = {r: index[obj.name] for r, obj in step.built.objects.items()}
+        self._role_objects = {index[obj.name]: ROLES.index(r) for r, obj in step.built.objects.items()}
+        rows = {}
+        for row, (a, b) in enumerate(PAIR_INDEX):
+            ra, rb = ROLES[int(a)], ROLES[int(b)]
+            if ra in role_object and rb in role_object:
+                rows[tuple(sorted((role_object[ra], role_object[rb])))] = row
+        self._role_pairs = np.array([k for k, p in enumerate(self.pairs) if p in rows], dtype=np.int64)
+        self._role_rows = np.array([rows[p] for p in self.pairs if p in rows], dtype=np.int64)
+        # The others the camera may miss, two per ray check, with what the hand carries in the tool slot so
+        # that it blocks a ray only where it covers the object looked at.
+        carried = step.built.objects.get(Role.OBJ1)
+        free = [
+            i
+            for i, o in enumerate(self._objects)
+            if i not in self._role_objects and o.kind not in ("hand", "table", "content")
+        ]
+        self._visibility = []
+        filled = {c: i for i, c in self._container.items()}  # container -> its content
+        alone = [i for i in free if i in filled]
+        paired = [i for i in free if i not in filled]
+        # A container shares its ray check with its content (a ray meeting the liquid has reached inside).
+        groups = [([i], [self._objects[filled[i]]]) for i in alone]
+        groups += [(paired[k : k + 2], []) for k in range(0, len(paired), 2)]
+        for group, content in groups:
+            slots: list[SceneObject | None] = [carried, *(self._objects[i] for i in group), *content]
+            slots += [None] * (4 - len(slots))
+            self._visibility.append((Visibility(self.world.model, self.world.camera, slots, 1), group))
+        self._reads = 0
+
+    def relations(self) -> np.ndarray:
+        """Touching per pair (``pairs`` order), then hidden per object: what a change is judged on."""
+        step = self._step
+        assert step is not None, "begin(step) first"
+        data = self.world.data
+        touching = np.zeros(len(self.pairs), dtype=bool)
+        sensed = self._adr >= 0
+        touching[sensed] = data.sensordata[self._adr[sensed]] > 0
+        margin = step.sensing.thresholds.contact_margin
+        lo, hi = geom_boxes(self.world.model, data, self._geoms)
+        low = np.array([lo[r].min(0) if len(r) else np.full(3, np.inf) for r in self._rows])
+        high = np.array([hi[r].max(0) if len(r) else np.full(3, -np.inf) for r in self._rows])
+        contact = touching.copy()  # what fills a gap is what touches both, in contact
+        for k, (a, b) in enumerate(self.pairs):
+            if touching[k] or self._adr[k] < 0:
+                continue
+            if (np.maximum(low[b] - high[a], low[a] - high[b]) < margin).all():
+                touching[k] = self._near(data, a, b, contact, margin, lo, hi)
+        for i in self._content:
+            touching[self._pair(i, self._container[i])] = True
+            hand = self.names.index("hand")
+            touching[self._pair(i, hand)] = self._objects[i].contains(
+                data, data.site_xpos[step.built.robot.tcp_site]
+            )
+        if self._role_pairs.size:
+            touching[self._role_pairs] = step.sensing.vision_touching(data)[self._role_rows]
+        changed = self._last is None or not np.array_equal(touching, self._last)
+        if changed or self._reads % RAY_PERIOD == 0:
+            self._cast(data)
+        self._reads += 1
+        self._last = touching
+        absent = self._absent.copy()
+        hidden = step.sensing.hidden
+        for i, role in self._role_objects.items():
+            absent[i] = bool(hidden[role])
+        for i in self._content:
+            absent[i] = absent[self._container[i]]
+        return np.concatenate((touching, absent))
+
+    def read(self, relations: np.ndarray | None = None) -> SceneState:
+        """The world now; ``relations`` (from :meth:`relations`, this tick) spares reading them again."""
+        step = self._step
+        assert step is not None, "begin(step) first"
+        data = self.world.data
+        relations = self.relations() if relations is None else relations
+        touching, absent = relations[: len(self.pairs)], relations[len(self.pairs) :]
+        pos, quat = step.tool_pose()
+        names = self.names
+        return SceneState(
+            poses=np.concatenate((data.xpos[self._bodies], data.xquat[self._bodies]), axis=1),
+            tool=np.concatenate((pos, quat)),
+            wrench=self.world.robot.environment_wrench(data),
+            touching=tuple(
+                sorted(
+                    tuple(sorted((names[a], names[b])))  # type: ignore[misc]
+                    for (a, b), on in zip(self.pairs, touching, strict=True)
+                    if on
+                )
+            ),
+            absent=tuple(sorted(n for n, hidden in zip(names, absent, strict=True) if hidden)),
+        )
+
+    def _pair(self, a: int, b: int) -> int:
+        return self.pairs.index((min(a, b), max(a, b)))
+
+    def _cast(self, data: mujoco.MjData) -> None:
+        carried = 0 if self._carried(data) else None
+        for visibility, group in self._visibility:
+            hidden = visibility.recast(data, carried)
+            for slot, i in enumerate(group, start=1):
+                self._absent[i] = bool(hidden[slot])
+
+    def _carried(self, data: mujoco.MjData) -> bool:
+        """Both pads touch the step's obj1: the hand carries it."""
+        step = self._step
+        assert step is not None
+        obj = step.built.objects.get(Role.OBJ1)
+        if obj is None:
+            return False
+        i = self.names.index(obj.name)
+        adr = self._pads[:, i]
+        return bool((adr >= 0).all() and (data.sensordata[adr] > 0).all())
+
+    def _near(
+        self,
+        data: mujoco.MjData,
+        a: int,
+        b: int,
+        contact: np.ndarray,
+        margin: float,
+        lo: np.ndarray,
+        hi: np.ndarray,
+    ) -> bool:
+        """Objects ``a`` and ``b`` (not in contact, their boxes within ``margin``) are closer than it with no
+        third object, one in contact with both, filling the gap (as vision judges a pair). ``lo``, ``hi``:
+        every geom's world box this tick."""
+        ga, gb = self._geoms[self._rows[a]], self._geoms[self._rows[b]]
+        between = [
+            self._rows[c]
+            for c in self._solid
+            if c not in (a, b) and contact[self._pair(a, c)] and contact[self._pair(b, c)]
+        ]
+        rows = np.concatenate(between) if between else np.zeros(0, dtype=np.int64)
+        lo_c, hi_c = lo[rows], hi[rows]
+        fromto = np.zeros(6)
+        for i in ga:
+            for j in gb:
+                if mujoco.mj_geomDistance(self.world.model, data, int(i), int(j), margin, fromto) >= margin:
+                    continue
+                middle = (fromto[:3] + fromto[3:]) / 2
+                if not ((lo_c + GAP_INSIDE <= middle) & (middle <= hi_c - GAP_INSIDE)).all(axis=1).any():
+                    return True
+        return False
+
+
+__all__ = ("RAY_PERIOD", "TaskSceneReader")

@@ -1,0 +1,87 @@
+"""`secrun task`: a report per step, one trace, exit 0 / 1 / 2; a step's failure names the step, its action,
+the state and the relation, and the later steps do not run."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from secrun.cli import main
+from secrun.paths import ACTIONS
+
+INVALID_TASKS = Path(__file__).parent / "data" / "invalid_tasks"
+ONTO_THE_BUCKET = (
+    "name: onto_the_bucket\n"
+    "scene:\n"
+    "  objects:\n"
+    "    cup: {shape: cylinder, size: [0.05, 0.08], pose: {pos: [0.52, -0.12]}, mass: 0.15,\n"
+    "          capabilities: [graspable]}\n"
+    "    bucket: {shape: cylinder, size: [0.10, 0.05], pose: {pos: [0.55, 0.12]}, mass: 0.8,\n"
+    "             capabilities: [support]}\n"
+    "steps:\n"
+    "  - {action: pick_place, bind: {tool: hand, obj1: cup, place: table}, goal: [0.55, 0.12]}\n"
+    "  - {action: put_on, bind: {tool: hand, obj1: cup, obj2: bucket, place: table}}\n"
+)
+
+
+def test_a_shipped_task_by_name_runs_with_a_report_per_step_and_one_trace(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    trace = tmp_path / "task.jsonl"
+    assert main(["task", "cup_round_trip", "--seed", "2", "--trace", str(trace)]) == 0
+    out = capsys.readouterr().out
+    for heading in ("step 1/3: put_on", "step 2/3: take_down", "step 3/3: pick_place (tool=hand, obj1=cup"):
+        assert heading in out
+    assert out.count("result    success") == 3
+    assert "3 of 3 succeeded: put_on → take_down → pick_place" in out and "seed 2" in out
+    records = [json.loads(line) for line in trace.read_text().splitlines()]
+    assert records[0]["event"] == "header" and records[0]["seed"] == 2
+    assert sum(r["event"] == "step" for r in records) == 3 and records[-1]["event"] == "summary"
+
+
+def test_a_failing_step_is_named_exit_1_and_ends_the_task(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "onto_the_bucket.yaml"
+    path.write_text(ONTO_THE_BUCKET)
+    assert main(["task", str(path)]) == 1
+    captured = capsys.readouterr()
+    assert "step 2/2" not in captured.out  # put_on never ran
+    assert "failed at step 1 (pick_place, postcondition)" in captured.out
+    (line,) = captured.err.splitlines()
+    assert line.startswith("secrun: onto_the_bucket failed at step 1 (pick_place) (postcondition): In S3, ")
+    assert "R5 r(obj1,place) is N (vision), expected T" in line
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (
+            ["task", str(INVALID_TASKS / "error_chain_mismatch.yaml")],
+            "error_chain_mismatch.yaml:11:5: chain-mismatch",
+        ),
+        (["task", "nope"], "secrun task: error: nope: no such task file (nor a shipped task: cup_round_trip"),
+        (["task", str(ACTIONS / "put_on.yaml")], "not-a-task: "),
+        (
+            ["task", "cup_round_trip", "--trace", "/no/such/folder/t.jsonl"],
+            "the folder /no/such/folder does not exist",
+        ),
+        (["task", "cup_round_trip", "--seed", "-1"], "--seed"),
+    ],
+)
+def test_bad_input_is_one_line_exit_2(
+    args: list[str], message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(args) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    lines = captured.err.splitlines()
+    assert len(lines) == 1 and message in lines[0], captured.err
+    assert "Traceback" not in captured.err
+
+
+def test_the_usage_lists_secrun_task(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["--help"]) == 0
+    assert "secrun task TASK.yaml [--seed N] [--trace OUT]" in capsys.readouterr().out
