@@ -208,7 +208,9 @@ class Sensing:
         # Rows whose T means "the first is inside the second" ([variable, vision, inside]).
         specs = action.relations.rows() if action is not None else ()
         self._inside = [bool(specs) and specs[row].contact is Contact.INSIDE for row in range(6)]
-        self._last_seen: tuple[bool | None, ...] | None = None
+        self._last_seen: list[bool | None] | None = None
+        self._vision_rows = [row for row in range(6) if self._seen[row]]
+        self._vision_pairs = [(row, a, b) for row, how, a, b in self._decided if self._seen[row]]
 
     def _how(self, row: int, a: int, b: int) -> tuple[_How, int, int]:
         """How row ``row`` (roles ``a``, ``b``) is decided, fixed for the whole run."""
@@ -264,18 +266,17 @@ class Sensing:
         hidden = self.visibility.update(data, carried)
         self._ticks += 1
         touching = self._touching(data, contact, pad_contact)
-        seen = tuple(t for t, vision in zip(touching, self._seen, strict=True) if vision)
+        seen = [touching[row] for row in self._vision_rows]
         if seen != self._last_seen and not self.visibility.cast:
             # A vision relation changed: look again at once, so an object that vanished from view reads A
             # from the first sample, not as "apart" until the next periodic ray check.
             hidden = self.visibility.recast(data, carried)
         self._last_seen = seen
-        return tuple(
-            A
-            if how is _How.ABSENT or (self._seen[row] and (hidden[a] or hidden[b]))
-            else (T if touching[row] else N)
-            for row, (how, a, b) in enumerate(self._plan)
-        )
+        out = [A if value is None else (T if value else N) for value in touching]
+        for row, a, b in self._vision_pairs:
+            if hidden[a] or hidden[b]:
+                out[row] = A
+        return tuple(out)
 
     def vision_touching(self, data: mujoco.MjData | None = None) -> np.ndarray:
         """Per role pair R1..R6, touching as vision decides a pair, whatever sensor the action gives its row
