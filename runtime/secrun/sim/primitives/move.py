@@ -1,8 +1,8 @@
 """``move(p, P)``: the working point to a position along a straight line or a shaped, repeated path.
 
-Design, for cost (the runtime must stay within 2× bare ``mj_step``; control_loop_prototype.md): the whole
+Design, for cost (the runtime must stay within 1.5× bare ``mj_step``; bench/control_loop.py): the whole
 Cartesian reference is planned at start, one sample per control tick (20 ms); differential IK (mink, with
-joint position and velocity limits) solves it at waypoints every 40 ms and the joint reference of the
+joint position and velocity limits) solves it at waypoints every 80 ms and the joint reference of the
 impedance controller is interpolated between them (:mod:`secrun.sim.primitives.tracking`). After the path,
 IK runs only until the reference has converged on the target; a settled reference costs no QP at all.
 
