@@ -11,15 +11,10 @@ closing ``summary`` is the task's outcome with ``steps``: each step's outcome, s
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
-from typing import Any
 
-import numpy as np
-
-from secrun.fsm import Event, EventKind, Execution, Hook, Machine
-from secrun.report.jsonl import JsonLines
-from secrun.report.trace import TraceError, _plain, _slot, relations_text
+from secrun.fsm import Hook, Machine
+from secrun.report.trace import RunLines, TraceFile
 from secrun.sec.trace import SNAPSHOT_RATE, TRACE_FORMAT, TRACE_VERSION
 from secrun.sim.task import TaskResult
 from secrun.sim.task_scene import TaskWorld
@@ -28,7 +23,7 @@ from secrun.sim.world import MujocoWorld
 from secrun.spec import Role
 
 
-class TaskTraceWriter:
+class TaskTraceWriter(TraceFile):
     """Writes a task's trace: the header now, then, through :meth:`step_hooks`, each step's lines.
 
     Use as a context manager, or call :meth:`close`; :meth:`summary` writes the closing record.
@@ -51,10 +46,9 @@ class TaskTraceWriter:
             seed: the seed that drew the scene's variant (None: the nominal scene).
 
         Raises:
-            TraceError: the file cannot be opened or written.
+            secrun.report.trace.TraceError: the file cannot be opened or written.
         """
-        self.path = Path(path)
-        self._out = JsonLines(self.path, self._error)
+        super().__init__(path)
         self._reader = TaskSceneReader(world)
         self._origin = float(world.data.time)
         self._task_file = str(task_file) if task_file is not None else None
@@ -81,17 +75,6 @@ class TaskTraceWriter:
             }
         )
 
-    def _error(self, err: OSError) -> TraceError:
-        return TraceError(f"cannot write the trace {self.path}: {err.strerror or err}")
-
-    def write(self, record: dict[str, Any]) -> None:
-        """Writes one whole line.
-
-        Raises:
-            TraceError: the write failed; the file is cut back to its last whole line.
-        """
-        self._out.write(_plain(record))
-
     def now(self) -> float:
         """Sim time since the task's first step began [s]."""
         return float(self._reader.world.data.time) - self._origin
@@ -103,7 +86,7 @@ class TaskTraceWriter:
         self.write(
             {"event": "step", "t": self.now(), "index": index, "action": machine.name, "bindings": bindings}
         )
-        return [_StepTrace(self, index, world)]
+        return [RunLines(self._out.write, world, self._reader, offset=self.now() - world.time, step=index)]
 
     def summary(self, result: TaskResult) -> None:
         """Writes the closing ``summary`` record: the task's outcome and each step's."""
@@ -134,75 +117,6 @@ class TaskTraceWriter:
                 ],
             }
         )
-
-    def close(self) -> None:
-        self._out.close()
-
-    def __enter__(self) -> TaskTraceWriter:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
-
-class _StepTrace(Hook):
-    """One step's events and snapshots, on the task's clock."""
-
-    def __init__(self, trace: TaskTraceWriter, index: int, world: MujocoWorld) -> None:
-        self._trace = trace
-        self._index = index
-        self._world = world
-        self._reader = trace._reader
-        self._execution: Execution | None = None
-        self._last: np.ndarray | None = None
-        self._slot = -1
-        self._snapped_at = -math.inf
-
-    def on_start(self, execution: Execution) -> None:
-        self._execution = execution
-
-    def before_tick(self) -> None:
-        """A snapshot when any pair's relation changed since the last one, or a new slot of sim time began."""
-        relations = self._reader.relations()
-        slot = _slot(self._trace.now())
-        if slot > self._slot or self._last is None or not np.array_equal(relations, self._last):
-            self._snapshot(relations, slot)
-
-    def on_event(self, event: Event) -> None:
-        now = self._trace.now()
-        if event.kind is EventKind.END and now > self._snapped_at:
-            self._snapshot(self._reader.relations(), _slot(now))  # the world as the step ends
-        pos, quat = self._world.tool_pose()
-        record: dict[str, Any] = {
-            "event": _plain(event.kind),
-            "t": now - self._world.time + event.time,
-            "step": self._index,
-            "state": _plain(event.state),
-            "relations": relations_text(event.relations),
-            "tool": np.concatenate((pos, quat)),
-        }
-        if event.data:
-            record.update(_plain(event.data))
-        self._trace.write(record)
-
-    def _snapshot(self, relations: np.ndarray, slot: int) -> None:
-        scene = self._reader.read(relations)
-        execution = self._execution
-        now = self._trace.now()
-        self._trace.write(
-            {
-                "event": "snapshot",
-                "t": now,
-                "step": self._index,
-                "state": execution.machine.states[execution.state] if execution is not None else None,
-                "poses": dict(zip(self._reader.names, _plain(scene.poses), strict=True)),
-                "tool": scene.tool,
-                "wrench": scene.wrench,
-                "touching": [list(pair) for pair in scene.touching],
-                "absent": list(scene.absent),
-            }
-        )
-        self._last, self._slot, self._snapped_at = relations, slot, now
 
 
 __all__ = ("TaskTraceWriter",)

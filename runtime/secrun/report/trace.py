@@ -49,9 +49,9 @@ Every reader (:func:`read_trace`, :func:`secrun.report.timeline.read_records`, `
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, Self
 
 import numpy as np
 
@@ -106,7 +106,130 @@ def _slot(time: float) -> int:
     return math.floor(time * SNAPSHOT_RATE + 1e-9)
 
 
-class TraceWriter(Hook):
+class RunLines(Hook):
+    """A hook for the executor that writes a run's events and snapshots, on a clock ``offset`` + the world's
+    time: a single action's trace (:class:`TraceWriter`, offset 0) or one step of a task's
+    (:class:`secrun.report.task_trace.TaskTraceWriter`, each event line also carrying ``step``).
+
+    Args:
+        write: writes one JSON-ready record as a whole line.
+        world: the world the run happens in (its clock, the tool's pose).
+        reader: reads the scene's relations and snapshots (``relations()``, ``read()``, ``names``).
+        offset: sim time at which this world's clock started [s].
+        step: the step's index in a task (None: no ``step`` field).
+    """
+
+    def __init__(
+        self,
+        write: Callable[[dict[str, Any]], None],
+        world: MujocoWorld,
+        reader: Any,
+        *,
+        offset: float = 0.0,
+        step: int | None = None,
+    ) -> None:
+        self._write_line = write
+        self._world = world
+        self._reader = reader
+        self._offset = offset
+        self._step = {} if step is None else {"step": step}
+        self._execution: Execution | None = None
+        self._last: np.ndarray | None = None  # the relations of the last snapshot
+        self._slot = -1  # the last 1/SNAPSHOT_RATE s of sim time a snapshot was written in
+        self._snapped_at = -math.inf
+
+    def _now(self) -> float:
+        return self._offset + self._world.time
+
+    # -- the run's lifecycle (secrun.fsm.Hook) ------------------------------------------------------------
+
+    def on_start(self, execution: Execution) -> None:
+        self._execution = execution
+
+    def before_tick(self) -> None:
+        """A snapshot when any pair's relation changed since the last one, or a new slot of sim time began."""
+        relations = self._reader.relations()
+        slot = _slot(self._now())
+        if slot > self._slot or self._last is None or not np.array_equal(relations, self._last):
+            self._snapshot(relations, slot)
+
+    def on_event(self, event: Event) -> None:
+        now = self._now()
+        if event.kind is EventKind.END and now > self._snapped_at:
+            self._snapshot(self._reader.relations(), _slot(now))  # the scene as the run ends
+        pos, quat = self._world.tool_pose()
+        record: dict[str, Any] = {
+            "event": _plain(event.kind),
+            "t": _plain(self._offset + event.time),
+            **self._step,
+            "state": _plain(event.state),
+            "relations": relations_text(event.relations),
+            "tool": _plain(np.concatenate((pos, quat))),
+        }
+        if event.data:
+            record.update(_plain(event.data))
+        self._write_line(record)
+
+    def _snapshot(self, relations: np.ndarray, slot: int) -> None:
+        scene = self._reader.read(relations)
+        execution = self._execution
+        now = self._now()
+        # Built plain here (not through _plain's recursion): a snapshot is most of a trace's lines.
+        self._write_line(
+            {
+                "event": "snapshot",
+                "t": _plain(now),
+                **self._step,
+                "state": execution.machine.states[execution.state] if execution is not None else None,
+                "poses": dict(zip(self._reader.names, _plain(scene.poses), strict=True)),
+                "tool": _plain(scene.tool),
+                "wrench": _plain(scene.wrench),
+                "touching": [list(pair) for pair in scene.touching],
+                "absent": list(scene.absent),
+            }
+        )
+        self._last, self._slot, self._snapped_at = relations, slot, now
+
+
+class TraceFile:
+    """A trace file being written, one whole line per write (:class:`secrun.report.jsonl.JsonLines`).
+
+    Use as a context manager, or call :meth:`close`.
+    """
+
+    def __init__(self, path: str | Path) -> None:
+        """Opens (truncates) ``path``.
+
+        Raises:
+            TraceError: the file cannot be opened.
+        """
+        self.path = Path(path)
+        self._out = JsonLines(self.path, trace_error(self.path))
+
+    def write(self, record: dict[str, Any]) -> None:
+        """Writes one whole line.
+
+        Raises:
+            TraceError: the write failed; the file is cut back to its last whole line.
+        """
+        self._out.write(_plain(record))
+
+    @property
+    def lines(self) -> int:
+        """Lines written so far."""
+        return self._out.lines
+
+    def close(self) -> None:
+        self._out.close()
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class TraceWriter(TraceFile, RunLines):
     """A hook for the executor that appends the header, each event and the snapshots to a JSONL file, one
     whole line per write.
 
@@ -132,14 +255,8 @@ class TraceWriter(Hook):
         Raises:
             TraceError: the file cannot be opened or written.
         """
-        self.path = Path(path)
-        self._out = JsonLines(self.path, self._error)
-        self._world = world
-        self._reader = SceneReader(world)
-        self._execution: Execution | None = None
-        self._last: np.ndarray | None = None  # the relations of the last snapshot
-        self._slot = -1  # the last 1/SNAPSHOT_RATE s of sim time a snapshot was written in
-        self._snapped_at = -math.inf
+        TraceFile.__init__(self, path)
+        RunLines.__init__(self, self._out.write, world, SceneReader(world))
         action = world.built.action
         self.write(
             {
@@ -155,83 +272,14 @@ class TraceWriter(Hook):
             }
         )
 
-    def _error(self, err: OSError) -> TraceError:
-        return TraceError(f"cannot write the trace {self.path}: {err.strerror or err}")
-
-    def write(self, record: dict[str, Any]) -> None:
-        """Writes one whole line.
-
-        Raises:
-            TraceError: the write failed; the file is cut back to its last whole line.
-        """
-        self._write_line(_plain(record))
-
-    def _write_line(self, record: dict[str, Any]) -> None:
-        self._out.write(record)
-
-    @property
-    def lines(self) -> int:
-        """Lines written so far."""
-        return self._out.lines
-
-    # -- the run's lifecycle (secrun.fsm.Hook) ------------------------------------------------------------
-
-    def on_start(self, execution: Execution) -> None:
-        self._execution = execution
-
-    def before_tick(self) -> None:
-        """A snapshot when any pair's relation changed since the last one, or a new slot of sim time began."""
-        relations = self._reader.relations()
-        slot = _slot(self._world.time)
-        if slot > self._slot or self._last is None or not np.array_equal(relations, self._last):
-            self._snapshot(relations, slot)
-
-    def on_event(self, event: Event) -> None:
-        if event.kind is EventKind.END and self._world.time > self._snapped_at:
-            self._snapshot(self._reader.relations(), _slot(self._world.time))  # the scene as the run ends
-        pos, quat = self._world.tool_pose()
-        record: dict[str, Any] = {
-            "event": _plain(event.kind),
-            "t": event.time,
-            "state": _plain(event.state),
-            "relations": relations_text(event.relations),
-            "tool": np.concatenate((pos, quat)),
-        }
-        if event.data:
-            record.update(_plain(event.data))
-        self.write(record)
-
-    def _snapshot(self, relations: np.ndarray, slot: int) -> None:
-        scene = self._reader.read(relations)
-        execution = self._execution
-        now = self._world.time
-        # Built plain here (not through _plain's recursion): a snapshot is most of a trace's lines.
-        self._write_line(
-            {
-                "event": "snapshot",
-                "t": _plain(now),
-                "state": execution.machine.states[execution.state] if execution is not None else None,
-                "poses": dict(zip(self._reader.names, _plain(scene.poses), strict=True)),
-                "tool": _plain(scene.tool),
-                "wrench": _plain(scene.wrench),
-                "touching": [list(pair) for pair in scene.touching],
-                "absent": list(scene.absent),
-            }
-        )
-        self._last, self._slot, self._snapped_at = relations, slot, now
-
     def summary(self, record: dict[str, Any]) -> None:
         """Writes the closing ``summary`` record."""
         self.write({"event": "summary", **record})
 
-    def close(self) -> None:
-        self._out.close()
 
-    def __enter__(self) -> TraceWriter:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
+def trace_error(path: Path) -> Callable[[OSError], TraceError]:
+    """What a failed write of the trace at ``path`` raises: one line naming the file and why."""
+    return lambda err: TraceError(f"cannot write the trace {path}: {err.strerror or err}")
 
 
 def run_summary(result: Any, scene: str | Path | None, seed: int | None) -> dict[str, Any]:

@@ -115,53 +115,71 @@ def fits_inside(
 def rest_heights(
     scene: Scene, sizes: dict[Role, tuple[float, ...]], placements: dict[Role, Placement]
 ) -> dict[Role, float]:
-    """World z of each placed object's bottom: the table, the top of what it rests on, or the floor of the
-    container or open box it stands in (which stands on the table) when it fits through the opening."""
+    """World z of each placed object's bottom (:func:`rest_height`), by role.
+
+    Raises:
+        SpecError: ``cover-too-small``, located at the cover's size.
+    """
     bound = scene.objects.bound()
     out: dict[Role, float] = {}
     for role, obj in bound.items():
         if obj.pose is None:
             continue
         below = obj.pose.rests_on
-        if below is None:
-            out[role] = TABLE_TOP_Z
-            continue
-        under = half_extents(bound[below], sizes[below])
-        if obj.shape is ObjectShape.COVER:
-            # A cover stands over the object, on the same surface, and must clear it all round.
-            inner = sizes[role][0] / 2 - obj.wall
-            inner_height = sizes[role][1] - obj.wall
-            reach = (
-                float(np.hypot(under[0], under[1]))
-                if bound[below].shape is ObjectShape.BOX
-                else float(under[0])
+        under = (bound[below], sizes[below], placements[below]) if below is not None else None
+        misfit = cover_misfit(obj, sizes[role], under)
+        if misfit:
+            raise scene.error(
+                ("objects", role.value, "size"), "cover-too-small", f"objects.{role.value}: {misfit}"
             )
-            if inner < reach + COVER_CLEARANCE or inner_height < 2 * under[2] + COVER_CLEARANCE:
-                raise scene.error(
-                    ("objects", role.value, "size"),
-                    "cover-too-small",
-                    f"objects.{role.value}: {obj.name} (inside {2 * inner:.3f} m wide, {inner_height:.3f} m "
-                    f"high) cannot stand over {bound[below].name} ({2 * reach:.3f} m across, "
-                    f"{2 * under[2]:.3f} m high)",
-                )
-            out[role] = TABLE_TOP_Z
-        elif bound[below].shape in OPEN_SHAPES and fits_inside(
-            obj, sizes[role], placements[role], bound[below], sizes[below], placements[below]
-        ):
-            out[role] = TABLE_TOP_Z + bound[below].floor_thickness
-        else:
-            out[role] = TABLE_TOP_Z + 2 * float(under[2])
+        out[role] = rest_height(obj, sizes[role], placements[role], under)
     return out
+
+
+#: What an object rests on: its model, its drawn size and its placement.
+Under = tuple[ObjectSpec, tuple[float, ...], Placement]
+
+
+def rest_height(obj: ObjectSpec, size: tuple[float, ...], at: Placement, under: Under | None) -> float:
+    """World z of a placed object's bottom: the table, the top of what it rests on, or the floor of the
+    container or open box it stands in (which stands on the table) when it fits through the opening; a
+    cover resting on an object stands over it, on the table."""
+    if under is None or obj.shape is ObjectShape.COVER:
+        return TABLE_TOP_Z
+    below, below_size, below_at = under
+    if below.shape in OPEN_SHAPES and fits_inside(obj, size, at, below, below_size, below_at):
+        return TABLE_TOP_Z + below.floor_thickness
+    return TABLE_TOP_Z + 2 * float(half_extents(below, below_size)[2])
+
+
+def cover_misfit(obj: ObjectSpec, size: tuple[float, ...], under: Under | None) -> str | None:
+    """Why a cover cannot stand over what it rests on (it must clear it all round), or None."""
+    if under is None or obj.shape is not ObjectShape.COVER:
+        return None
+    below, below_size, _ = under
+    half = half_extents(below, below_size)
+    inner = size[0] / 2 - obj.wall
+    inner_height = size[1] - obj.wall
+    reach = float(np.hypot(half[0], half[1])) if below.shape is ObjectShape.BOX else float(half[0])
+    if inner < reach + COVER_CLEARANCE or inner_height < 2 * half[2] + COVER_CLEARANCE:
+        return (
+            f"{obj.name} (inside {2 * inner:.3f} m wide, {inner_height:.3f} m high) cannot stand over "
+            f"{below.name} ({2 * reach:.3f} m across, {2 * half[2]:.3f} m high)"
+        )
+    return None
 
 
 __all__ = (
     "COVER_CLEARANCE",
     "Placement",
+    "Under",
+    "cover_misfit",
     "draw",
     "draw_goal",
     "fits_inside",
     "footprint",
     "half_extents",
+    "rest_height",
     "rest_heights",
     "scaled",
 )

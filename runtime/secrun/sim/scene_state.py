@@ -19,6 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from itertools import combinations
 
+import mujoco
 import numpy as np
 
 from secrun.sim.bodies import subtree_geoms
@@ -116,24 +117,39 @@ class SceneReader:
 
     def read(self, relations: np.ndarray | None = None) -> SceneState:
         """The scene now; ``relations`` (from :meth:`relations`, this tick) spares reading them again."""
-        world, data = self.world, self.world.data
+        world = self.world
         relations = self.relations() if relations is None else relations
-        touching, absent = relations[: len(self.pairs)], relations[len(self.pairs) :]
         pos, quat = world.tool_pose()
-        names = self.names
-        return SceneState(
-            poses=np.concatenate((data.xpos[self._bodies], data.xquat[self._bodies]), axis=1),
-            tool=np.concatenate((pos, quat)),
-            wrench=world.built.robot.environment_wrench(data),
-            touching=tuple(
-                sorted(
-                    tuple(sorted((names[a], names[b])))  # type: ignore[misc]
-                    for (a, b), on in zip(self.pairs, touching, strict=True)
-                    if on
-                )
-            ),
-            absent=tuple(sorted(n for n, hidden in zip(names, absent, strict=True) if hidden)),
-        )
+        tool = np.concatenate((pos, quat))
+        wrench = world.built.robot.environment_wrench(world.data)
+        return scene_state(self.names, self.pairs, self._bodies, relations, world.data, tool, wrench)
 
 
-__all__ = ("HAND", "SceneReader", "SceneState")
+def scene_state(
+    names: tuple[str, ...],
+    pairs: tuple[tuple[int, int], ...],
+    bodies: np.ndarray,
+    relations: np.ndarray,
+    data: mujoco.MjData,
+    tool: np.ndarray,
+    wrench: np.ndarray,
+) -> SceneState:
+    """The :class:`SceneState` of objects ``names`` (their ``bodies``) from their relations (touching per
+    pair of ``pairs``, then hidden per object), the working point and the wrench."""
+    touching, absent = relations[: len(pairs)], relations[len(pairs) :]
+    return SceneState(
+        poses=np.concatenate((data.xpos[bodies], data.xquat[bodies]), axis=1),
+        tool=tool,
+        wrench=wrench,
+        touching=tuple(
+            sorted(
+                tuple(sorted((names[a], names[b])))  # type: ignore[misc]
+                for (a, b), on in zip(pairs, touching, strict=True)
+                if on
+            )
+        ),
+        absent=tuple(sorted(n for n, hidden in zip(names, absent, strict=True) if hidden)),
+    )
+
+
+__all__ = ("HAND", "SceneReader", "SceneState", "scene_state")

@@ -33,13 +33,13 @@ from secrun.sim.bodies import (
 from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
-from secrun.sim.layout import COVER_CLEARANCE, Placement, fits_inside, half_extents, scaled
+from secrun.sim.layout import Placement, cover_misfit, rest_height, scaled
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import HOME_KEY, TABLE_TOP_Z, Robot, scene_spec
 from secrun.sim.scene import BuiltScene
 from secrun.sim.scene_checks import check_reach
 from secrun.spec import Action, Role
-from secrun.spec.scene import OPEN_SHAPES, ObjectShape, ObjectSpec, Variation
+from secrun.spec.scene import ObjectShape, ObjectSpec, Variation
 from secrun.spec.task import HAND, Task, step_scene, world_scene
 
 #: The pads' names as contact sensors' first side.
@@ -282,36 +282,21 @@ def _rest_heights(
     sizes: dict[str, tuple[float, ...]],
     placements: dict[str, Placement],
 ) -> dict[str, float]:
-    """World z of each placed object's bottom, as :func:`secrun.sim.layout.rest_heights` finds it."""
+    """World z of each placed object's bottom (:func:`secrun.sim.layout.rest_height`), by name.
+
+    Raises:
+        SpecError: ``cover-too-small``, located at the cover's size in the task file.
+    """
     out: dict[str, float] = {}
     for name in placements:
-        entry = task.scene.objects[name]
-        below = entry.pose.rests_on
-        obj = specs[name]
-        if below is None:
-            out[name] = TABLE_TOP_Z
-            continue
-        under = half_extents(specs[below], sizes[below])
-        if obj.shape is ObjectShape.COVER:
-            inner = sizes[name][0] / 2 - obj.wall
-            reach = (
-                float(np.hypot(under[0], under[1]))
-                if specs[below].shape is ObjectShape.BOX
-                else float(under[0])
+        below = task.scene.objects[name].pose.rests_on
+        under = (specs[below], sizes[below], placements[below]) if below is not None else None
+        misfit = cover_misfit(specs[name], sizes[name], under)
+        if misfit:
+            raise task.error(
+                ("scene", "objects", name, "size"), "cover-too-small", f"objects.{name}: {misfit}"
             )
-            if inner < reach + COVER_CLEARANCE or sizes[name][1] - obj.wall < 2 * under[2] + COVER_CLEARANCE:
-                raise task.error(
-                    ("scene", "objects", name, "size"),
-                    "cover-too-small",
-                    f"objects.{name}: the cover cannot stand over {below}",
-                )
-            out[name] = TABLE_TOP_Z
-        elif specs[below].shape in OPEN_SHAPES and fits_inside(
-            obj, sizes[name], placements[name], specs[below], sizes[below], placements[below]
-        ):
-            out[name] = TABLE_TOP_Z + specs[below].floor_thickness
-        else:
-            out[name] = TABLE_TOP_Z + 2 * float(under[2])
+        out[name] = rest_height(specs[name], sizes[name], placements[name], under)
     return out
 
 

@@ -19,7 +19,7 @@ import mujoco
 import numpy as np
 
 from secrun.sim.objects import SceneObject, geom_boxes
-from secrun.sim.scene_state import SceneState
+from secrun.sim.scene_state import SceneState, scene_state
 from secrun.sim.sensing import PAIR_INDEX, ROLES
 from secrun.sim.task_scene import PADS, TaskWorld
 from secrun.sim.visibility import Visibility
@@ -153,22 +153,10 @@ class TaskSceneReader:
         assert step is not None, "begin(step) first"
         data = self.world.data
         relations = self.relations() if relations is None else relations
-        touching, absent = relations[: len(self.pairs)], relations[len(self.pairs) :]
         pos, quat = step.tool_pose()
-        names = self.names
-        return SceneState(
-            poses=np.concatenate((data.xpos[self._bodies], data.xquat[self._bodies]), axis=1),
-            tool=np.concatenate((pos, quat)),
-            wrench=self.world.robot.environment_wrench(data),
-            touching=tuple(
-                sorted(
-                    tuple(sorted((names[a], names[b])))  # type: ignore[misc]
-                    for (a, b), on in zip(self.pairs, touching, strict=True)
-                    if on
-                )
-            ),
-            absent=tuple(sorted(n for n, hidden in zip(names, absent, strict=True) if hidden)),
-        )
+        wrench = self.world.robot.environment_wrench(data)
+        tool = np.concatenate((pos, quat))
+        return scene_state(self.names, self.pairs, self._bodies, relations, data, tool, wrench)
 
     def _pair(self, a: int, b: int) -> int:
         return self.pairs.index((min(a, b), max(a, b)))
