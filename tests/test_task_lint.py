@@ -14,6 +14,7 @@ import pytest
 
 from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS, TASKS
+from secrun.sim.task import run_task
 from secrun.spec import RelationValue, Role, lint_file, load_action
 from secrun.spec.library import file_kind, lint_targets
 from secrun.spec.task import load_task_file
@@ -41,6 +42,9 @@ TASK_CODES = {
     "bad-range",
     "bad-length",
     "unknown-key",
+    "out-of-reach",
+    "unstable-object",
+    "cover-too-small",
 }
 
 
@@ -65,15 +69,25 @@ def test_a_folder_lint_covers_the_tasks() -> None:
 
 @pytest.mark.parametrize("path", INVALID_TASKS, ids=[p.stem for p in INVALID_TASKS])
 def test_a_bad_task_gives_its_located_finding(path: Path) -> None:
+    """From lint alone; what only the built world shows (reach, the robot's names, settling), from
+    building and settling it: lint is then clean."""
     expected = expectation(path)
     assert expected is not None, f"{path.name}: the first line must be '# expect: CODE LINE:COL FRAGMENT'"
     assert re.fullmatch(r"error_[a-z0-9_]+", path.stem)
     findings = lint_file(path)
+    if expected.code in NEEDS_PHYSICS and not findings:
+        with pytest.raises(SpecError) as caught:
+            run_task(load_task_file(path))
+        findings = [caught.value]
     assert [(f.code, f.line, f.col) for f in findings] == [(expected.code, expected.line, expected.col)], (
         "\n".join(map(str, findings))
     )
     assert expected.fragment in findings[0].message
     assert str(findings[0]).startswith(f"{path}:{expected.line}:{expected.col}: {expected.code}: ")
+
+
+#: Codes that only the built world can show (lint leaves them to the run).
+NEEDS_PHYSICS = {"out-of-reach", "unstable-object", "cover-too-small", "reserved-name"}
 
 
 def test_every_task_code_has_a_fixture() -> None:

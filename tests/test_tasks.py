@@ -7,14 +7,16 @@ and each step's start is the previous one's end in sim time. More seeds under ``
 
 from __future__ import annotations
 
+from itertools import combinations
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from secrun.paths import TASKS
-from secrun.sim.task import run_task, run_task_file
-from secrun.spec import lint_file
+from secrun.sim.task import run_task, run_task_file, step_actions_of
+from secrun.sim.task_scene import build_task_world, step_view
+from secrun.spec import Role, lint_file
 from secrun.spec.task import load_task_file
 
 TASK_FILES = sorted(TASKS.glob("*.yaml"))
@@ -94,3 +96,25 @@ def test_the_guides_example_lints_and_runs(tmp_path: Path) -> None:
     assert lint_file(path) == []
     result = run_task_file(path)
     assert result.success and [s.action for s in result.steps] == ["put_on", "take_down"]
+
+
+def test_every_pair_of_task_objects_has_a_contact_sensor_and_each_step_sees_its_roles() -> None:
+
+    task = load_task_file(TASKS / "tidy_table.yaml")
+    world = build_task_world(task)
+    names = task.names()
+    assert {frozenset(k) for k in world.contact_sensors if k[0] not in ("left_pad", "right_pad")} == {
+        frozenset(p) for p in combinations(names, 2)
+    }
+    for index, action in enumerate(step_actions_of(task)):
+        view = step_view(world, index, action)
+        assert view.model is world.model and view.data is world.data
+        bound = {role: obj.name for role, obj in view.objects.items()}
+        assert bound == {r: n for r, n in task.steps[index].roles().items()}
+        assert all(obj.role is role for role, obj in view.objects.items())
+        for (first, second), address in view.contact_sensors.items():
+            a = first if first in ("left_pad", "right_pad") else bound[Role(first)]
+            assert address in (
+                world.contact_sensors.get((a, bound[second])),
+                world.contact_sensors.get((bound[second], a)),
+            )

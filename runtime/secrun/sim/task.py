@@ -115,10 +115,11 @@ def run_task(
         from secrun.spec.task import load_task_file
         from secrun.sim.task import run_task
 
-        result = run_task(load_task_file("actions/tasks/tidy_up.yaml"), seed=3)
+        result = run_task(load_task_file("actions/tasks/tidy_table.yaml"), seed=3)
         result.success                       # every step succeeded
-        result.boundaries                    # [(0.0, 8.4), (8.4, 17.1), ...] sim seconds, one per step
-        [s.action for s in result.steps]     # ['put_on', 'take_down', ...]
+        result.boundaries                    # [(0.0, 8.6), (8.6, 17.0), ...] sim seconds, one per step
+        [s.action for s in result.steps]     # ['put_on', 'take_down', 'push', ...]
+        result.failed                        # None, or the StepResult that failed (its outcome.failure)
 
     Args:
         task: the loaded task (:func:`secrun.spec.task.load_task_file`; lint it first with
