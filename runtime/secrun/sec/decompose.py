@@ -7,9 +7,11 @@ less than :data:`LOW_PASS` seconds (an absence: :data:`LOW_PASS_ABSENT`) is take
 before it (the first run: after it), and columns that became equal are merged. The manipulator's rows
 then give the candidate fragments, each from the N before a T to the N that ends it, with a confidence:
 the share of its time the unfiltered row was really T. Fragments below :data:`MIN_CONFIDENCE` are
-dropped; a fragment inside another, or sharing more than :data:`MERGE_OVERLAP` of the shorter one's time
-with it, is merged into it (the manipulator touching the bucket as it sets a cup on it is part of
-putting the cup on).
+dropped; a fragment that shares time with another (inside it, or overlapping: the manipulator touching
+the bucket as it sets a cup on it is part of putting the cup on), or begins less than :data:`MERGE_GAP`
+after the other ends (the arm brushing a cover on its way to the box it pushes: a hand that lets go
+cannot go home and come back that soon), is merged into it. The seed's "minimum common temporal zone"
+is so a negative one: a gap.
 """
 
 from __future__ import annotations
@@ -31,8 +33,8 @@ LOW_PASS = 0.18
 LOW_PASS_ABSENT = 0.5
 #: Fragments whose row was T for less than this share of their time are spurious.
 MIN_CONFIDENCE = 0.5
-#: Fragments sharing more than this share of the shorter one's time are one manipulation.
-MERGE_OVERLAP = 0.3
+#: Fragments closer than this [s] are one manipulation.
+MERGE_GAP = 1.0
 
 
 @dataclass(frozen=True)
@@ -121,16 +123,15 @@ def candidate_fragments(chain: LongChain, manipulator: str, raw: LongChain | Non
     return sorted(found, key=lambda fr: (fr.begin, -fr.end))
 
 
-def merge_fragments(fragments: Sequence[Fragment], overlap: float = MERGE_OVERLAP) -> list[Fragment]:
-    """Fragments in time order with those enclosed by, or overlapping enough with, another merged."""
+def merge_fragments(fragments: Sequence[Fragment], gap: float = MERGE_GAP) -> list[Fragment]:
+    """Fragments in time order with those that share time with another, or begin less than ``gap`` [s]
+    after it ends, merged into it."""
     merged: list[Fragment] = []
     for fragment in sorted(fragments, key=lambda fr: (fr.begin, -fr.end)):
         if merged:
             last = merged[-1]
             common = min(last.end, fragment.end) - max(last.begin, fragment.begin)
-            shorter = max(min(last.duration, fragment.duration), 1e-9)
-            enclosed = fragment.begin >= last.begin and fragment.end <= last.end
-            if enclosed or common > overlap * shorter:
+            if common > -gap:
                 weight = last.duration + fragment.duration
                 merged[-1] = Fragment(
                     min(last.first, fragment.first),
@@ -152,17 +153,17 @@ def decompose(
     raw: LongChain | None = None,
     *,
     min_confidence: float = MIN_CONFIDENCE,
-    overlap: float = MERGE_OVERLAP,
+    gap: float = MERGE_GAP,
 ) -> list[Fragment]:
     """The fragments of a filtered long chain (:func:`low_pass`), in time order."""
     found = [f for f in candidate_fragments(chain, manipulator, raw) if f.confidence >= min_confidence]
-    return merge_fragments(found, overlap)
+    return merge_fragments(found, gap)
 
 
 __all__ = (
     "LOW_PASS",
     "LOW_PASS_ABSENT",
-    "MERGE_OVERLAP",
+    "MERGE_GAP",
     "MIN_CONFIDENCE",
     "Fragment",
     "candidate_fragments",

@@ -2,9 +2,11 @@
 
 The steps, each its own module:
 
-1. the manipulator, by Algorithm 1 on the chain as observed (:mod:`secrun.sec.manipulator`);
-2. the chain low-pass filtered and cut into fragments along the manipulator's rows
-   (:mod:`secrun.sec.decompose`);
+1. the chain low-pass filtered (:func:`secrun.sec.decompose.low_pass`), every row of it: the seed filters
+   the manipulator's rows once it is known, but label noise breaks the hand's own blocks (an ``N, A, T``
+   where its id switched as it touched a cup is no ``[N, T]``), and a cup moved often then outweighs it;
+2. the manipulator, by Algorithm 1 on the filtered chain (:mod:`secrun.sec.manipulator`), and the
+   fragments along its rows (:mod:`secrun.sec.decompose`);
 3. per fragment its primary and secondary objects and every hypothesis of parallel streams
    (:mod:`secrun.sec.streams`);
 4. each stream's chain against the models, role-free, Unknown below τ (:mod:`secrun.sec.recognise`); of a
@@ -104,8 +106,8 @@ def parse(
     """
     if not models:
         raise ValueError("parsing needs at least one model to recognise against")
-    manipulator = estimate_manipulator(chain.sec, chain.durations())
     filtered = low_pass(chain, min_duration)
+    manipulator = estimate_manipulator(filtered.sec, filtered.durations())
     weighed = []
     for fragment in decompose(filtered, manipulator.segment, chain):
         hypotheses = stream_hypotheses(filtered, fragment, manipulator.segment)
@@ -149,8 +151,9 @@ def sample_chain(chain: LongChain, *, min_duration: float = LOW_PASS) -> Sec:
     Raises:
         ValueError: a chain without rows.
     """
-    manipulator = estimate_manipulator(chain.sec, chain.durations()).segment
-    sec = low_pass(chain, min_duration).sec
+    filtered = low_pass(chain, min_duration)
+    manipulator = estimate_manipulator(filtered.sec, filtered.durations()).segment
+    sec = filtered.sec
     rows = [
         p
         for p, r in zip(sec.pairs, sec.rows, strict=True)
