@@ -29,6 +29,7 @@ COMMANDS: dict[str, str] = {
     "init": "init",
     "batch": "batch",
     "task": "task",
+    "parse": "parse",
 }
 
 #: The module behind ``secrun ACTION.yaml ...``.
@@ -142,5 +143,6 @@ def _usage() -> str:
         "       secrun init DIR                                    copy the shipped actions out to edit\n"
         "       secrun batch ACTION.yaml --n N [--jobs J]          randomised episodes: success statistics\n"
         "       secrun task TASK.yaml [--seed N] [--trace OUT]     run a chained task, step by step\n"
+        "       secrun parse TRACE.jsonl [--library DIR]           decompose and recognise (seed 001)\n"
         "run `secrun COMMAND --help` for a command's options"
     )
