@@ -12,18 +12,7 @@ from secrun.cli import main
 from secrun.paths import ACTIONS
 
 INVALID_TASKS = Path(__file__).parent / "data" / "invalid_tasks"
-ONTO_THE_BUCKET = (
-    "name: onto_the_bucket\n"
-    "scene:\n"
-    "  objects:\n"
-    "    cup: {shape: cylinder, size: [0.05, 0.08], pose: {pos: [0.52, -0.12]}, mass: 0.15,\n"
-    "          capabilities: [graspable]}\n"
-    "    bucket: {shape: cylinder, size: [0.10, 0.05], pose: {pos: [0.55, 0.12]}, mass: 0.8,\n"
-    "             capabilities: [support]}\n"
-    "steps:\n"
-    "  - {action: pick_place, bind: {tool: hand, obj1: cup, place: table}, goal: [0.55, 0.12]}\n"
-    "  - {action: put_on, bind: {tool: hand, obj1: cup, obj2: bucket, place: table}}\n"
-)
+ONTO_THE_BUCKET = Path(__file__).parent / "data" / "failing_tasks" / "onto_the_bucket.yaml"
 
 
 def test_a_shipped_task_by_name_runs_with_a_report_per_step_and_one_trace(
@@ -41,12 +30,8 @@ def test_a_shipped_task_by_name_runs_with_a_report_per_step_and_one_trace(
     assert sum(r["event"] == "step" for r in records) == 3 and records[-1]["event"] == "summary"
 
 
-def test_a_failing_step_is_named_exit_1_and_ends_the_task(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str]
-) -> None:
-    path = tmp_path / "onto_the_bucket.yaml"
-    path.write_text(ONTO_THE_BUCKET)
-    assert main(["task", str(path)]) == 1
+def test_a_failing_step_is_named_exit_1_and_ends_the_task(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["task", str(ONTO_THE_BUCKET)]) == 1
     captured = capsys.readouterr()
     assert "step 2/2" not in captured.out  # put_on never ran
     assert "failed at step 1 (pick_place, postcondition)" in captured.out

@@ -21,6 +21,7 @@ from secrun.spec.task import load_task_file
 
 VALIDATOR = jsonschema.Draft202012Validator(json.loads((SCHEMAS / "trace.schema.json").read_text()))
 TASK = TASKS / "cup_round_trip.yaml"
+ONTO_THE_BUCKET = Path(__file__).parent / "data" / "failing_tasks" / "onto_the_bucket.yaml"
 
 
 def traced(path: Path, task: Path = TASK, seed: int | None = None) -> TaskResult:
@@ -103,3 +104,17 @@ def test_the_same_seed_writes_the_same_trace(tmp_path: Path) -> None:
     traced(first, seed=4)
     traced(second, seed=4)
     assert first.read_bytes() == second.read_bytes()
+
+
+def test_a_failed_tasks_trace_meets_the_schema_and_ends_with_the_failed_step(tmp_path: Path) -> None:
+    path = tmp_path / "task.jsonl"
+    result = traced(path, ONTO_THE_BUCKET)
+    assert not result.success
+    records = _records(path)
+    assert all(not list(VALIDATOR.iter_errors(r)) for r in records)
+    assert [r["index"] for r in records if r["event"] == "step"] == [0]  # put_on never began
+    failure = next(r for r in records if r["event"] == "failure")
+    assert failure["step"] == 0 and failure["kind"] == "postcondition" and failure["state"] == "S3"
+    summary = records[-1]
+    assert summary["success"] is False and summary["failure"]["kind"] == "postcondition"
+    assert [s["action"] for s in summary["steps"]] == ["pick_place"]

@@ -20,6 +20,7 @@ from secrun.spec import Role, lint_file
 from secrun.spec.task import load_task_file
 
 TASK_FILES = sorted(TASKS.glob("*.yaml"))
+ONTO_THE_BUCKET = Path(__file__).parent / "data" / "failing_tasks" / "onto_the_bucket.yaml"
 SEEDS = (None, 1)
 SLOW_SEEDS = range(2, 8)
 
@@ -63,22 +64,10 @@ def test_one_world_persists_through_the_steps() -> None:
     assert goal is not None and np.hypot(cup[0] - goal[0], cup[1] - goal[1]) < 0.02
 
 
-def test_a_failing_step_names_itself_and_ends_the_task(tmp_path: Path) -> None:
-    path = tmp_path / "onto_the_bucket.yaml"
-    path.write_text(
-        "name: onto_the_bucket\n"
-        "scene:\n"
-        "  objects:\n"
-        "    cup: {shape: cylinder, size: [0.05, 0.08], pose: {pos: [0.52, -0.12]}, mass: 0.15,\n"
-        "          capabilities: [graspable]}\n"
-        "    bucket: {shape: cylinder, size: [0.10, 0.05], pose: {pos: [0.55, 0.12]}, mass: 0.8,\n"
-        "             capabilities: [support]}\n"
-        "steps:\n"
-        "  - {action: pick_place, bind: {tool: hand, obj1: cup, place: table}, goal: [0.55, 0.12]}\n"
-        "  - {action: put_on, bind: {tool: hand, obj1: cup, obj2: bucket, place: table}}\n"
-    )
+def test_a_failing_step_names_itself_and_ends_the_task() -> None:
     # The chain follows on (lint knows no geometry), but the goal is where the bucket stands.
-    result = run_task(load_task_file(path))
+    result = run_task(load_task_file(ONTO_THE_BUCKET))
+    assert lint_file(ONTO_THE_BUCKET) == []
     assert not result.success and len(result.steps) == 1  # put_on never ran
     failed = result.failed
     assert failed is not None and (failed.index, failed.action) == (0, "pick_place")
