@@ -16,7 +16,15 @@ from secrun.sec.long_chain import LongChain
 from secrun.sec.manipulator import estimate_manipulator, touch_blocks
 from secrun.sec.otsu import high_mean, otsu_threshold
 from secrun.sec.parse import parse, sample_chain
-from secrun.sec.recognise import UNKNOWN, library_models, model_of, recognise, recognition_threshold
+from secrun.sec.recognise import (
+    MOST_ROWS,
+    UNKNOWN,
+    comparable,
+    library_models,
+    model_of,
+    recognise,
+    recognition_threshold,
+)
 from secrun.sec.streams import partitions, stream_hypotheses
 
 LIBRARY = library_chains(ACTIONS)
@@ -69,6 +77,17 @@ def test_the_hand_is_found_in_noisy_chained_tasks(seed: int) -> None:
 def test_low_pass_takes_a_short_flicker_back() -> None:
     chain = _chain({"1-2": "NTNTTN", "1-3": "NNNNNN"}, [0.0, 1.0, 1.05, 1.1, 2.0, 3.0])
     assert low_pass(chain, 0.18).sec.row("1-2") == "NTN"
+
+
+def test_low_pass_gives_a_noisy_start_the_first_value_that_holds() -> None:
+    # A segment id switching back and forth at the start: the row's first lasting value is T.
+    chain = _chain({"1-2": "TATATN", "1-3": "NNNNNN"}, [0.0, 0.05, 0.1, 0.15, 0.2, 2.0])
+    assert low_pass(chain).sec.row("1-2") == "TN"
+
+
+def test_a_short_absence_is_a_glitch_a_long_one_a_hiding() -> None:
+    chain = _chain({"1-2": "NANAN"}, [0.0, 1.0, 1.3, 2.0, 3.0])
+    assert low_pass(chain).sec.row("1-2") == "NAN"  # 0.3 s: taken back; 1 s: kept
 
 
 def test_an_enclosed_fragment_is_merged() -> None:
@@ -144,6 +163,15 @@ def test_otsu_splits_bimodal_similarities_between_the_modes() -> None:
 def test_otsu_of_two_far_clusters_is_half_way() -> None:
     assert otsu_threshold([10, 12, 11, 90, 91]) == pytest.approx(51.0, abs=1.0)
     assert otsu_threshold([70, 70]) < 70
+
+
+def test_a_chain_of_many_changing_rows_is_compared_on_its_busiest() -> None:
+    rows = {f"1-{k}": "NT" * (k % 3 + 1) + "N" for k in range(2, 13)}
+    width = max(len(r) for r in rows.values())
+    chain = Sec.of({p: r.ljust(width, "N") for p, r in rows.items()})
+    cut = comparable(chain)
+    assert len(cut.pairs) == MOST_ROWS
+    assert recognise(chain, MODELS, 90.0).similarity < 50.0  # compared, not refused
 
 
 def test_models_merge_the_actions_a_role_free_chain_cannot_tell_apart() -> None:

@@ -84,11 +84,16 @@ def low_pass(
     for row in chain.sec.rows:
         cells = list(row)
         runs = _runs(cells)
-        for k, (value, a, b) in enumerate(runs):
-            shortest = min_absent if value == "A" else min_duration
-            if float(durations[a:b].sum()) >= shortest or len(runs) == 1:
+        held = [
+            float(durations[a:b].sum()) >= (min_absent if value == "A" else min_duration)
+            for value, a, b in runs
+        ]
+        # Short runs at the start take the first value that holds (a noisy start is no value of its own).
+        first = next((runs[k][0] for k, ok in enumerate(held) if ok), None)
+        for k, (_, a, b) in enumerate(runs):
+            if held[k] or first is None:
                 continue
-            fill = cells[a - 1] if a > 0 else runs[k + 1][0]
+            fill = cells[a - 1] if a > 0 else first
             cells[a:b] = [fill] * (b - a)
         rows.append("".join(cells))
     sec = Sec(chain.sec.pairs, tuple(rows), chain.sec.dont_care, chain.sec.name)

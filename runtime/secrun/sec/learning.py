@@ -28,7 +28,7 @@ import numpy as np
 
 from secrun.sec.chain import Sec
 from secrun.sec.otsu import high_mean
-from secrun.sec.recognise import JOIN, Model
+from secrun.sec.recognise import JOIN, Model, comparable
 from secrun.sec.similarity import RowMatch, similarity_matrix
 
 #: τ before the similarities say anything [%] (seed 001 Fig. 8 b).
@@ -96,6 +96,7 @@ class OnlineLearner:
 
     def learn(self, sample: Sec, tag: str = "") -> Learnt:
         """Take in one sample (its chain; labels play no part)."""
+        sample = comparable(sample)
         if not self.learnt:
             self.learnt.append(LearntModel(sample, [sample], [tag]))
             self.history.append(self.tau)

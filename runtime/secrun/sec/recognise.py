@@ -28,6 +28,9 @@ from secrun.sec.chain import Sec
 from secrun.sec.otsu import high_mean
 from secrun.sec.similarity import RowMatch, similarity_matrix
 
+#: Changing rows a chain is compared on at most: the role-free correspondence tries every one-to-one map
+#: of rows (8 against 8 is 40,320 of them, the most :mod:`secrun.sec.spatial` tries).
+MOST_ROWS = 8
 #: The label of a chain like no model.
 UNKNOWN = "Unknown"
 #: Joins the names of the actions one model stands for.
@@ -89,17 +92,31 @@ def library_models(chains: Sequence[Sec]) -> list[Model]:
     ]
 
 
+def comparable(chain: Sec, most: int = MOST_ROWS) -> Sec:
+    """``chain``'s core, cut to its ``most`` busiest rows (most changes first, then in row order) when it
+    has more: a stream that caught that many changing rows is far from every model in any case."""
+    core = chain.core()
+    if len(core.pairs) <= most:
+        return core
+    changes = [sum(a != b for a, b in zip(r, r[1:], strict=False)) for r in core.rows]
+    keep = sorted(range(len(core.rows)), key=lambda i: (-changes[i], i))[:most]
+    return core.select(core.pairs[i] for i in keep).compressed()
+
+
 def similarities(chains: Sequence[Sec], models: Sequence[Model]) -> np.ndarray:
     """Role-free similarity [%] of every chain (rows) with every model (columns)."""
     if not chains or not models:
         return np.zeros((len(chains), len(models)))
-    return similarity_matrix(list(chains), [m.sec for m in models], rows=RowMatch.FREE)
+    return similarity_matrix(
+        [comparable(c) for c in chains], [comparable(m.sec) for m in models], rows=RowMatch.FREE
+    )
 
 
 def recognition_threshold(models: Sequence[Model], scores: np.ndarray | None = None) -> float:
     """τ: the mean of the high similarities by Otsu's method over the models' similarity matrix (diagonal
     included) and ``scores``, the similarities of the chains to recognise with the models [%]."""
-    values = [similarity_matrix([m.sec for m in models], rows=RowMatch.FREE)[np.triu_indices(len(models))]]
+    own = similarity_matrix([comparable(m.sec) for m in models], rows=RowMatch.FREE)
+    values = [own[np.triu_indices(len(models))]]
     if scores is not None:
         values.append(np.asarray(scores, dtype=float).ravel())
     return high_mean(np.concatenate(values))
@@ -131,9 +148,11 @@ def model_of(action: str, models: Sequence[Model]) -> str:
 
 __all__ = (
     "JOIN",
+    "MOST_ROWS",
     "UNKNOWN",
     "Model",
     "Recognition",
+    "comparable",
     "decide",
     "library_models",
     "model_of",
