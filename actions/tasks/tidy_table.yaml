@@ -17,7 +17,7 @@ scene:
     bucket:
       shape: cylinder
       size: [0.10, 0.05]
-      pose: {pos: [0.60, -0.17]}
+      pose: {pos: [0.62, -0.19]}     # clear of the hand behind the box as the push begins
       mass: 0.8
       friction: 0.9
       rgba: [0.2, 0.45, 0.8, 1]
@@ -47,8 +47,8 @@ scene:
       capabilities: [object]
   randomize:
     cup: {x: [-0.02, 0.02], y: [-0.02, 0.02], yaw: [-30, 30]}
-    bucket: {x: [-0.02, 0.02], y: [-0.01, 0.01]}
-    box: {x: [-0.02, 0.02], y: [-0.01, 0.01], yaw: [-15, 15]}
+    bucket: {x: [-0.01, 0.01], y: [-0.01, 0.01]}
+    box: {x: [-0.01, 0.01], y: [-0.01, 0.01], yaw: [-15, 15]}
     cover: {x: [-0.02, 0.02], y: [-0.02, 0.02]}
     block: {x: [-0.02, 0.02], y: [-0.02, 0.02], yaw: [-30, 30]}
 steps:
