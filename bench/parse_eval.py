@@ -4,7 +4,7 @@ actions, then decompose and recognise generated chained tasks run in MuJoCo, wit
 1. **Learning** (seed 001 §III-D, §IV-A): every library action but one (``--held-out``, default uncover,
    as the seed's chained tasks held the novel Pouring) runs in its own scene with ``--per-action`` seeds
    (``secrun ACTION --scene --seed S --trace``); each trace's chain, with label noise, is one sample of
-   the on-line unsupervised learner, in a random order. Its models with at least 3 samples and its τ are
+   the on-line unsupervised learner, in a random order. Its models with at least 2 samples and its τ are
    what the tasks are recognised against.
 2. **Tasks**: ``--tasks`` chained tasks of 3 to 8 steps are drawn in the tidy_table scene (a cup and a
    bucket, a box, a cover and a block): each step is drawn among the steps the world allows next (the cup
@@ -14,8 +14,9 @@ actions, then decompose and recognise generated chained tasks run in MuJoCo, wit
    fails is reported and replaced by another draw.
 3. **Parsing**: each task trace's long chain with label noise (``--noise`` per snapshot), parsed against
    the learnt models and τ; measured against the trace's step records: manipulator estimation rate,
-   frame-wise decomposition accuracy (mean over tasks), recognition accuracy over all steps (the held-out
-   action's steps are right when Unknown), and the confusion matrix, drawn to ``--png``.
+   frame-wise decomposition accuracy (mean over tasks), recognition accuracy over all steps (a step is
+   right when it gets the model most of its action's learning samples went into, the held-out action's
+   when Unknown), and the confusion matrix, drawn to ``--png``.
 
     python bench/parse_eval.py [--tasks 20] [--per-action 3] [--noise 0.02] [--seed 0] [--png FILE]
 """
@@ -210,7 +211,8 @@ def main() -> None:
             found.append(evaluation.manipulator_found)
             frames.append(evaluation.frame_accuracy)
             for s in evaluation.steps:
-                expected = UNKNOWN if s.step.action == args.held_out else s.expected
+                # A trained action's model even when too small to be offered: then it cannot be right.
+                expected = UNKNOWN if s.step.action == args.held_out else learner.home(s.step.action)
                 pairs.append((expected, s.predicted))
             steps += len(evaluation.steps)
     total = time.perf_counter() - began

@@ -52,6 +52,8 @@ def test_learning_converges_to_one_model_per_action_class(seed: int) -> None:
     names = {m.name for m in models}
     assert "put_in/put_on/take_down" in names and "hide" in names and "uncover" in names
     assert 50.0 < learner.tau <= 100.0
+    assert learner.home("put_on") == learner.home("take_down") == "put_in/put_on/take_down"
+    assert learner.home("never_run") == "Unknown"
     assert learner.history[0] == INITIAL_TAU and len(learner.history) == 6 * len(LIBRARY)
 
 

@@ -28,15 +28,16 @@ import numpy as np
 
 from secrun.sec.chain import Sec
 from secrun.sec.otsu import high_mean
-from secrun.sec.recognise import JOIN, Model, comparable
+from secrun.sec.recognise import JOIN, UNKNOWN, Model, comparable
 from secrun.sec.similarity import RowMatch, similarity_matrix
 
 #: τ before the similarities say anything [%] (seed 001 Fig. 8 b).
 INITIAL_TAU = 100.0
 #: Samples a model keeps to find its medoid from (the latest ones).
 KEPT = 24
-#: Models with fewer samples are not offered for recognition (the seed's models outside its grey box).
-MIN_SAMPLES = 3
+#: Models with fewer samples are not offered for recognition (the seed's models outside its grey box: one
+#: sample that matched nothing is noise, two alike are a manipulation).
+MIN_SAMPLES = 2
 
 
 @dataclass
@@ -142,6 +143,13 @@ class OnlineLearner:
             members = tuple(sorted(t for t, h in home.items() if h == k))
             out.append(Model(JOIN.join(members) if members else f"model_{k}", model.sec, members))
         return out
+
+    def home(self, tag: str) -> str:
+        """The name of the model (offered or not) most of ``tag``'s samples went into, or ``model_k`` when
+        none did: what a recognition of that action should answer."""
+        named = self.models(min_samples=0)
+        counts = [m.tags.count(tag) for m in self.learnt]
+        return named[int(np.argmax(counts))].name if any(counts) else UNKNOWN
 
     def counts(self) -> list[tuple[str, int, Counter]]:
         """Per model (every one): its name as :meth:`models` gives it, its sample count, its tags."""
