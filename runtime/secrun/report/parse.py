@@ -94,8 +94,8 @@ def parse_table(parsed: ParsedTrace) -> Group:
         f": {chain.sec.n_columns} columns over {len(chain.segments)} segments{noise}\n",
         "manipulator ",
         (_segment(chain, manipulator.segment), "bold"),
-        f" (Algorithm 1: p = {manipulator.probability[manipulator.segment]:.2f});",
-        f" τ = {result.threshold:.1f} % ({how}); models from {parsed.library}",
+        f" (Algorithm 1: p = {manipulator.probability[manipulator.segment]:.2f})\n",
+        f"τ = {result.threshold:.1f} % ({how}); models from {parsed.library}",
     )
     table = Table(box=box.SIMPLE_HEAD, padding=(0, 1), pad_edge=False)
     for name, justify in (
