@@ -151,7 +151,7 @@ def check_steps(task: Task, actions: list[Action]) -> list[SecrunError]:
     known = start_values(task)
     for i, (step, action) in enumerate(zip(task.steps, actions, strict=True)):
         problems += _check_first_column(task, i, action, known)
-        leave(known, step.roles(), action, f"step {i} ({action.name})")
+        leave(known, step.roles(), action, f"steps[{i}] ({action.name})")
     return problems
 
 

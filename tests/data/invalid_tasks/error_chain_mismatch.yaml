@@ -1,4 +1,4 @@
-# expect: chain-mismatch 11:5 its first column expects cup-table (obj1-place) T, but step 0 (put_on) leaves it N
+# expect: chain-mismatch 11:5 its first column expects cup-table (obj1-place) T, but steps[0] (put_on) leaves it N
 # fault: the cup is moved across the table after it was put on the bucket: it no longer stands on the table
 name: off_the_bucket
 scene:
