@@ -91,3 +91,18 @@ def test_a_real_trace_reads_as_a_long_chain(tmp_path) -> None:
     assert chain.sec.row((hand, cup)) == "NTTTN"
     assert [s.action for s in chain.steps] == ["put_on"]  # a single action's trace: its header
     assert all(p.first.isdigit() and p.second.isdigit() for p in chain.sec.pairs)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(BY_NAME))
+def test_every_library_action_run_in_its_scene_parses_as_its_model(name: str, tmp_path) -> None:
+    from secrun.sec.evaluation import evaluate
+    from secrun.sec.parse import parse
+    from secrun.sec.recognise import library_models
+    from secrun.testing import run_action
+
+    trace = tmp_path / f"{name}.jsonl"
+    run_action(ACTIONS / f"{name}.yaml", trace=trace)
+    result = evaluate(parse(read_long_chain(trace, noise=0.02, seed=1), library_models(LIBRARY)))
+    assert result.manipulator_found or name in HELD  # a held tool acts: the knife is the manipulator
+    assert [(s.step.action, s.predicted == s.expected) for s in result.steps] == [(name, True)]

@@ -90,6 +90,14 @@ def test_a_short_absence_is_a_glitch_a_long_one_a_hiding() -> None:
     assert low_pass(chain).sec.row("1-2") == "NAN"  # 0.3 s: taken back; 1 s: kept
 
 
+def test_fragments_a_moment_apart_are_one_manipulation() -> None:
+    # A chop's two strokes, 1.5 s apart, are one; two touches 3 s apart are two.
+    chop = _chain({"1-2": "NTNTN"}, [0.0, 1.0, 1.5, 3.0, 3.5])
+    assert len(decompose(chop, "1")) == 1
+    twice = _chain({"1-2": "NTNTN"}, [0.0, 1.0, 1.5, 4.5, 5.0])
+    assert len(decompose(twice, "1")) == 2
+
+
 def test_an_enclosed_fragment_is_merged() -> None:
     # The hand holds 2 from column 1 to 6 and touches 3 briefly inside it (the bucket as it sets a cup down).
     chain = _chain({"1-2": "NTTTTTN", "1-3": "NNNTNNN"})
@@ -137,7 +145,10 @@ def test_primary_and_secondary_objects_of_a_put_on() -> None:
 
 def test_a_held_tool_acts_in_its_stream() -> None:
     # 1 hand pushes 5, then takes up 2 (a knife) and cuts 3 (a cucumber on the table, 4) with it.
-    chain = _chain({"1-5": "NTNNNNN", "1-2": "NNNTTTN", "2-3": "NNNNTNN", "3-4": "TTTTTTT", "4-5": "TTTTTTT"})
+    chain = _chain(
+        {"1-5": "NTNNNNN", "1-2": "NNNTTTN", "2-3": "NNNNTNN", "3-4": "TTTTTTT", "4-5": "TTTTTTT"},
+        [0.0, 1.0, 4.0, 7.0, 8.0, 9.0, 10.0],  # 3 s between letting go of 5 and taking up 2
+    )
     result = parse(chain, MODELS)
     assert result.manipulator.segment == "1"
     ((stream, recognition),) = result.fragments[1].streams

@@ -34,8 +34,9 @@ from secrun.spec import load_scene_file
 TABLE = "table"
 #: Samples per second of the made-up run, as a trace's snapshots come [Hz].
 RATE = 20
-#: How long a column is held [s]: the first (approach), the inner ones, the last (back home).
-APPROACH, INNER, RETREAT = (1.0, 2.5), (0.3, 1.5), (0.8, 1.6)
+#: How long a column is held [s]: the first (approach), the inner ones, the last (back home); the arm's
+#: way home and to the next thing took 5 s and more in the shipped tasks' traces.
+APPROACH, INNER, RETREAT = (1.5, 3.0), (0.3, 1.5), (1.0, 2.0)
 #: How the tools of held-tool actions are named (``tool_cut``): they stand in a rack, touching nothing.
 TOOL = "tool_"
 #: Tries at drawing a whole task before giving up.

@@ -33,8 +33,10 @@ LOW_PASS = 0.18
 LOW_PASS_ABSENT = 0.5
 #: Fragments whose row was T for less than this share of their time are spurious.
 MIN_CONFIDENCE = 0.5
-#: Fragments closer than this [s] are one manipulation.
-MERGE_GAP = 1.0
+#: Fragments closer than this [s] are one manipulation: a hand that lets go, goes home and comes back
+#: needs more (5 s and more in the shipped tasks' traces); a chop lifts its cleaver for 1.7 s between two
+#: strokes, and the arm brushed a cover 0.8 s before the push it was on its way to.
+MERGE_GAP = 2.0
 
 
 @dataclass(frozen=True)

@@ -61,14 +61,17 @@ def _span(chain: LongChain, fragment: Fragment) -> Sec:
 
 
 def primary_object(chain: LongChain, fragment: Fragment, manipulator: str) -> str:
-    """The segment the manipulator touches for the longest time in the fragment (ties: the lower id)."""
+    """Of the segments whose ``[N, T, ..., T, N]`` blocks with the manipulator made the fragment, the one it
+    touches for the longest time in it (ties: the lower id). A thing held all along (the hand a knife
+    acts from) made no block and is no candidate."""
     durations = chain.durations()[fragment.first : fragment.last + 1]
     span = _span(chain, fragment)
     held: dict[str, float] = {}
     for pair, row in zip(span.pairs, span.rows, strict=True):
         if manipulator in (pair.first, pair.second):
             other = pair.second if pair.first == manipulator else pair.first
-            held[other] = float(sum(d for d, v in zip(durations, row, strict=True) if v == "T"))
+            if other in fragment.touched:
+                held[other] = float(sum(d for d, v in zip(durations, row, strict=True) if v == "T"))
     return max(sorted(held, key=_number), key=lambda s: held[s])
 
 
