@@ -1,11 +1,12 @@
 """Draw a run's failure picture from its trace: the chain's columns against the relations observed.
 
-    secrun plot TRACE.jsonl -o failure.png|failure.svg
+    secrun plot TRACE.jsonl -o failure.png|failure.svg [--step N]
 
 One lane per relation R1..R6 over sim time: the observed value, the value the current state's column
 expects, the states as shaded bands, each injected fault at its onset and the failure marked at its rows
 and time, with its sentence below. Write the trace with ``secrun ACTION.yaml --scene --trace TRACE.jsonl``;
-a trace cut off by a kill still draws, up to its last whole line.
+a trace cut off by a kill still draws, up to its last whole line. A task's trace (``secrun task --trace``)
+draws one step at a time, ``--step N`` (from 0), against that step's action.
 
 Exit 0 when the file is written, 2 on bad input (a missing, unreadable or non-JSONL trace, one an older
 secrun wrote, a missing output folder, an unknown extension, an output that cannot be written or would
@@ -22,6 +23,9 @@ from pathlib import Path
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("trace", metavar="TRACE.jsonl", help="the run's trace (secrun ... --trace)")
     parser.add_argument("-o", "--output", required=True, metavar="FILE", help="FILE.png or FILE.svg")
+    parser.add_argument(
+        "--step", type=int, metavar="N", help="a task's trace (secrun task --trace): draw its step N (from 0)"
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -39,6 +43,6 @@ def run(args: argparse.Namespace) -> int:
     if out.suffix.lower() not in FORMATS:
         print(f"secrun plot: error: -o {out}: choose {' or '.join(FORMATS)}", file=sys.stderr)
         return 2
-    plot_trace(read_records(args.trace), out)
+    plot_trace(read_records(args.trace, args.step), out)
     print(f"wrote {out}")
     return 0

@@ -183,37 +183,93 @@ class FaultMark:
         return f"{self.fault} · onset {self.t:.2f} s{cleared}"
 
 
-def read_records(path: str | Path) -> list[dict[str, Any]]:
+def read_records(path: str | Path, step: int | None = None) -> list[dict[str, Any]]:
     """The event records of the trace at ``path`` (its ``start`` first, its ``summary`` last; the header and
     the snapshots left out), checked for what the picture needs.
 
     A last line cut off mid-write (the run was killed) is dropped, as :func:`read_trace` does.
 
+    Args:
+        path: the trace.
+        step: for a task's trace (``secrun task --trace``), the index of the step whose records to read
+            (its action's chain is the picture's); it must be None for a single action's trace.
+
     Raises:
         TraceFormatError: ``PATH:1:1: old-trace: ...``: the file is empty or has no header of this trace
             version (an older secrun wrote it); ``not-a-trace``: a line is not a JSON object.
         SecrunError: the file is missing or unreadable, or its records lack what the picture reads
-            (``PATH:LINE: what is wrong``).
+            (``PATH:LINE: what is wrong``); a task's trace without ``step``, or a step it has not.
     """
     path = Path(path)
     if not path.exists():
         raise SecrunError(f"{path}: no such trace file")
     records: list[dict[str, Any]] = []
     lines: list[int] = []
+    header: dict[str, Any] = {}
     try:
         for line, record in enumerate(read_trace(path), start=1):
-            if record["event"] not in ("header", "snapshot"):
+            if record["event"] == "header":
+                header = record
+            elif record["event"] != "snapshot":
                 records.append(record)
                 lines.append(line)
     except UnicodeDecodeError as err:
         raise SecrunError(f"{path}: cannot read: not UTF-8 text, so not a JSONL trace") from err
     except OSError as err:
         raise SecrunError(f"{path}: cannot read: {err.strerror or err}") from err
+    records, lines = _of_step(path, header, records, lines, step)
     try:
         check_records(records, lines)
     except SecrunError as err:
         raise SecrunError(f"{path}:{err}") from err
     return records
+
+
+def _of_step(
+    path: Path, header: dict[str, Any], records: list[dict[str, Any]], lines: list[int], step: int | None
+) -> tuple[list[dict[str, Any]], list[int]]:
+    """The records of one step of a task's trace (each carries its ``step``), or all of an action's."""
+    task = header.get("task")
+    if not isinstance(task, dict):
+        if step is not None:
+            raise SecrunError(f"{path}: a step is chosen, but this is the trace of one action, not of a task")
+        return records, lines
+    steps = task.get("steps") if isinstance(task.get("steps"), list) else []
+    listed = ", ".join(f"{i} {s.get('action')}" for i, s in enumerate(steps) if isinstance(s, dict))
+    if step is None or not 0 <= step < len(steps):
+        asked = "no step is chosen" if step is None else f"it has no step {step}"
+        raise SecrunError(
+            f"{path}: the trace of task {task.get('name')!r}, whose steps are {listed}; {asked}: "
+            "draw one step with --step N"
+        )
+    kept = [
+        (r, n) for r, n in zip(records, lines, strict=True) if r.get("step") == step and r["event"] != "step"
+    ]
+    if not kept:
+        raise SecrunError(
+            f"{path}: step {step} of task {task.get('name')!r} never started (an earlier one failed)"
+        )
+    # The task's trace runs one clock through its steps, while a step's outcome and failure keep the step's
+    # own (docs/trace.md): the picture is drawn on the step's clock, as a run of its action alone would be.
+    t0 = kept[0][0].get("t")
+    t0 = float(t0) if isinstance(t0, (int, float)) else 0.0
+    out = [{**r, "t": r["t"] - t0} if isinstance(r.get("t"), (int, float)) else r for r, _ in kept]
+    numbers = [n for _, n in kept]
+    summary = next((r for r in records if r["event"] == "summary"), None)
+    done = summary.get("steps") if summary is not None else None
+    if summary is not None and isinstance(done, list) and step < len(done) and isinstance(done[step], dict):
+        out.append(
+            {
+                "event": "summary",
+                "action": done[step].get("action"),
+                "scene": f"{header.get('scene')}, step {step} of task {task.get('name')}",
+                "seed": summary.get("seed"),
+                "faults": [],
+                "success": done[step].get("success"),
+            }
+        )
+        numbers.append(lines[records.index(summary)])
+    return out, numbers
 
 
 def check_records(records: Sequence[dict[str, Any]], lines: Sequence[int] | None = None) -> None:

@@ -223,7 +223,7 @@ def _unknown_key(model: type[BaseModel], loc: Loc, present: list[bool], where: s
         i = implied[-1]
         owner, _ = walk(model, loc[:i])
         if key in keys_of(owner):
-            name = owner.__name__.lower()
+            name = _noun(owner)
             message += (
                 f" ('{key}' belongs to the {name} itself: written without `{loc[i]}:`, this whole mapping is "
                 f"read as its `{loc[i]}`, so give it as {{{loc[i]}: {{...}}, {key}: ...}})"
@@ -231,8 +231,13 @@ def _unknown_key(model: type[BaseModel], loc: Loc, present: list[bool], where: s
             return message
     holder = next(((name, inner) for name, inner in models_under(target) if key in keys_of(inner)), None)
     if holder is not None:
-        message += f" ('{key}' is a key of the {holder[1].__name__.lower()}: it goes under `{holder[0]}:`)"
+        message += f" ('{key}' is a key of the {_noun(holder[1])}: it goes under `{holder[0]}:`)"
     return message
+
+
+def _noun(model: type[BaseModel]) -> str:
+    """A model as a message names it: ``TaskScene`` is "task scene", ``Move`` is "move"."""
+    return re.sub(r"(?<=[a-z])(?=[A-Z])", " ", model.__name__).lower()
 
 
 def _allowed_range(model: type[BaseModel], loc: Loc) -> str | None:
