@@ -63,6 +63,21 @@ def test_the_segment_whose_blocks_stretch_widest_is_the_manipulator() -> None:
     assert estimate.probability["8"] < 1.0
 
 
+def test_the_hand_is_found_when_it_moves_one_cup_in_every_step() -> None:
+    # Hand 1 and cup 2 share every block of their row; the cup also goes off and onto 3 and the table 4.
+    # Only the hand hangs free between the steps.
+    rows = {
+        "1-2": "NTTTNNTTTNNTTTN",
+        "2-3": "NNNTTTTNNNNNNNN",
+        "2-4": "TTNNNNNNTTTTNTT",
+        "3-4": "TTTTTTTTTTTTTTT",
+    }
+    chain = _chain(rows)
+    estimate = estimate_manipulator(chain.sec, chain.durations())
+    assert estimate.probability["2"] >= estimate.probability["1"] - 0.05  # Algorithm 1 alone: a tie
+    assert estimate.segment == "1" and estimate.free["1"] > estimate.free["2"]
+
+
 @pytest.mark.parametrize("seed", range(10))
 def test_the_hand_is_found_in_noisy_chained_tasks(seed: int) -> None:
     rng = np.random.default_rng(seed)

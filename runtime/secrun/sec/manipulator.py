@@ -7,9 +7,11 @@ it) and gives the segment the share of the chain marked; the manipulator is the 
 share. The seed counts columns; here a column counts for as long as it lasted (durations given), as the
 seed's text says ("how wide the touching relations stretch along the temporal duration"): label noise
 adds columns of a few samples each, and counted as columns they would outweigh the hand's long holds.
-Segments of the same share (the hand, and a cup that sat in a bowl from the first action to the last)
-are told apart by how many other segments their blocks are with (the manipulator interacts with many
-things), then by the number of blocks, then by the lower segment id, so the answer is always one.
+Segments of nearly the same share (within :data:`SAME_SHARE`: the hand, and the one cup it moves in every
+step, share every block of their row) are told apart by the share of the time they touch nothing at all:
+between manipulations the hand hangs free, while every thing rests on something; then by how many other
+segments their blocks are with (the manipulator interacts with many things), the number of blocks and
+the lower segment id, so the answer is always one.
 """
 
 from __future__ import annotations
@@ -31,12 +33,14 @@ class Manipulator:
         probability: per segment, p_k of Algorithm 1: the share of columns its blocks span.
         blocks: per segment, how many ``[N, T, ..., T, N]`` blocks its rows hold.
         partners: per segment, with how many other segments it has blocks.
+        free: per segment, the share of the time it touches nothing and is not absent.
     """
 
     segment: str
     probability: dict[str, float]
     blocks: dict[str, int]
     partners: dict[str, int]
+    free: dict[str, float]
 
 
 def touch_blocks(row: str) -> Iterator[tuple[int, int]]:
@@ -50,8 +54,9 @@ def touch_blocks(row: str) -> Iterator[tuple[int, int]]:
                 yield c, f
 
 
-#: Shares closer than this are equal (durations are sums of floats).
-_SAME = 1e-9
+#: Shares closer than this are taken as equal, and the tie broken (a cup moved in every step of a task
+#: covers as much of it as the hand, give or take the release of the last step).
+SAME_SHARE = 0.05
 
 
 def estimate_manipulator(sec: Sec, durations: Sequence[float] | None = None) -> Manipulator:
@@ -85,14 +90,26 @@ def estimate_manipulator(sec: Sec, durations: Sequence[float] | None = None) -> 
                 partners[segment].add(other)
     total = float(width.sum()) or 1.0
     probability = {s: float(width[marks].sum()) / total for s, marks in marked.items()}
+    free = {s: float(width[_free(sec, s)].sum()) / total for s in marked}
     top = max(probability.values())
-    tied = [s for s in probability if probability[s] >= top - _SAME]
-    best = max(tied, key=lambda s: (len(partners[s]), count[s], -_number(s)))
-    return Manipulator(best, probability, count, {s: len(p) for s, p in partners.items()})
+    tied = [s for s in probability if probability[s] >= top - SAME_SHARE]
+    best = max(tied, key=lambda s: (free[s], len(partners[s]), count[s], -_number(s)))
+    return Manipulator(best, probability, count, {s: len(p) for s, p in partners.items()}, free)
+
+
+def _free(sec: Sec, segment: str) -> np.ndarray:
+    """Per column, whether ``segment`` touches nothing and is seen (N with something, T with nothing)."""
+    rows = [
+        np.frombuffer(r.encode(), dtype=np.uint8)
+        for p, r in zip(sec.pairs, sec.rows, strict=True)
+        if segment in (p.first, p.second)
+    ]
+    cells = np.stack(rows)
+    return ~(cells == ord("T")).any(axis=0) & (cells == ord("N")).any(axis=0)
 
 
 def _number(segment: str) -> int:
     return int(segment) if segment.isdigit() else 0
 
 
-__all__ = ("Manipulator", "estimate_manipulator", "touch_blocks")
+__all__ = ("SAME_SHARE", "Manipulator", "estimate_manipulator", "touch_blocks")
