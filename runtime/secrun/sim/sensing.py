@@ -39,6 +39,7 @@ from enum import Enum
 import mujoco
 import numpy as np
 
+from secrun.sim.nearness import near_with_nothing_between
 from secrun.sim.objects import SceneObject, geom_boxes
 from secrun.sim.robot import GRIPPER_MAX_OPENING, LEFT_TOUCH, RIGHT_TOUCH
 from secrun.sim.scene import BuiltScene
@@ -57,8 +58,6 @@ FORCE_RELEASE = 0.5
 #: under 1 % of it, so a restart is then exact. It only matters when ``sense()`` is called sporadically
 #: (tests, a paused run); once per control tick (20 ms) the filter runs on while the previous call read.
 FORCE_MEMORY = 5 * FORCE_TIME_CONSTANT
-#: How far inside a third object the middle of a gap must lie for that object to fill it [m].
-GAP_INSIDE = 0.0005
 
 
 class _How(Enum):
@@ -389,24 +388,16 @@ class Sensing:
             self._lo, self._hi = geom_boxes(self.model, data, self._all_members)
             self._boxes_at = (self._ticks, float(data.time))
         ia, ib = self._member_rows[a], self._member_rows[b]
-        lo_a, hi_a, lo_b, hi_b = self._lo[ia], self._hi[ia], self._lo[ib], self._hi[ib]
-        gap = np.maximum(lo_b[None] - hi_a[:, None], lo_a[:, None] - hi_b[None]).max(2)
-        ga, gb = self._members[a], self._members[b]
         rows = np.concatenate([self._member_rows[c] for c in between]) if between else np.zeros(0, int)
-        lo_c, hi_c = self._lo[rows], self._hi[rows]
-        for i, j in zip(*np.nonzero(gap < margin), strict=True):
-            if (
-                mujoco.mj_geomDistance(self.model, data, int(ga[i]), int(gb[j]), margin, self._fromto)
-                >= margin
-            ):
-                continue
-            # The gap's middle well inside a third object's box: that object fills the gap. (Two boxes side
-            # by side on the table may find their closest points at their bottom edges, on the table's
-            # top face: a hair's penetration is not filling the gap.)
-            middle = (self._fromto[:3] + self._fromto[3:]) / 2
-            if not ((lo_c + GAP_INSIDE <= middle) & (middle <= hi_c - GAP_INSIDE)).all(axis=1).any():
-                return True
-        return False
+        return near_with_nothing_between(
+            self.model,
+            data,
+            (self._members[a], self._members[b]),
+            ((self._lo[ia], self._hi[ia]), (self._lo[ib], self._hi[ib])),
+            (self._lo[rows], self._hi[rows]),
+            margin,
+            self._fromto,
+        )
 
     def _pushes(self, data: mujoco.MjData, role: int) -> bool:
         """The wrist feels the object (or place) pushing back along the pair axis by more than ``force``."""

@@ -18,6 +18,7 @@ from itertools import combinations
 import mujoco
 import numpy as np
 
+from secrun.sim.nearness import near_with_nothing_between
 from secrun.sim.objects import SceneObject, geom_boxes
 from secrun.sim.scene_state import SceneState, scene_state
 from secrun.sim.sensing import PAIR_INDEX, ROLES
@@ -28,8 +29,6 @@ from secrun.spec import Role
 
 #: Reads between two ray checks of the objects no step binds (the step's sensing checks its own).
 RAY_PERIOD = 5
-#: How far inside a third object's box the middle of a gap must lie for it to fill the gap [m].
-GAP_INSIDE = 0.0005
 
 
 class TaskSceneReader:
@@ -73,6 +72,7 @@ class TaskSceneReader:
         self._absent = np.zeros(len(self.names), dtype=bool)
         self._last: np.ndarray | None = None
         self._reads = 0
+        self._fromto = np.zeros(6)
 
     def begin(self, step: MujocoWorld) -> None:
         """The step whose sensing judges its role pairs from now on; the others are judged here."""
@@ -192,23 +192,22 @@ class TaskSceneReader:
         """Objects ``a`` and ``b`` (not in contact, their boxes within ``margin``) are closer than it with no
         third object, one in contact with both, filling the gap (as vision judges a pair). ``lo``, ``hi``:
         every geom's world box this tick."""
-        ga, gb = self._geoms[self._rows[a]], self._geoms[self._rows[b]]
+        ra, rb = self._rows[a], self._rows[b]
         between = [
             self._rows[c]
             for c in self._solid
             if c not in (a, b) and contact[self._pair(a, c)] and contact[self._pair(b, c)]
         ]
         rows = np.concatenate(between) if between else np.zeros(0, dtype=np.int64)
-        lo_c, hi_c = lo[rows], hi[rows]
-        fromto = np.zeros(6)
-        for i in ga:
-            for j in gb:
-                if mujoco.mj_geomDistance(self.world.model, data, int(i), int(j), margin, fromto) >= margin:
-                    continue
-                middle = (fromto[:3] + fromto[3:]) / 2
-                if not ((lo_c + GAP_INSIDE <= middle) & (middle <= hi_c - GAP_INSIDE)).all(axis=1).any():
-                    return True
-        return False
+        return near_with_nothing_between(
+            self.world.model,
+            data,
+            (self._geoms[ra], self._geoms[rb]),
+            ((lo[ra], hi[ra]), (lo[rb], hi[rb])),
+            (lo[rows], hi[rows]),
+            margin,
+            self._fromto,
+        )
 
 
 __all__ = ("RAY_PERIOD", "TaskSceneReader")
