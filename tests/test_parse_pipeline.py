@@ -12,7 +12,7 @@ from secrun.sec.chained import action_sample, chained_task, held_tool_actions
 from secrun.sec.decompose import candidate_fragments, decompose, low_pass, merge_fragments
 from secrun.sec.evaluation import evaluate
 from secrun.sec.files import library_chains
-from secrun.sec.long_chain import LongChain
+from secrun.sec.long_chain import LongChain, Step
 from secrun.sec.manipulator import estimate_manipulator, touch_blocks
 from secrun.sec.otsu import high_mean, otsu_threshold
 from secrun.sec.parse import parse, sample_chain
@@ -139,6 +139,18 @@ def test_fragments_align_with_the_steps(seed: int) -> None:
     for fragment, step in zip(result.fragments, chain.steps, strict=True):
         assert step.start <= fragment.fragment.begin < fragment.fragment.end <= step.end + 1e-9
     assert evaluate(result).frame_accuracy > 0.85
+
+
+def test_a_chain_without_a_manipulation_parses_to_no_fragment() -> None:
+    # The hand never lets go of what it touches: no [N, T, ..., T, N] block, nothing to cut.
+    sec = Sec.of({"1-2": "NTT", "2-3": "TTN"})
+    step = Step(0, "pick_place", {"obj1": "cup"}, 0.0, 3.0)
+    chain = LongChain(sec, (0.0, 1.0, 2.0), 3.0, {"1": "hand", "2": "cup", "3": "table"}, (step,))
+    result = parse(chain, MODELS)
+    assert result.fragments == ()
+    evaluation = evaluate(result)
+    assert evaluation.frame_accuracy == 0.0
+    assert [s.predicted for s in evaluation.steps] == ["missed"]
 
 
 # -- primary, secondary, streams --------------------------------------------------------------------------

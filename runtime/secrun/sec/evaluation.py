@@ -71,6 +71,8 @@ class Evaluation:
 def fragment_bounds(parse: Parse) -> list[tuple[float, float]]:
     """Per fragment, the stretch of time it is given: [from, to) [s] (module docstring)."""
     spans = [(p.fragment.begin, p.fragment.end) for p in parse.fragments]
+    if not spans:
+        return []
     start, end = parse.raw.times[0], parse.raw.end
     cuts = [(a_end + b_begin) / 2.0 for (_, a_end), (b_begin, _) in zip(spans, spans[1:], strict=False)]
     edges = [start, *cuts, end + 1.0 / FRAME_RATE]

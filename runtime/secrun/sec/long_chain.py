@@ -233,8 +233,10 @@ def read_long_chain(path: str | Path, *, noise: float = 0.0, seed: int = 0) -> L
     records = list(trace_records(path))
     header = records[0]
     objects = header.get("objects")
-    if not isinstance(objects, list) or not all(isinstance(o, str) for o in objects):
+    if not isinstance(objects, list) or not all(isinstance(o, str) and o for o in objects):
         raise TraceFormatError(path, 1, 1, "bad-header", "the header's `objects` is not a list of names")
+    if len(set(objects)) < 2:
+        raise TraceFormatError(path, 1, 1, "bad-header", "the header names fewer than two objects: no pair")
     for line, record in enumerate(records, start=1):  # a record per whole line: its index is its line
         if record["event"] == "snapshot":
             _check_snapshot(record, path, line, set(objects))
