@@ -8,8 +8,9 @@ actions, then decompose and recognise generated chained tasks run in MuJoCo, wit
    what the tasks are recognised against.
 2. **Tasks**: ``--tasks`` chained tasks of 3 to 8 steps are drawn in the tidy_table scene (a cup and a
    bucket, a box, a cover and a block): each step is drawn among the steps the world allows next (the cup
-   put on the bucket or carried aside and back, taken down; the box pushed to the far or near spot, or
-   poked; the block hidden under the cover and uncovered), on the seed's randomised poses, and run by
+   put on the bucket, taken down to where it stood or aside, carried aside and back; the box pushed to
+   the far or near spot, or poked; the block hidden under the cover and uncovered, carried aside and
+   back), on the seed's randomised poses, and run by
    ``secrun task TASK --seed S --trace`` (``secrun.sim.task.run_task``), two at a time. A task whose step
    fails is reported and replaced by another draw.
 3. **Parsing**: each task trace's long chain with label noise (``--noise`` per snapshot), parsed against
@@ -54,55 +55,54 @@ HAND = {"tool": "hand", "place": "table"}
 CUP_HOME, CUP_ASIDE = [0.45, -0.20], [0.45, -0.30]
 BOX_NEAR, BOX_FAR = [0.50, -0.05], [0.50, 0.07]
 COVER_HOME = [0.45, 0.20]
+BLOCK = {"home": [0.60, 0.18], "aside": [0.60, 0.28]}
+
+
+def _step(action: str, obj1: str, obj2: str | None = None, goal: list[float] | None = None) -> dict:
+    bind = {**HAND, "obj1": obj1, **({"obj2": obj2} if obj2 else {})}
+    return {"action": action, "bind": bind, **({"goal": goal} if goal else {})}
 
 
 def _next_steps(state: dict[str, str]) -> list[tuple[dict, dict[str, str]]]:
-    """The steps the world allows next, each with the state it leaves."""
-    steps: list[tuple[dict, dict[str, str]]] = []
-    cup, box, block = state["cup"], state["box"], state["block"]
-    if cup == "home":
-        steps.append(
-            ({"action": "put_on", "bind": {**HAND, "obj1": "cup", "obj2": "bucket"}}, {"cup": "bucket"})
-        )
-        steps.append(
-            ({"action": "pick_place", "bind": {**HAND, "obj1": "cup"}, "goal": CUP_ASIDE}, {"cup": "aside"})
-        )
-    elif cup == "aside":
-        steps.append(
-            ({"action": "pick_place", "bind": {**HAND, "obj1": "cup"}, "goal": CUP_HOME}, {"cup": "home"})
-        )
+    """The steps the world allows next, each with the state it leaves: where the cup is (home, aside, on
+    the bucket), the box (near, far), the block (home, aside) and whether it is hidden."""
+    cup, box, block, hidden = state["cup"], state["box"], state["block"], state["hidden"]
+    spots = {"home": CUP_HOME, "aside": CUP_ASIDE}
+    if cup == "bucket":
+        steps = [(_step("take_down", "cup", "bucket", spots[s]), {"cup": s}) for s in spots]
     else:
-        steps.append(
-            (
-                {"action": "take_down", "bind": {**HAND, "obj1": "cup", "obj2": "bucket"}, "goal": CUP_HOME},
-                {"cup": "home"},
-            )
-        )
+        other = "aside" if cup == "home" else "home"
+        steps = [
+            (_step("put_on", "cup", "bucket"), {"cup": "bucket"}),
+            (_step("pick_place", "cup", goal=spots[other]), {"cup": other}),
+        ]
     spot, goal = ("near", BOX_NEAR) if box == "far" else ("far", BOX_FAR)
-    steps.append(({"action": "push", "bind": {**HAND, "obj1": "box"}, "goal": goal}, {"box": spot}))
-    steps.append(({"action": "poke", "bind": {**HAND, "obj1": "box"}}, {}))
-    if block == "seen":
-        steps.append(
-            ({"action": "hide", "bind": {**HAND, "obj1": "cover", "obj2": "block"}}, {"block": "hidden"})
-        )
+    steps += [(_step("push", "box", goal=goal), {"box": spot}), (_step("poke", "box"), {})]
+    if hidden == "yes":
+        steps.append((_step("uncover", "cover", "block", COVER_HOME), {"hidden": "no"}))
     else:
-        steps.append(
-            (
-                {"action": "uncover", "bind": {**HAND, "obj1": "cover", "obj2": "block"}, "goal": COVER_HOME},
-                {"block": "seen"},
-            )
-        )
+        other = "aside" if block == "home" else "home"
+        steps += [
+            (_step("hide", "cover", "block"), {"hidden": "yes"}),
+            (_step("pick_place", "block", goal=BLOCK[other]), {"block": other}),
+        ]
     return steps
 
 
 def draw_task(rng: np.random.Generator, name: str) -> dict:
-    """A chained task of 3 to 8 steps in tidy_table's scene, each step drawn among those allowed next."""
+    """A chained task of 3 to 8 steps in tidy_table's scene, each step an action drawn among those the
+    world allows next, then one of the ways it allows it (which object, which goal)."""
     base = yaml.safe_load((TASKS / "tidy_table.yaml").read_text(encoding="utf-8"))
-    state = {"cup": "home", "box": "near", "block": "seen"}
+    base["scene"]["objects"]["block"]["capabilities"] = ["graspable", "object"]  # carried aside and back
+    state = {"cup": "home", "box": "near", "block": "home", "hidden": "no"}
     steps = []
     for _ in range(int(rng.integers(3, 9))):
         options = _next_steps(state)
-        step, change = options[int(rng.integers(len(options)))]
+        # An action first, then one of its ways: poke, always possible, would crowd the rest out.
+        actions = sorted({step["action"] for step, _ in options})
+        action = actions[int(rng.integers(len(actions)))]
+        ways = [option for option in options if option[0]["action"] == action]
+        step, change = ways[int(rng.integers(len(ways)))]
         steps.append(step)
         state = {**state, **change}
     return {
