@@ -10,12 +10,14 @@ from __future__ import annotations
 from itertools import combinations
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 
 from secrun.paths import TASKS
 from secrun.sim.task import run_task, run_task_file, step_actions_of
 from secrun.sim.task_scene import build_task_world, step_view
+from secrun.sim.world import MujocoWorld
 from secrun.spec import Role, lint_file
 from secrun.spec.task import load_task_file
 
@@ -107,3 +109,28 @@ def test_every_pair_of_task_objects_has_a_contact_sensor_and_each_step_sees_its_
                 world.contact_sensors.get((a, bound[second])),
                 world.contact_sensors.get((bound[second], a)),
             )
+
+
+def test_an_object_an_earlier_step_moved_out_of_reach_fails_the_later_step_not_the_file() -> None:
+    """Where an earlier step left an object is the run's doing: the step whose move cannot reach it fails,
+    named, as a primitive failure (exit 1 from ``secrun task``), instead of the task being refused as a bad
+    file. The cup is carried 0.5 m out, to x = 1.0 m on the table, between take_down and pick_place."""
+
+    def carry_the_cup_away(index: int, world: MujocoWorld, machine: object) -> list[object]:
+        if index == 2:
+            cup = next(o for o in world.built.objects.values() if o.name == "cup")
+            model, data = world.model, world.data
+            joint = model.body_jntadr[cup.body]
+            qpos, dof = model.jnt_qposadr[joint], model.jnt_dofadr[joint]
+            data.qpos[qpos : qpos + 2] = (1.0, -0.12)
+            data.qvel[dof : dof + 6] = 0.0
+            mujoco.mj_forward(model, data)
+        return []
+
+    result = run_task_file(TASKS / "cup_round_trip.yaml", on_step=carry_the_cup_away)
+    failed = result.failed
+    assert failed is not None and (failed.index, failed.action) == (2, "pick_place")
+    failure = failed.outcome.failure
+    assert failure is not None and failure.kind.value == "primitive" and failure.state == "S1"
+    assert "above_obj1 is unreachable" in failure.sentence
+    assert [s.success for s in result.steps] == [True, True, False]

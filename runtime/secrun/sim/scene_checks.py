@@ -10,7 +10,7 @@ reach. Each is a located error naming the scene file's key.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterator
+from collections.abc import Collection, Iterator
 from contextlib import contextmanager
 from typing import TYPE_CHECKING
 
@@ -182,16 +182,20 @@ def _owner(scene: Scene, element: str) -> Role | None:
     return None
 
 
-def check_reach(built: BuiltScene, randomised: bool) -> None:
+def check_reach(built: BuiltScene, randomised: bool, roles: Collection[Role] | None = None) -> None:
     """Every placed object and the goal lie in the table workspace and a top grasp of them is reachable.
 
     A randomised variant that leaves the workspace is blamed on the ``randomize`` range, not the pose.
+    ``roles`` limits the objects checked to those roles' (a task's step checks only the objects no earlier
+    step moved: where the others are is the run's doing, and a move toward one out of reach fails the step).
     """
     scene, data = built.scene, built.data
     base = built.model.body(BASE_BODY).id
     base_pos, base_rot = data.xpos[base], data.xmat[base].reshape(3, 3)
     points: list[tuple[tuple, str, np.ndarray]] = []
     for role, obj in built.objects.items():
+        if roles is not None and role not in roles:
+            continue
         if obj.kind in (ObjectShape.HAND.value, ObjectShape.TABLE.value) or obj.held:
             continue
         varied = randomised and scene.randomize.of(role.value) is not None

@@ -137,20 +137,29 @@ def run_task(
         (the first step starts at 0, once the world has settled).
 
     Raises:
-        SpecError: the task cannot be built, does not come to rest, or a step's object is out of reach
-            (located in the task file).
+        SpecError: the task cannot be built, does not come to rest, or a step's goal or an object where the
+            scene puts it is out of reach (located in the task file), before any step runs.
     """
     actions = list(actions) if actions is not None else step_actions_of(task)
     machines = [compile_action(a) for a in actions]
     began = time.perf_counter()
     world = build_task_world(task, np.random.default_rng(seed) if seed is not None else None)
     controller = settle_task_world(world)
+    # Before any step runs, what the file fixes: every step's goal in reach, and every object where the
+    # scene puts it, at the first step that binds it. Where an object an earlier step bound is now is the
+    # run's doing: a move toward one taken out of reach fails that step (a primitive failure naming the
+    # target), exit 1.
+    bound_before: set[str] = set()
+    for index, (step, action) in enumerate(zip(task.steps, actions, strict=True)):
+        names = step.roles()
+        step_view(world, index, action, reach={r for r, name in names.items() if name not in bound_before})
+        bound_before |= set(names.values())
     setup = time.perf_counter() - began
     watchers = [f for f in (on_step, on_ready(world) if on_ready is not None else None) if f is not None]
     origin = float(world.data.time)
     steps: list[StepResult] = []
     for index, (action, machine) in enumerate(zip(actions, machines, strict=True)):
-        view = step_view(world, index, action)
+        view = step_view(world, index, action, reach=())  # the goal again; the objects: above
         step_world = MujocoWorld(view, seed=(0 if seed is None else seed) + index, controller=controller)
         hooks = [hook for watch in watchers for hook in watch(index, step_world, machine)]
         start = float(world.data.time) - origin

@@ -13,6 +13,7 @@ read a scene built for one action. Nothing is rebuilt or reset between steps.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Collection
 from dataclasses import dataclass, field
 from itertools import combinations
 
@@ -176,9 +177,16 @@ def settle_task_world(world: TaskWorld, duration: float = 0.5) -> Controller:
     return controller
 
 
-def step_view(world: TaskWorld, index: int, action: Action) -> BuiltScene:
+def step_view(
+    world: TaskWorld, index: int, action: Action, *, reach: Collection[Role] | None = None
+) -> BuiltScene:
     """The world as step ``index`` sees it: its roles bound to the task's objects, the step's goal and
     action, the contact sensors of its role pairs; the same model and data (nothing is copied).
+
+    Args:
+        world, index, action: the task's world, the step's index and its action.
+        reach: the roles whose objects must be in reach where they are now (None: every bound role); the
+            step's goal is checked always.
 
     Raises:
         SpecError: located at the step: a bound object or the step's goal is out of reach.
@@ -214,7 +222,7 @@ def step_view(world: TaskWorld, index: int, action: Action) -> BuiltScene:
         contact_sensors=sensors,
         fixtures=world.fixtures,
     )
-    check_reach(view, randomised=False)
+    check_reach(view, randomised=False, roles=reach)
     return view
 
 
