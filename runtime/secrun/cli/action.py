@@ -49,14 +49,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="run in MuJoCo in this scene (no value: scenes/<action stem>.yaml beside the action)",
     )
     parser.add_argument("--trace", metavar="OUT.jsonl", help="write the run's events as JSON lines")
-    parser.add_argument(
-        "--seed",
-        type=options.seed,
-        default=None,
-        help="run the scene's randomised variant N (poses and sizes drawn within its ranges), "
-        f"{options.SEED_RANGE[0]} to {options.SEED_RANGE[1]}; same seed, same trace. "
-        "Default: the nominal scene",
-    )
+    options.add_scene_seed(parser)
     parser.add_argument(
         "--retry",
         type=options.retry,

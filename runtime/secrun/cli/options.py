@@ -49,6 +49,17 @@ episodes = whole_number("a number of episodes", *EPISODES_RANGE)
 fps = whole_number("frames per second", *FPS_RANGE)
 
 
+def add_scene_seed(parser: argparse.ArgumentParser) -> None:
+    """``--seed N``: the scene's randomised variant (``secrun ACTION --scene``, ``secrun task``)."""
+    parser.add_argument(
+        "--seed",
+        type=seed,
+        default=None,
+        help="run the scene's randomised variant N (poses and sizes drawn within its ranges), "
+        f"{SEED_RANGE[0]} to {SEED_RANGE[1]}; same seed, same trace. Default: the nominal scene",
+    )
+
+
 def size(text: str) -> tuple[int, int]:
     """An argparse ``type`` for ``WxH`` (``640x480``): even widths and heights in ASCII digits, in range."""
     wanted = (

@@ -33,14 +33,7 @@ if TYPE_CHECKING:
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("task", metavar="TASK.yaml", help="the task file, or the name of a shipped task")
-    parser.add_argument(
-        "--seed",
-        type=options.seed,
-        default=None,
-        help="run the scene's randomised variant N (poses and sizes drawn within its ranges), "
-        f"{options.SEED_RANGE[0]} to {options.SEED_RANGE[1]}; same seed, same trace. "
-        "Default: the nominal scene",
-    )
+    options.add_scene_seed(parser)
     parser.add_argument("--trace", metavar="OUT.jsonl", help="write the whole task's events as JSON lines")
 
 
