@@ -204,16 +204,23 @@ def main() -> None:
             learner.learn(*samples[i])
         models = learner.models()
         # 3. Parsing every task against the learnt models and τ.
-        found, frames, pairs, steps = [], [], [], 0
+        found, frames, pairs, steps, wrong = [], [], [], 0, []
         for trace, k in good:
             chain = read_long_chain(trace, noise=args.noise, seed=k)
-            evaluation = evaluate(parse(chain, models, threshold=learner.tau))
+            result = parse(chain, models, threshold=learner.tau)
+            evaluation = evaluate(result)
             found.append(evaluation.manipulator_found)
             frames.append(evaluation.frame_accuracy)
             for s in evaluation.steps:
                 # A trained action's model even when too small to be offered: then it cannot be right.
                 expected = UNKNOWN if s.step.action == args.held_out else learner.home(s.step.action)
                 pairs.append((expected, s.predicted))
+                if expected != s.predicted:
+                    r = result.fragments[s.fragment].recognition if s.fragment is not None else None
+                    similarity = f", {r.similarity:.1f} % to {r.best} (τ {r.threshold:.1f} %)" if r else ""
+                    wrong.append(
+                        f"{trace.stem} step {s.step.index + 1} {s.step.action}: {s.predicted}{similarity}"
+                    )
             steps += len(evaluation.steps)
     total = time.perf_counter() - began
     matrix = confusion(pairs, [m.name for m in models])
@@ -241,6 +248,8 @@ def main() -> None:
     table.add_row("recognition", f"{100 * matrix.accuracy:.1f} %", f"{SEED['recognition']:.0f} %")
     table.add_row("learnt τ", f"{learner.tau:.1f} %", f"{SEED['tau']:.0f} %")
     console.print(table)
+    for line in wrong:
+        console.print(f"  wrong: {line}")
     console.print(
         f"tasks drawn {len(drawn)}, failed in MuJoCo {failed}; {len(learning)} learning runs "
         f"(held out: {args.held_out}); runs {runs:.0f} s, total {total:.0f} s on {args.jobs} processes; "
