@@ -170,17 +170,25 @@ def build_scene(
         contact_sensor_addresses(model, bound),
         Fixtures.of(model, data),
     )
-    tool = built.held_tool()
-    if tool is not None:
-        # Pads just touching the tool and the actuator squeezing from the first step: the grip builds up in
-        # a few milliseconds, before gravity has moved the tool measurably.
-        for name in FINGER_JOINTS:
-            data.qpos[model.joint(name).qposadr[0]] = tool.half_size[1]
-        built.gripper_opening = 0.0
-        data.ctrl[robot.gripper_ctrl] = 0.0
+    squeeze_held_tool(built)
     mujoco.mj_forward(model, data)
     check_reach(built, randomised=rng is not None)
     return built
+
+
+def squeeze_held_tool(built: BuiltScene) -> None:
+    """Close the pads onto the held tool (if any) in the state at ``home``, its actuator squeezing.
+
+    Pads just touching the tool and the actuator squeezing from the first step: the grip builds up in a few
+    milliseconds, before gravity has moved the tool measurably. Call :func:`mujoco.mj_forward` after it.
+    """
+    tool = built.held_tool()
+    if tool is None:
+        return
+    for name in FINGER_JOINTS:
+        built.data.qpos[built.model.joint(name).qposadr[0]] = tool.half_size[1]
+    built.gripper_opening = 0.0
+    built.data.ctrl[built.robot.gripper_ctrl] = 0.0
 
 
 def settle(built: BuiltScene, controller: Controller | None = None, duration: float = 0.5) -> Controller:
@@ -342,5 +350,6 @@ __all__ = (
     "mujoco_warnings",
     "scene_action",
     "settle",
+    "squeeze_held_tool",
     "unstable",
 )
