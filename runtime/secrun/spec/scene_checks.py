@@ -8,6 +8,8 @@ entries only for objects with a pose of their own, and ranges with low <= high. 
 
 from __future__ import annotations
 
+from typing import Any
+
 from secrun.exceptions import SecrunError
 from secrun.spec.scene import (
     BUILTIN_SHAPES,
@@ -21,6 +23,9 @@ from secrun.spec.scene import (
 )
 from secrun.spec.source import KeyPath, dotted
 from secrun.spec.vocabulary import Role
+
+#: The shapes a held tool may have (the pads grip it by two sides, upright).
+HELD_SHAPES = (ObjectShape.BOX, ObjectShape.CYLINDER)
 
 
 def check_scene(scene: Scene) -> list[SecrunError]:
@@ -120,23 +125,7 @@ def _check_object(
             out.append(
                 scene.error((*at, "held"), "bad-role", f"{where}.held: only the tool can start in the hand")
             )
-        if shape not in (ObjectShape.BOX, ObjectShape.CYLINDER):
-            out.append(
-                scene.error(
-                    (*at, "shape"),
-                    "bad-shape",
-                    f"{where}: a held tool is a box or cylinder the pads grip, not a {shape.value}",
-                )
-            )
-        if spec.pose is not None:
-            out.append(
-                scene.error(
-                    (*at, "pose"),
-                    "not-applicable",
-                    f"{where}.pose: a held tool starts in the hand; it has no pose",
-                    key=True,
-                )
-            )
+        out += check_held_tool(scene, at, where, spec)
     if shape is ObjectShape.CONTENT:
         container = bound.get(spec.inside) if spec.inside else None
         if spec.inside is None:
@@ -190,6 +179,34 @@ def _check_object(
             )
     if spec.size and len(spec.size) == SIZE_VALUES.get(spec.shape):
         out += _check_shell(scene, spec, at, where)
+    return out
+
+
+def check_held_tool(source: Any, at: KeyPath, where: str, spec: Any) -> list[SecrunError]:
+    """A held tool (a scene's, or a task's object) is a box or cylinder the pads grip, and has no pose.
+
+    Args:
+        source: what locates the problems (a Scene, a Task: ``error(path, code, message, key=)``).
+        at: the object's key path. where: its name in messages (``objects.tool``). spec: the object.
+    """
+    out: list[SecrunError] = []
+    if spec.shape not in HELD_SHAPES:
+        out.append(
+            source.error(
+                (*at, "shape"),
+                "bad-shape",
+                f"{where}: a held tool is a box or cylinder the pads grip, not a {spec.shape.value}",
+            )
+        )
+    if spec.pose is not None:
+        out.append(
+            source.error(
+                (*at, "pose"),
+                "not-applicable",
+                f"{where}.pose: a held tool starts in the hand; it has no pose",
+                key=True,
+            )
+        )
     return out
 
 
@@ -262,4 +279,4 @@ def _check_ranges(scene: Scene) -> list[SecrunError]:
     return out
 
 
-__all__ = ("check_scene",)
+__all__ = ("HELD_SHAPES", "check_held_tool", "check_scene")
