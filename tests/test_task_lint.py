@@ -45,6 +45,9 @@ TASK_CODES = {
     "out-of-reach",
     "unstable-object",
     "cover-too-small",
+    "tool-not-held",
+    "second-held-tool",
+    "too-wide",
 }
 
 
@@ -87,7 +90,7 @@ def test_a_bad_task_gives_its_located_finding(path: Path) -> None:
 
 
 #: Codes that only the built world can show (lint leaves them to the run).
-NEEDS_PHYSICS = {"out-of-reach", "unstable-object", "cover-too-small", "reserved-name"}
+NEEDS_PHYSICS = {"out-of-reach", "unstable-object", "cover-too-small", "reserved-name", "too-wide"}
 
 
 def test_every_task_code_has_a_fixture() -> None:
@@ -132,3 +135,17 @@ def test_what_a_last_column_sees_is_no_longer_hidden() -> None:
     )
     assert known[pair("block", "table")] == Known(RelationValue.T, "s0")
     assert all(k.value is not RelationValue.A for names, k in known.items() if "block" in names)
+
+
+def test_a_held_tool_starts_in_the_hand_touching_nothing_else() -> None:
+    task = load_task_file(TASKS / "slice_and_chop.yaml")
+    assert task.held() == "knife"
+    known = start_values(task)
+    assert known[pair("hand", "knife")] == Known(RelationValue.T, "the scene")
+    assert all(known[pair("knife", o)].value is RelationValue.N for o in ("table", "cucumber", "carrot"))
+    assert known[pair("cucumber", "table")].value is RelationValue.T
+    cut = load_action(ACTIONS / "cut.yaml")
+    leave(known, {Role.TOOL: "knife", Role.OBJ1: "cucumber", Role.PLACE: "table"}, cut, "s0")
+    assert known[pair("cucumber", "knife")] == Known(RelationValue.N, "s0")
+    # The knife moved, and the hand is no role of cut: what was known of the two is forgotten.
+    assert pair("hand", "knife") not in known

@@ -118,3 +118,24 @@ def test_a_failed_tasks_trace_meets_the_schema_and_ends_with_the_failed_step(tmp
     summary = records[-1]
     assert summary["success"] is False and summary["failure"]["kind"] == "postcondition"
     assert [s["action"] for s in summary["steps"]] == ["pick_place"]
+
+
+def test_a_held_tool_tasks_trace_keeps_the_hand_on_the_knife_and_shows_each_stroke(tmp_path: Path) -> None:
+    """The hand is no role of a held-tool step, but still an object of the trace: it grips the knife all
+    along, and the knife, bound as each step's tool, touches the cucumber once and the carrot twice."""
+    path = tmp_path / "held.jsonl"
+    result = traced(path, TASKS / "slice_and_chop.yaml")
+    assert result.success
+    records = _records(path)
+    assert all(not list(VALIDATOR.iter_errors(r)) for r in records)
+    assert records[0]["objects"] == ["hand", "table", "knife", "cucumber", "carrot"]
+    steps = [r["bindings"] for r in records if r["event"] == "step"]
+    assert [s["tool"] for s in steps] == ["knife", "knife"]
+    snapshots = [r for r in records if r["event"] == "snapshot"]
+    assert all(["hand", "knife"] in s["touching"] for s in snapshots)
+    chain = observed_chain(path).sec
+    rows = {str(p): "".join(row) for p, row in zip(chain.pairs, chain.rows, strict=True)}
+    # Only the knife's strokes change anything: the hand never lets go of it, it never meets the table.
+    assert set(rows) == {"cucumber-knife", "carrot-knife"}
+    assert rows["cucumber-knife"].count("NT") == 1
+    assert rows["carrot-knife"].count("NT") == 2

@@ -7,7 +7,9 @@ table included) and for each pad with every object, keyed by names: whatever rol
 sensors it needs are there. :func:`step_view` is a :class:`~secrun.sim.scene.BuiltScene` over the same
 model and data with the step's objects, contact sensors, goal and action re-keyed by role, so
 :class:`~secrun.sim.sensing.Sensing` and :class:`~secrun.sim.primitives.PrimitiveContext` read it as they
-read a scene built for one action. Nothing is rebuilt or reset between steps.
+read a scene built for one action. Nothing is rebuilt or reset between steps. A held tool is placed between
+the open pads at home and gripped as the world settles, by the single-action scene's own code
+(:func:`held_view`); every step binds it as its tool, so the hand is then no step's role.
 """
 
 from __future__ import annotations
@@ -26,7 +28,9 @@ from secrun.sim.bodies import (
     TABLE_BODY,
     add_camera,
     add_content,
+    add_held_tool,
     add_object,
+    home_tcp,
     place_robot,
     prepare_table,
     scene_object,
@@ -37,8 +41,8 @@ from secrun.sim.ik import IK
 from secrun.sim.layout import Placement, cover_misfit, rest_height, scaled
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import HOME_KEY, TABLE_TOP_Z, Robot, scene_spec
-from secrun.sim.scene import BuiltScene
-from secrun.sim.scene_checks import check_reach
+from secrun.sim.scene import BuiltScene, grasp_held_tool, squeeze_held_tool
+from secrun.sim.scene_checks import check_held_fits, check_reach
 from secrun.spec import Action, Role
 from secrun.spec.scene import ObjectShape, ObjectSpec, Variation
 from secrun.spec.task import HAND, Task, step_scene, world_scene
@@ -92,6 +96,9 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
     spec = scene_spec()
     _check_names(task, spec)
     scene = world_scene(task)
+    held = task.held()
+    if held is not None:
+        check_held_fits(scene, {Role.TOOL: specs[held]}, {Role.TOOL: sizes[held]})
     place_robot(spec, scene)
     table = prepare_table(spec)
     rests = _rest_heights(task, specs, sizes, placements)
@@ -99,6 +106,8 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
         for name, obj in specs.items():
             if name in placements:
                 add_object(spec, obj, sizes[name], placements[name], rests[name])
+            elif name == held:
+                add_held_tool(spec, obj, sizes[name], home_tcp(spec))
         for name, entry in task.scene.objects.items():
             if entry.shape is ObjectShape.CONTENT:
                 add_content(spec, specs[name], specs[entry.inside], sizes[entry.inside])
@@ -126,8 +135,7 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
         )
         for first, second, *_ in _contact_sides(sensed)
     }
-    mujoco.mj_forward(model, data)
-    return TaskWorld(
+    world = TaskWorld(
         task,
         spec,
         model,
@@ -142,18 +150,46 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
         Fixtures.of(model, data),
         rng is not None,
     )
+    view = held_view(world)
+    if view is not None:
+        squeeze_held_tool(view)
+    mujoco.mj_forward(model, data)
+    return world
+
+
+def held_view(world: TaskWorld) -> BuiltScene | None:
+    """The world as a scene whose one role is the held tool, for the single-action scene's grip code
+    (:func:`~secrun.sim.scene.squeeze_held_tool`, :func:`~secrun.sim.scene.grasp_held_tool`), its problems
+    located at the tool's object; None when the hand holds nothing."""
+    held = world.task.held()
+    if held is None:
+        return None
+    return BuiltScene(
+        world_scene(world.task),
+        None,
+        world.spec,
+        world.model,
+        world.data,
+        world.robot,
+        world.ik,
+        {Role.TOOL: dataclasses.replace(world.objects[held], role=Role.TOOL)},
+        None,
+        world.camera,
+        gripper_opening=0.0,
+    )
 
 
 def settle_task_world(world: TaskWorld, duration: float = 0.5) -> Controller:
-    """Let the world come to rest at ``home``, the gripper open, and check that it did.
+    """Let the world come to rest at ``home``, the gripper open (or squeezing a held tool); check that it did.
 
     Raises:
-        SpecError: located at the task file's object: MuJoCo warned (``mujoco-warning``), or an object
-            still moves (``unstable-object``).
+        SpecError: located at the task file's object: MuJoCo warned (``mujoco-warning``), the pads do not
+            grip the held tool (``loose-grip``), or an object still moves (``unstable-object``).
     """
+    view = held_view(world)
     controller = Controller(world.robot, world.data)
     controller.set_reference(world.robot.home, label="settle")
-    controller.set_gripper(world.robot.opening(world.data))
+    controller.set_gripper(view.gripper_opening if view is not None else world.robot.opening(world.data))
     controller.run(duration)
     if any(stat.number for stat in world.data.warning):
         raise world.task.error(
@@ -161,6 +197,8 @@ def settle_task_world(world: TaskWorld, duration: float = 0.5) -> Controller:
             "mujoco-warning",
             "MuJoCo warned while the scene settled: check that no object overlaps another or the robot",
         )
+    if view is not None:
+        grasp_held_tool(view, controller, duration=0.0)
     velocity = np.zeros(6)
     for name, obj in world.objects.items():
         if name not in world.placements:
@@ -322,4 +360,4 @@ def _check_names(task: Task, spec: mujoco.MjSpec) -> None:
             )
 
 
-__all__ = ("PADS", "TaskWorld", "build_task_world", "settle_task_world", "step_view")
+__all__ = ("PADS", "TaskWorld", "build_task_world", "held_view", "settle_task_world", "step_view")

@@ -89,7 +89,8 @@ class TaskSceneReader:
         self._role_rows = np.array([rows[p] for p in self.pairs if p in rows], dtype=np.int64)
         # The others the camera may miss, two per ray check, with what the hand carries in the tool slot so
         # that it blocks a ray only where it covers the object looked at.
-        carried = step.built.objects.get(Role.OBJ1)
+        # A held tool takes the slot: the robot's own, it hides nothing (a knife over the carrot).
+        carried = step.built.held_tool() or step.built.objects.get(Role.OBJ1)
         free = [
             i
             for i, o in enumerate(self._objects)

@@ -43,6 +43,7 @@ from secrun.spec.scene import (
     Scene,
     Variation,
 )
+from secrun.spec.scene_checks import HELD_SHAPES, check_held_tool
 from secrun.spec.source import Document, KeyPath, load_file
 from secrun.spec.validate import validate
 from secrun.spec.vocabulary import Role
@@ -155,6 +156,10 @@ class Task(Model):
         """Every object of the task: the hand, the table, then the file's objects in file order."""
         return [HAND, TABLE, *self.scene.objects]
 
+    def held(self) -> str | None:
+        """The object the hand holds from the start and through every step (the first ``held``), if any."""
+        return next((name for name, obj in self.scene.objects.items() if obj.held), None)
+
     def object_spec(self, name: str) -> ObjectSpec:
         """The scene-file object of ``name`` (``rests_on`` and ``in`` left out: they name objects here)."""
         if name in BUILTIN_OBJECTS:
@@ -186,12 +191,16 @@ class _StepSource:
 
 
 class _SceneSource:
-    """Where the task's world locates its problems: in the task file's ``scene``."""
+    """Where the task's world locates its problems: in the task file's ``scene``; the held tool's, which
+    the world's checks name as the tool's (``objects.tool``), at its object."""
 
-    def __init__(self, doc: Document) -> None:
-        self.doc = doc
+    def __init__(self, doc: Document, held: str | None) -> None:
+        self.doc, self.held = doc, held
 
     def error(self, path: KeyPath, code: str, message: str, *, key: bool = False) -> SecrunError:
+        if self.held is not None and path[:2] == ("objects", Role.TOOL.value):
+            path = ("objects", self.held, *path[2:])
+            message = message.replace(f"objects.{Role.TOOL.value}", f"objects.{self.held}", 1)
         return self.doc.error(("scene", *path), code, message, key=key)
 
 
@@ -208,7 +217,7 @@ def world_scene(task: Task) -> Scene:
         randomize=Randomize(),
     )
     if task.source is not None:
-        scene._source = _SceneSource(task.source)  # type: ignore[assignment]
+        scene._source = _SceneSource(task.source, task.held())  # type: ignore[assignment]
     return scene
 
 
@@ -254,6 +263,12 @@ def check_task(task: Task) -> list[SecrunError]:
             out.append(
                 task.error(at, "not-randomisable", f"randomize.{name}: content moves with its container")
             )
+        elif objects[name].held:
+            out.append(
+                task.error(
+                    at, "not-randomisable", f"randomize.{name}: a held tool is in the hand, with no pose"
+                )
+            )
         for key in ("x", "y", "yaw", "size"):
             bounds = getattr(task.scene.randomize[name], key)
             if bounds is not None and bounds[0] > bounds[1]:
@@ -283,13 +298,9 @@ def _check_object(task: Task, name: str, obj: Any, at: KeyPath) -> list[SecrunEr
         )
         return out
     if obj.held:
-        out.append(
-            task.error(
-                (*at, "held"),
-                "not-applicable",
-                f"{where}.held: a task's steps share the one hand, so no tool starts in it",
-            )
-        )
+        out += _check_held(task, name, obj, at)
+        if obj.shape not in HELD_SHAPES:
+            return out
     if obj.shape is ObjectShape.CONTENT:
         container = objects.get(obj.inside) if obj.inside else None
         if obj.inside is None:
@@ -321,6 +332,8 @@ def _check_object(task: Task, name: str, obj: Any, at: KeyPath) -> list[SecrunEr
                 f"{SIZE_WORDS[obj.shape]}, got {len(obj.size)}",
             )
         )
+    if obj.held:
+        return out
     if obj.pose is None:
         out.append(task.error(at, "missing-key", f"{where}: required key 'pose' is missing"))
     elif obj.pose.rests_on is not None:
@@ -330,8 +343,8 @@ def _check_object(task: Task, name: str, obj: Any, at: KeyPath) -> list[SecrunEr
             out.append(
                 task.error(path, "bad-value", f"{where}.pose.rests_on: an object cannot rest on itself")
             )
-        elif below is None or below.shape is ObjectShape.CONTENT:
-            what = "is no object with a top" if below is None else "is content"
+        elif below is None or below.shape is ObjectShape.CONTENT or below.held:
+            what = "is no object with a top" if below is None else "is held" if below.held else "is content"
             out.append(task.error(path, "bad-support", f"{where}.pose.rests_on: {obj.pose.rests_on} {what}"))
         elif below.pose is not None and below.pose.rests_on is not None:
             out.append(
@@ -342,6 +355,21 @@ def _check_object(task: Task, name: str, obj: Any, at: KeyPath) -> list[SecrunEr
                     "another object; stack at most two high",
                 )
             )
+    return out
+
+
+def _check_held(task: Task, name: str, obj: Any, at: KeyPath) -> list[SecrunError]:
+    """A held tool: the only one, and as a scene's (a box or cylinder, with no pose)."""
+    out = check_held_tool(task, at, f"objects.{name}", obj)
+    first = task.held()
+    if first != name:
+        out.append(
+            task.error(
+                (*at, "held"),
+                "second-held-tool",
+                f"objects.{name}.held: the one hand already holds {first} for the whole task; hold one tool",
+            )
+        )
     return out
 
 

@@ -2,18 +2,20 @@
 
 Each step's action must exist and load; its binding must name the task's objects, one per role the action
 uses, each with the capabilities its role asks for (:func:`secrun.spec.binding.check_binding` on the scene
-the step sees, :func:`secrun.spec.task.step_scene`), with the goal its moves need.
+the step sees, :func:`secrun.spec.task.step_scene`), with the goal its moves need. The hand holds a task's
+``held`` tool through every step, so each step's tool is that object, and a held-tool action's tool is
+never an object on the table (``tool-not-held``).
 
 Then the chain: the value of every pair of objects is tracked through the task. The scene says where each
-object starts (on the table, on what it ``rests_on``, hidden under a cover; the hand touches nothing);
-after a step, each row of its last column that is not ``dont_care`` says the value of the pair of objects
-its two roles are bound to. A step's first column must hold where the steps before it leave the scene:
-each of its rows that is not ``dont_care``, on a pair whose value is known, must have that value
-(``chain-mismatch``, located at the step, naming the pair, the value expected and the step that left it).
-An object a step moves (one of its rows changes) loses what was known of it with objects the step does not
-bind: it may have been moved away from them. An object the last column sees (one of its pairs not A) is in
-view, so what said it was hidden (A) is forgotten; the hand's relations to a hidden object are not known
-from the scene (touch never reads A, the camera does).
+object starts (on the table, on what it ``rests_on``, hidden under a cover; the hand touches nothing but the
+held tool, which touches nothing else); after a step, each row of its last column that is not ``dont_care``
+says the value of the pair of objects its two roles are bound to. A step's first column must hold where the
+steps before it leave the scene: each of its rows that is not ``dont_care``, on a pair whose value is known,
+must have that value (``chain-mismatch``, located at the step, naming the pair, the value expected and the
+step that left it). An object a step moves (one of its rows changes) loses what was known of it with objects
+the step does not bind: it may have been moved away from them. An object the last column sees (one of its
+pairs not A) is in view, so what said it was hidden (A) is forgotten; the hand's relations to a hidden object
+are not known from the scene (touch never reads A, the camera does).
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ from secrun.spec.scene import ObjectShape
 from secrun.spec.source import Document, load_file
 from secrun.spec.task import BUILTIN_OBJECTS, HAND, TABLE, Task, check_task, step_scene, task_of
 from secrun.spec.validate import problems_or_model
-from secrun.spec.vocabulary import PAIR_NAMES, PAIRS, RelationType, RelationValue, Role
+from secrun.spec.vocabulary import PAIR_NAMES, PAIRS, Capability, RelationType, RelationValue, Role
 
 #: A pair of object names, in sorted order.
 Pair = tuple[str, str]
@@ -191,12 +193,33 @@ def _check_bind(task: Task, i: int, action: Action) -> list[SecrunError]:
                 )
             )
         seen.setdefault(name, role)
+    held, tool = task.held(), task.steps[i].bind.tool
+    at = ("steps", i, "bind", "tool") if tool is not None else ("steps", i, "bind")
+    if held is not None and tool != held and action.roles.used(Role.TOOL):
+        out.append(
+            task.error(
+                at,
+                "tool-not-held",
+                f"steps[{i}].bind.tool: the hand holds {held} through the whole task, so every step's tool "
+                f"is {held}, not {tool or 'unbound'}",
+            )
+        )
+    elif held is None and tool in task.scene.objects and Capability.HELD_TOOL in action.roles.of(Role.TOOL):
+        out.append(
+            task.error(
+                at,
+                "tool-not-held",
+                f"steps[{i}].bind.tool: {action.name}'s tool is held from the start, but {tool} stands on "
+                f"the table; make it `held: true` (no pose), and bind it as every step's tool",
+            )
+        )
     return out
 
 
 def start_values(task: Task) -> dict[Pair, Known]:
     """The pairs the scene file decides: each object on the table or on what it rests on (a cover standing
-    over an object: on the table, the object hidden, so all its pairs A), the hand touching nothing."""
+    over an object: on the table, the object hidden, so all its pairs A), the hand touching nothing but the
+    tool it holds, which touches nothing else."""
     objects = task.scene.objects
     out: dict[Pair, Known] = {}
     hidden = {
@@ -205,10 +228,15 @@ def start_values(task: Task) -> dict[Pair, Known]:
         if o.shape is ObjectShape.COVER and o.pose is not None and o.pose.rests_on is not None
     }
     solid = [n for n, o in objects.items() if o.shape is not ObjectShape.CONTENT]
+    held = task.held()
     for name in [TABLE, *solid]:
-        out[pair(HAND, name)] = Known(RelationValue.N, "the scene")
+        out[pair(HAND, name)] = Known(RelationValue.T if name == held else RelationValue.N, "the scene")
     for name in solid:
         obj = objects[name]
+        if name == held:  # between the pads at home, touching nothing else
+            free = [o for o in [TABLE, *solid] if o != name]
+            out.update({pair(name, o): Known(RelationValue.N, "the scene") for o in free})
+            continue
         below = obj.pose.rests_on if obj.pose is not None else None
         if below is None or obj.shape is ObjectShape.COVER:
             out[pair(name, TABLE)] = Known(RelationValue.T, "the scene")
