@@ -24,17 +24,16 @@ from typing import Any
 import numpy as np
 
 from secrun.exceptions import ChainError, TraceFormatError
-from secrun.sec.chain import Sec
-from secrun.sec.observed import observe
+from secrun.sec.chain import Label, Sec
+from secrun.sec.observed import Sample, observe
 from secrun.sec.pair import Pair
 from secrun.sec.trace import samples_of, trace_records
+from secrun.spec import RelationValue
 
 #: Samples a switched segment id lasts, at least and at most ("a few samples", seed 001 §IV-B).
 NOISE_LENGTH = (1, 3)
 #: The object every task's manipulator is (ground truth for the manipulator estimation rate).
 HAND = "hand"
-
-Relations = Mapping[Pair, str]
 
 
 @dataclass(frozen=True)
@@ -143,7 +142,7 @@ def _switches(count: int, segments: Sequence[str], rate: float, rng: np.random.G
 
 
 def long_chain_of(
-    samples: Sequence[tuple[float, Relations]],
+    samples: Sequence[tuple[float, Mapping[Any, RelationValue | str]]],
     objects: Sequence[str],
     *,
     steps: Sequence[Step] = (),
@@ -153,7 +152,8 @@ def long_chain_of(
     """The long chain of samples over object pairs (as :func:`secrun.sec.trace.samples_of` gives them).
 
     Args:
-        samples: ``(t [s], {Pair(object, object): "N"|"T"|"A"})`` in time order.
+        samples: ``(t [s], {Pair(object, object): "N"|"T"|"A"})`` in time order (labels and values as
+            :func:`secrun.sec.observe` takes them).
         objects: the scene's objects; segment ids follow this order.
         steps: the ground-truth steps, carried along.
         noise: per sample, the probability that a segment's id switches (0: none).
@@ -172,10 +172,15 @@ def long_chain_of(
             names[new] = names[old]
     everyone = sorted(names, key=_number)
     pairs = [Pair(a, b) for a, b in combinations(everyone, 2)]
-    frames = []
+    frames: list[Sample] = []
     for (time, relations), shown in zip(samples, switches, strict=True):
-        by_id = {Pair(ids[p.first], ids[p.second]): v for p, v in relations.items()}
-        current = dict.fromkeys(pairs, "A")  # a noise id is absent but while it shows
+        by_id = {
+            Pair(ids[q.first], ids[q.second]): v
+            for q, v in ((Pair.parse(p), v) for p, v in relations.items())
+        }
+        current: dict[Label, RelationValue | str] = dict.fromkeys(
+            pairs, "A"
+        )  # a noise id: absent but while shown
         for pair, value in by_id.items():
             if pair.first in shown or pair.second in shown:
                 pair = pair.renamed(shown)  # the segment shows under its fresh id; its own is gone

@@ -59,7 +59,7 @@ def touch_blocks(row: str) -> Iterator[tuple[int, int]]:
 SAME_SHARE = 0.05
 
 
-def estimate_manipulator(sec: Sec, durations: Sequence[float] | None = None) -> Manipulator:
+def estimate_manipulator(sec: Sec, durations: Sequence[float] | np.ndarray | None = None) -> Manipulator:
     """Algorithm 1 over every segment of ``sec`` (rows labelled by segment pairs).
 
     Args:
