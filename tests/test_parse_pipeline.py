@@ -183,6 +183,28 @@ def test_a_held_tool_acts_in_its_stream() -> None:
     assert recognition.label == model_of("cut", MODELS) and recognition.similarity == 100.0
 
 
+def test_two_secondary_objects_can_be_two_parallel_streams() -> None:
+    # Hand 1 pushes 6, takes knife 2 from its rack, which cuts cucumber 3 and then cucumber 4, puts it back
+    # and pushes 6 again. One stream of both cucumbers is like no model; two streams, each the knife
+    # against one cucumber, are each a cut.
+    rows = {
+        "1-6": "NTNNNNNNTN",
+        "1-2": "NNNTTTTNNN",
+        "2-3": "NNNNTNNNNN",
+        "2-4": "NNNNNTNNNN",
+        "3-5": "TTTTTTTTTT",
+        "4-5": "TTTTTTTTTT",
+        "5-6": "TTTTTTTTTT",
+    }
+    chain = _chain(rows, [0.0, 1.0, 2.0, 5.0, 6.0, 7.0, 8.0, 9.0, 12.0, 13.0])
+    result = parse(chain, MODELS)
+    assert result.manipulator.segment == "1"
+    fragment = result.fragments[1]
+    assert sorted(s.secondary for s, _ in fragment.streams) == [("3",), ("4",)]
+    assert {r.label for _, r in fragment.streams} == {model_of("cut", MODELS)}
+    assert all(s.held_tool for s, _ in fragment.streams)
+
+
 def test_partitions_are_bell_numbers() -> None:
     assert [sum(1 for _ in partitions(list("abcde"[:n]))) for n in range(6)] == [1, 1, 2, 5, 15, 52]
 
