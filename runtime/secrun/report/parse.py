@@ -88,7 +88,11 @@ def parse_table(parsed: ParsedTrace) -> Group:
     chain = result.raw
     manipulator = result.manipulator
     noise = f", label noise {parsed.noise:g} per sample (seed {parsed.seed})" if parsed.noise else ""
-    how = "given" if result.learnt else "Otsu's method over the models' and the fragments' similarities"
+    how = (
+        "given"
+        if result.threshold_given
+        else "Otsu's method over the models' and the fragments' similarities"
+    )
     head = Text.assemble(
         (f"{parsed.trace}", "bold"),
         f": {chain.sec.n_columns} columns over {len(chain.segments)} segments{noise}\n",

@@ -73,7 +73,7 @@ class Parse:
         manipulator: the estimate and its per-segment probabilities.
         fragments: in time order.
         threshold: τ [%].
-        learnt: True when τ was given, False when Otsu's method found it here.
+        threshold_given: True when τ was given (learnt), False when Otsu's method found it here.
         models: the models recognised against.
     """
 
@@ -82,7 +82,7 @@ class Parse:
     manipulator: Manipulator
     fragments: tuple[ParsedFragment, ...]
     threshold: float
-    learnt: bool
+    threshold_given: bool
     models: tuple[Model, ...]
 
 
