@@ -152,3 +152,17 @@ def test_bad_options_are_one_line(capsys, task_trace, option: str, value: str) -
     _, trace = task_trace
     code, _, err = _run(capsys, "parse", str(trace), option, value)
     assert code == 2 and len(err.strip().splitlines()) == 1, err
+
+
+def test_a_binary_file_is_one_located_line(capsys, tmp_path) -> None:
+    path = tmp_path / "x.jsonl"
+    path.write_bytes(b"\xff\xfe\x00garbage\n")
+    code, _, err = _run(capsys, "parse", str(path))
+    assert code == 2
+    _one_located_line(err, path, "not-a-trace")
+
+
+def test_a_missing_library_folder_is_one_line(capsys, task_trace, tmp_path) -> None:
+    _, trace = task_trace
+    code, _, err = _run(capsys, "parse", str(trace), "--library", str(tmp_path / "nowhere"))
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "no such folder" in err, err
