@@ -30,6 +30,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections import Counter
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -205,6 +206,7 @@ def main() -> None:
         models = learner.models()
         # 3. Parsing every task against the learnt models and τ.
         found, frames, pairs, steps, wrong = [], [], [], 0, []
+        given: dict[str, Counter] = {}  # per step action, the labels its steps got
         for trace, k in good:
             chain = read_long_chain(trace, noise=args.noise, seed=k)
             result = parse(chain, models, threshold=learner.tau)
@@ -215,6 +217,7 @@ def main() -> None:
                 # A trained action's model even when too small to be offered: then it cannot be right.
                 expected = UNKNOWN if s.step.action == args.held_out else learner.home(s.step.action)
                 pairs.append((expected, s.predicted))
+                given.setdefault(s.step.action, Counter())[s.predicted] += 1
                 if expected != s.predicted:
                     r = result.fragments[s.fragment].recognition if s.fragment is not None else None
                     similarity = f", {r.similarity:.1f} % to {r.best} (τ {r.threshold:.1f} %)" if r else ""
@@ -235,6 +238,13 @@ def main() -> None:
     for name, count, tags in sorted(learner.counts(), key=lambda c: -c[1]):
         learnt.add_row(name, str(count), ", ".join(f"{t} {n}" for t, n in sorted(tags.items())))
     console.print(learnt)
+    actions = Table(title="per action: the labels its steps got", title_justify="left")
+    for column in ("action", "steps", "recognised as"):
+        actions.add_column(column)
+    for action, labels in sorted(given.items()):
+        shown = ", ".join(f"{label} {n}" for label, n in labels.most_common())
+        actions.add_row(action, str(sum(labels.values())), shown)
+    console.print(actions)
     table = Table(
         title=f"seed 001's measures on {len(good)} chained tasks ({steps} steps, label noise {args.noise:g})",
         title_justify="left",
