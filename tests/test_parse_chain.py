@@ -106,3 +106,12 @@ def test_every_library_action_run_in_its_scene_parses_as_its_model(name: str, tm
     result = evaluate(parse(read_long_chain(trace, noise=0.02, seed=1), library_models(LIBRARY)))
     assert result.manipulator_found or name in HELD  # a held tool acts: the knife is the manipulator
     assert [(s.step.action, s.predicted == s.expected) for s in result.steps] == [(name, True)]
+
+
+def test_a_tool_the_hand_holds_throughout_counts_as_the_manipulator_and_one_it_lets_go_does_not() -> None:
+    """Ground truth of the manipulator: the hand, and what it touches in every sample (a held knife moves
+    with the hand as one; its rows are the ones that change, so Algorithm 1 finds the knife)."""
+    held = _samples({"hand-knife": "TTTTTT", "knife-carrot": "NNTTNN", "carrot-table": "TTTTTT"})
+    assert long_chain_of(held, ["hand", "knife", "carrot", "table"]).manipulators == {HAND, "knife"}
+    put_down = _samples({"hand-cup": "NTTTTN", "cup-table": "TTNNTT", "hand-table": "NNNNNN"})
+    assert long_chain_of(put_down, ["hand", "cup", "table"]).manipulators == {HAND}

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from secrun.sec.long_chain import HAND, Step
+from secrun.sec.long_chain import Step
 from secrun.sec.parse import Parse
 from secrun.sec.recognise import model_of
 
@@ -93,7 +93,7 @@ def _index(frames: np.ndarray, spans: list[tuple[float, float]]) -> np.ndarray:
 def evaluate(parse: Parse) -> Evaluation:
     """The parse against its chain's ground truth (``names`` and ``steps``)."""
     chain = parse.raw
-    found = chain.names.get(parse.manipulator.segment) == HAND
+    found = chain.names.get(parse.manipulator.segment) in chain.manipulators
     steps = chain.steps
     frames = _frames(chain.times[0], chain.end)
     mine = _index(frames, fragment_bounds(parse))

@@ -66,6 +66,9 @@ class LongChain:
         end: the time of the last sample [s] (where the last column ends).
         names: segment id → object name (noise ids: the object they stand for); ground truth.
         steps: the task's steps, when the trace has step records; ground truth.
+        manipulators: the objects that count as the manipulator (ground truth): the hand, and a tool the hand
+            holds from the first sample to the last (hand and knife move as one; the knife's rows are the
+            ones that change, so Algorithm 1 rightly finds the knife).
     """
 
     sec: Sec
@@ -73,6 +76,7 @@ class LongChain:
     end: float
     names: Mapping[str, str] = field(default_factory=dict)
     steps: tuple[Step, ...] = ()
+    manipulators: frozenset[str] = frozenset({HAND})
 
     @property
     def segments(self) -> tuple[str, ...]:
@@ -104,7 +108,12 @@ class LongChain:
         times = (max(start, self.times[first]), *self.times[first + 1 : last + 1])
         steps = tuple(s for s in self.steps if start <= s.start < end)
         return LongChain(
-            part.compressed(drop_static=True), tuple(times[j] for j in keep), end, self.names, steps
+            part.compressed(drop_static=True),
+            tuple(times[j] for j in keep),
+            end,
+            self.names,
+            steps,
+            self.manipulators,
         )
 
     def segment_of(self, name: str) -> str | None:
@@ -187,7 +196,21 @@ def long_chain_of(
             current[pair] = value
         frames.append((time, current))
     observed = observe(frames, pairs=pairs)
-    return LongChain(observed.sec, observed.times, float(samples[-1][0]), names, tuple(steps))
+    end = float(samples[-1][0])
+    return LongChain(observed.sec, observed.times, end, names, tuple(steps), _manipulators(samples))
+
+
+def _manipulators(samples: Sequence[tuple[float, Mapping[Any, RelationValue | str]]]) -> frozenset[str]:
+    """The hand, and whatever it touches in every sample: a tool it holds throughout (ground truth)."""
+    held: set[str] | None = None
+    for _, relations in samples:
+        touched = set()
+        for label, value in relations.items():
+            pair = Pair.parse(label)
+            if value == "T" and HAND in (pair.first, pair.second):
+                touched.add(pair.second if pair.first == HAND else pair.first)
+        held = touched if held is None else held & touched
+    return frozenset({HAND, *(held or ())})
 
 
 def task_steps(records: Sequence[Mapping[str, Any]], end: float) -> tuple[Step, ...]:
