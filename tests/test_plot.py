@@ -21,11 +21,11 @@ from secrun.report.timeline import (
     headline,
     mismatch_spans,
     primitive_spans,
-    read_records,
     state_spans,
     timeline,
 )
 from secrun.report.trace import read_trace
+from secrun.report.trace_records import read_records
 
 PUT_ON = ACTIONS / "put_on.yaml"
 KNOCK = "knock@S3:role=obj2,after=1"

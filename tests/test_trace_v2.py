@@ -17,8 +17,8 @@ import pytest
 from secrun.cli import main
 from secrun.exceptions import TraceFormatError
 from secrun.paths import ACTIONS, SCHEMAS, default_scene_path
-from secrun.report.timeline import read_records
 from secrun.report.trace import read_trace
+from secrun.report.trace_records import read_records
 from secrun.sec import Pair, Sec, load_sec, observed_chain, read_header, read_samples, trace_bindings
 from secrun.sec.trace import SNAPSHOT_RATE
 from secrun.spec.scene import load_scene_file

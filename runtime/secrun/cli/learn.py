@@ -18,19 +18,10 @@ import argparse
 import sys
 from pathlib import Path
 
+from secrun.cli import options
 from secrun.sec import TYPE_SIMILAR
 from secrun.sec.encoder import encode_file
 from secrun.sec.memory import Memory
-
-
-def _percent(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a percentage (a number from 0 to 100)") from None
-    if not 0.0 <= value <= 100.0:
-        raise argparse.ArgumentTypeError(f"{text} is not a percentage from 0 to 100")
-    return value
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -42,7 +33,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--type-similar",
-        type=_percent,
+        type=options.percentage,
         default=TYPE_SIMILAR,
         metavar="PERCENT",
         help=f"τ_E: at least this similar is assimilated (default: {TYPE_SIMILAR:g})",

@@ -42,11 +42,29 @@ def whole_number(what: str, low: int, high: int) -> Callable[[str], int]:
     return parse
 
 
+def number_in(what: str, low: float, high: float) -> Callable[[str], float]:
+    """An argparse ``type`` that takes a real number from ``low`` to ``high``; ``what``: "a probability"."""
+
+    def parse(text: str) -> float:
+        wanted = f"give {what}, {low:g} to {high:g}"
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number; {wanted}") from None
+        if not low <= value <= high:  # NaN too
+            raise argparse.ArgumentTypeError(f"{text} is out of range; {wanted}")
+        return value
+
+    return parse
+
+
 seed = whole_number("a seed", *SEED_RANGE)
 retry = whole_number("a number of re-runs", *RETRY_RANGE)
 jobs = whole_number("a whole number of processes", *JOBS_RANGE)
 episodes = whole_number("a number of episodes", *EPISODES_RANGE)
 fps = whole_number("frames per second", *FPS_RANGE)
+probability = number_in("a probability", 0.0, 1.0)
+percentage = number_in("a percentage", 0.0, 100.0)
 
 
 def add_scene_seed(parser: argparse.ArgumentParser) -> None:

@@ -24,16 +24,6 @@ from secrun.cli import options
 from secrun.exceptions import SecrunError
 
 
-def _probability(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number; give a probability, 0 to 1") from None
-    if not 0.0 <= value <= 1.0:
-        raise argparse.ArgumentTypeError(f"{value:g} is out of range; give a probability, 0 to 1")
-    return value
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "trace", metavar="TRACE.jsonl", help="a task's trace (secrun task ... --trace) or an action's"
@@ -45,7 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--noise",
-        type=_probability,
+        type=options.probability,
         default=0.0,
         metavar="P",
         help="label noise: per snapshot, the probability a segment id switches (default 0)",

@@ -32,7 +32,7 @@ def run(args: argparse.Namespace) -> int:
     # Imported here so that the other commands never load matplotlib.
     from secrun.report.output import output_problem
     from secrun.report.plot import FORMATS, plot_trace
-    from secrun.report.timeline import read_records
+    from secrun.report.trace_records import read_records
 
     out = Path(args.output)
     problem = output_problem(out, {"the trace": args.trace})

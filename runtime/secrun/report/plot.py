@@ -48,7 +48,6 @@ from secrun.report.timeline import (
     UNSETTLED,
     Chain,
     FaultMark,
-    check_records,
     end_record,
     end_time,
     failure_kind,
@@ -59,6 +58,7 @@ from secrun.report.timeline import (
     state_spans,
     summary_record,
 )
+from secrun.report.trace_records import check_records
 
 __all__ = ("FORMATS", "figure", "plot_trace")
 

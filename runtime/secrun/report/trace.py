@@ -41,7 +41,7 @@ without the action file; ``relations`` the ``rows`` that changed; ``transition``
 ``trigger``, ``target`` and ``onset`` time; ``failure`` the failure's kind, state, mismatches and sentence;
 ``end`` the outcome. The closing ``summary`` adds the scene, the seed and the faults injected.
 
-Every reader (:func:`read_trace`, :func:`secrun.report.timeline.read_records`, ``secrun plot``,
+Every reader (:func:`read_trace`, :func:`secrun.report.trace_records.read_records`, ``secrun plot``,
 :mod:`secrun.sec.trace`) refuses a file whose first line is not this header:
 ``TRACE:1:1: old-trace: ...`` (:class:`secrun.exceptions.TraceFormatError`).
 """
