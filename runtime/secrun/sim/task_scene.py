@@ -45,7 +45,8 @@ from secrun.sim.scene import BuiltScene, grasp_held_tool, squeeze_held_tool
 from secrun.sim.scene_checks import check_held_fits, check_reach
 from secrun.spec import Action, Role
 from secrun.spec.scene import ObjectShape, ObjectSpec, Variation
-from secrun.spec.task import HAND, Task, step_scene, world_scene
+from secrun.spec.task import HAND, Task
+from secrun.spec.task_scenes import step_scene, world_scene
 
 #: The pads' names as contact sensors' first side.
 PADS = ("left_pad", "right_pad")

@@ -2,9 +2,9 @@
 
 Each step's action must exist and load; its binding must name the task's objects, one per role the action
 uses, each with the capabilities its role asks for (:func:`secrun.spec.binding.check_binding` on the scene
-the step sees, :func:`secrun.spec.task.step_scene`), with the goal its moves need. The hand holds a task's
-``held`` tool through every step, so each step's tool is that object, and a held-tool action's tool is
-never an object on the table (``tool-not-held``).
+the step sees, :func:`secrun.spec.task_scenes.step_scene`), with the goal its moves need. The hand holds a
+task's ``held`` tool through every step, so each step's tool is that object, and a held-tool action's tool
+is never an object on the table (``tool-not-held``).
 
 Then the chain: the value of every pair of objects is tracked through the task. The scene says where each
 object starts (on the table, on what it ``rests_on``, hidden under a cover; the hand touches nothing but the
@@ -33,7 +33,8 @@ from secrun.spec.library import file_kind
 from secrun.spec.loading import check_action_file
 from secrun.spec.scene import ObjectShape
 from secrun.spec.source import Document, load_file
-from secrun.spec.task import BUILTIN_OBJECTS, HAND, TABLE, Task, check_task, step_scene, task_of
+from secrun.spec.task import BUILTIN_OBJECTS, HAND, TABLE, Task, check_task, task_of
+from secrun.spec.task_scenes import step_scene
 from secrun.spec.validate import problems_or_model
 from secrun.spec.vocabulary import PAIR_NAMES, PAIRS, Capability, RelationType, RelationValue, Role
 
