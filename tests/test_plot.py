@@ -375,25 +375,26 @@ def task_trace(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def test_a_task_trace_is_drawn_one_step_at_a_time_on_the_steps_clock(
     task_trace: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    records = read_records(task_trace, step=0)
+    records = read_records(task_trace, step=1)
     assert records[0]["event"] == "start" and records[0]["t"] == 0.0
     assert {r.get("step") for r in records if r["event"] != "summary"} == {0}
     failure = next(r for r in records if r["event"] == "failure")
     # the failure's own time (the step's clock) is where the picture marks it, on the step's axis
     assert failure["t"] == pytest.approx(failure["time"], abs=1e-6)
     assert headline(records).startswith("pick_place: FAILED, postcondition in S3")
-    out = tmp_path / "step0.svg"
+    out = tmp_path / "step1.svg"
     capsys.readouterr()
-    assert main(["plot", str(task_trace), "-o", str(out), "--step", "0"]) == 0
+    assert main(["plot", str(task_trace), "-o", str(out), "--step", "1"]) == 0
     texts = " ".join(_svg_texts(out))
-    assert "step 0 of task onto_the_bucket" in texts and "no summary record" not in texts
+    assert "step 1 of task onto_the_bucket" in texts and "no summary record" not in texts
 
 
 @pytest.mark.parametrize(
     ("step", "says"),
     [
-        (None, "whose steps are 0 pick_place, 1 put_on; no step is chosen: draw one step with --step N"),
-        ("1", "step 1 of task 'onto_the_bucket' never started (an earlier one failed)"),
+        (None, "whose steps are 1 pick_place, 2 put_on; no step is chosen: draw one step with --step N"),
+        ("2", "step 2 of task 'onto_the_bucket' never started (an earlier one failed)"),
+        ("0", "it has no step 0: draw one step with --step N"),
         ("7", "it has no step 7: draw one step with --step N"),
     ],
 )
@@ -411,5 +412,5 @@ def test_a_step_of_a_single_actions_trace_is_refused(
     success_trace: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     capsys.readouterr()
-    assert main(["plot", str(success_trace), "-o", str(tmp_path / "x.png"), "--step", "0"]) == 2
+    assert main(["plot", str(success_trace), "-o", str(tmp_path / "x.png"), "--step", "1"]) == 2
     assert "this is the trace of one action, not of a task" in capsys.readouterr().err

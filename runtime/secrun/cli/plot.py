@@ -6,7 +6,7 @@ One lane per relation R1..R6 over sim time: the observed value, the value the cu
 expects, the states as shaded bands, each injected fault at its onset and the failure marked at its rows
 and time, with its sentence below. Write the trace with ``secrun ACTION.yaml --scene --trace TRACE.jsonl``;
 a trace cut off by a kill still draws, up to its last whole line. A task's trace (``secrun task --trace``)
-draws one step at a time, ``--step N`` (from 0), against that step's action.
+draws one step at a time, ``--step N`` (1 is the first, as ``secrun task`` counts), against its action.
 
 Exit 0 when the file is written, 2 on bad input (a missing, unreadable or non-JSONL trace, one an older
 secrun wrote, a missing output folder, an unknown extension, an output that cannot be written or would
@@ -24,7 +24,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("trace", metavar="TRACE.jsonl", help="the run's trace (secrun ... --trace)")
     parser.add_argument("-o", "--output", required=True, metavar="FILE", help="FILE.png or FILE.svg")
     parser.add_argument(
-        "--step", type=int, metavar="N", help="a task's trace (secrun task --trace): draw its step N (from 0)"
+        "--step",
+        type=int,
+        metavar="N",
+        help="a task's trace (secrun task --trace): draw its step N (1 is the first)",
     )
 
 

@@ -36,8 +36,9 @@ def read_records(path: str | Path, step: int | None = None) -> list[dict[str, An
 
     Args:
         path: the trace.
-        step: for a task's trace (``secrun task --trace``), the index of the step whose records to read
-            (its action's chain is the picture's); it must be None for a single action's trace.
+        step: for a task's trace (``secrun task --trace``), the step whose records to read, counted from 1
+            as ``secrun task`` reports steps (the trace's ``index`` is step − 1); None for a single action's
+            trace.
 
     Raises:
         TraceFormatError: ``PATH:1:1: old-trace: ...``: the file is empty or has no header of this trace
@@ -80,15 +81,17 @@ def _of_step(
             raise SecrunError(f"{path}: a step is chosen, but this is the trace of one action, not of a task")
         return records, lines
     steps = task.get("steps") if isinstance(task.get("steps"), list) else []
-    listed = ", ".join(f"{i} {s.get('action')}" for i, s in enumerate(steps) if isinstance(s, dict))
-    if step is None or not 0 <= step < len(steps):
+    listed = ", ".join(f"{i} {s.get('action')}" for i, s in enumerate(steps, start=1) if isinstance(s, dict))
+    if step is None or not 1 <= step <= len(steps):
         asked = "no step is chosen" if step is None else f"it has no step {step}"
         raise SecrunError(
             f"{path}: the trace of task {task.get('name')!r}, whose steps are {listed}; {asked}: "
             "draw one step with --step N"
         )
     kept = [
-        (r, n) for r, n in zip(records, lines, strict=True) if r.get("step") == step and r["event"] != "step"
+        (r, n)
+        for r, n in zip(records, lines, strict=True)
+        if r.get("step") == step - 1 and r["event"] != "step"
     ]
     if not kept:
         raise SecrunError(
@@ -102,15 +105,20 @@ def _of_step(
     numbers = [n for _, n in kept]
     summary = next((r for r in records if r["event"] == "summary"), None)
     done = summary.get("steps") if summary is not None else None
-    if summary is not None and isinstance(done, list) and step < len(done) and isinstance(done[step], dict):
+    if (
+        summary is not None
+        and isinstance(done, list)
+        and step <= len(done)
+        and isinstance(done[step - 1], dict)
+    ):
         out.append(
             {
                 "event": "summary",
-                "action": done[step].get("action"),
+                "action": done[step - 1].get("action"),
                 "scene": f"{header.get('scene')}, step {step} of task {task.get('name')}",
                 "seed": summary.get("seed"),
                 "faults": [],
-                "success": done[step].get("success"),
+                "success": done[step - 1].get("success"),
             }
         )
         numbers.append(lines[records.index(summary)])
