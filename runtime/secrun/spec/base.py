@@ -3,10 +3,13 @@ loaded."""
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, ClassVar
 
-from pydantic import BaseModel, ConfigDict, GetCoreSchemaHandler
+from pydantic import BaseModel, ConfigDict, GetCoreSchemaHandler, PrivateAttr
 from pydantic_core import CoreSchema
+
+from secrun.exceptions import SecrunError
+from secrun.spec.source import Document, KeyPath, dotted
 
 #: The core-schema types whose values are taken only as they are written (see :class:`Model`).
 _STRICT_TYPES = ("float", "int", "bool")
@@ -43,3 +46,28 @@ class Model(BaseModel):
         schema = handler(source)
         _make_strict(schema)
         return schema
+
+
+class FileModel(Model):
+    """A whole file's model (a scene, a task): it keeps the loaded document, so that the checks after
+    validation locate their findings in the file (``file:line:col: code: message``).
+
+    Class attributes: ``noun`` names the file kind in an error of a model built in code (no file to point
+    into); ``unlocated`` is that error's type.
+    """
+
+    noun: ClassVar[str] = "file"
+    unlocated: ClassVar[type[SecrunError]] = SecrunError
+    _source: Document | None = PrivateAttr(None)
+
+    @property
+    def source(self) -> Document | None:
+        """The loaded file (None for a model built in code)."""
+        return self._source
+
+    def error(self, path: KeyPath, code: str, message: str, *, key: bool = False) -> SecrunError:
+        """A located SpecError when the model came from a file, else an :attr:`unlocated` error naming the
+        key path."""
+        if self._source is not None:
+            return self._source.error(path, code, message, key=key)
+        return self.unlocated(f"{self.noun} {dotted(path)}: {code}: {message}")

@@ -26,13 +26,13 @@ from __future__ import annotations
 
 from enum import Enum
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, ClassVar
 
-from pydantic import Field, PrivateAttr
+from pydantic import Field
 
 from secrun.exceptions import SceneError, SecrunError, raise_all
-from secrun.spec.base import Model
-from secrun.spec.source import Document, KeyPath, dotted, load_file
+from secrun.spec.base import FileModel, Model
+from secrun.spec.source import load_file
 from secrun.spec.validate import validate
 from secrun.spec.vocabulary import Capability, Role
 
@@ -235,7 +235,7 @@ class RobotBase(Model):
     yaw: float = Field(0.0, ge=-360.0, le=360.0, description="turn about the vertical [deg]")
 
 
-class Scene(Model):
+class Scene(FileModel):
     """A scene file: the objects of one action, the goal point, the camera, the robot and randomisation."""
 
     action: str = Field(pattern=_NAME, description="the action this scene serves (its file stem)")
@@ -248,18 +248,8 @@ class Scene(Model):
     robot: RobotBase = RobotBase()
     randomize: Randomize = Randomize()
 
-    _source: Document | None = PrivateAttr(None)
-
-    @property
-    def source(self) -> Document | None:
-        """The loaded file, for located errors (None for a scene built in code)."""
-        return self._source
-
-    def error(self, path: KeyPath, code: str, message: str, *, key: bool = False) -> SecrunError:
-        """A located SpecError when the scene came from a file, else a SceneError naming the key path."""
-        if self._source is not None:
-            return self._source.error(path, code, message, key=key)
-        return SceneError(f"scene {dotted(path)}: {code}: {message}")
+    noun: ClassVar[str] = "scene"
+    unlocated: ClassVar[type[SecrunError]] = SceneError
 
 
 def load_scene_file(path: str | Path) -> Scene:

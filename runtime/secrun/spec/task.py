@@ -21,12 +21,12 @@ from __future__ import annotations
 
 import copy
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, ClassVar
 
-from pydantic import Field, PrivateAttr, create_model
+from pydantic import Field, create_model
 
 from secrun.exceptions import SecrunError, raise_all
-from secrun.spec.base import Model
+from secrun.spec.base import FileModel, Model
 from secrun.spec.scene import (
     _NAME,
     BUILTIN_SHAPES,
@@ -128,7 +128,7 @@ class Step(Model):
         return {role: name for role in Role if (name := getattr(self.bind, role.value)) is not None}
 
 
-class Task(Model):
+class Task(FileModel):
     """A task file: one scene and the steps run in it, in order."""
 
     name: str = Field(pattern=_NAME, description="the task's name (its file stem)")
@@ -136,18 +136,7 @@ class Task(Model):
     scene: TaskScene
     steps: tuple[Step, ...] = Field(description="the actions, in the order they run (at least one)")
 
-    _source: Document | None = PrivateAttr(None)
-
-    @property
-    def source(self) -> Document | None:
-        """The loaded file, for located errors (None for a task built in code)."""
-        return self._source
-
-    def error(self, path: KeyPath, code: str, message: str, *, key: bool = False) -> SecrunError:
-        """A located SpecError when the task came from a file, else a SecrunError naming the key path."""
-        if self._source is not None:
-            return self._source.error(path, code, message, key=key)
-        return SecrunError(f"task {'.'.join(map(str, path))}: {code}: {message}")
+    noun: ClassVar[str] = "task"
 
     def names(self) -> list[str]:
         """Every object of the task: the hand, the table, then the file's objects in file order."""
