@@ -1,16 +1,17 @@
-"""Hostile action and scene files made from the library's own, and the sweep that counts what secrun makes of
-many of them.
+"""Hostile action, scene and task files made from the library's own, and the sweep that counts what secrun
+makes of many of them.
 
 The fuzz tests (tests/test_fuzz.py) drive these mutations with hypothesis; the sweep draws them from seeded
 generators and runs them in 2 processes::
 
-    python tests/mutants.py --actions 100000 --scenes 2000 [--keep DIR]
+    python tests/mutants.py --actions 100000 --scenes 2000 --tasks 1000 [--keep DIR]
 
 Each action mutant goes through ``secrun lint FILE`` and, when that is clean, ``secrun FILE`` (the machine
 shown), both in this process through :func:`secrun.cli.main`; each scene mutant through ``secrun lint`` and,
 when clean, what ``secrun ACTION --scene SCENE`` does before it runs: the scene loaded for its action, built
-(its randomised variant for every other mutant) and settled in MuJoCo. The table counts the files by exit
-code, and what must never happen: a traceback (any exception but secrun's own errors, or an
+(its randomised variant for every other mutant) and settled in MuJoCo; each task mutant likewise, up to
+its first step (the world built and settled, every step's view of it checked). The table counts the files
+by exit code, and what must never happen: a traceback (any exception but secrun's own errors, or an
 ``internal-error`` finding), an unlocated line (an error that is not ``file:line:col: code: message``), a
 Python warning. ``--keep DIR`` writes every mutant that did one of these, for a reproducer.
 
@@ -52,11 +53,12 @@ from typing import Any
 import yaml
 
 from secrun.exceptions import SecrunError, SpecError
-from secrun.paths import ACTIONS, SCENES, SCHEMAS
+from secrun.paths import ACTIONS, SCENES, SCHEMAS, TASKS
 from secrun.spec import load_text
 
 ACTION_TEXTS = {p.stem: p.read_text() for p in sorted(ACTIONS.glob("*.yaml"))}
 SCENE_TEXTS = {p.stem: p.read_text() for p in sorted(SCENES.glob("*.yaml"))}
+TASK_TEXTS = {p.stem: p.read_text() for p in sorted(TASKS.glob("*.yaml"))}
 
 #: ``file:line:col: code: message`` on one line, line and column from 1.
 LOCATED = re.compile(r"^.+?:[1-9][0-9]*:[1-9][0-9]*: [a-z]+(-[a-z]+)*: \S.*$")
@@ -278,6 +280,7 @@ def mutate_text(text: str, rng: random.Random) -> str:
 SCHEMA_OF = {
     "action": json.loads((SCHEMAS / "action.schema.json").read_text()),
     "scene": json.loads((SCHEMAS / "scene.schema.json").read_text()),
+    "task": json.loads((SCHEMAS / "task.schema.json").read_text()),
 }
 
 
@@ -489,6 +492,17 @@ def scene_mutant(index: int, seed: int = 0) -> tuple[str, str]:
     return stem, MUTATIONS[kind](SCENE_TEXTS[stem], rng)
 
 
+def task_mutant(index: int, seed: int = 0) -> tuple[str, str]:
+    """The ``index``-th mutant of the shipped tasks, most of them of values the schema allows so that they
+    reach the physics: (its task's stem, its text)."""
+    rng = random.Random(f"task-{seed}-{index}")
+    stem = rng.choice(sorted(TASK_TEXTS))
+    kind = rng.choices(["allowed", "values", "tree", "text"], weights=[8, 1, 1, 1])[0]
+    if kind in ("allowed", "values"):
+        return stem, mutate_values(TASK_TEXTS[stem], rng, "task", allowed=kind == "allowed")
+    return stem, MUTATIONS[kind](TASK_TEXTS[stem], rng)
+
+
 def unlocated(lines: Iterable[str]) -> list[str]:
     """The lines of secrun's output that should be located findings and are not."""
     return [line for line in lines if not LOCATED.match(line)]
@@ -649,16 +663,63 @@ def judge_scenes(indices: range, seed: int = 0) -> Tally:
     return tally
 
 
+def judge_tasks(indices: range, seed: int = 0) -> Tally:
+    """Each task mutant through ``secrun lint FILE``; when clean, what ``secrun task FILE`` does before its
+    first step runs: the world built (the randomised variant for odd indices) and settled, every step's
+    view of it checked (its goal, and its objects where the scene puts them, in reach)."""
+    import numpy as np
+
+    from secrun.sim.task import step_actions_of
+    from secrun.sim.task_scene import build_task_world, settle_task_world, step_view
+    from secrun.spec.task import load_task_file
+
+    tally = Tally()
+    began = time.perf_counter()
+    with tempfile.TemporaryDirectory() as folder:
+        (Path(folder) / "tasks").mkdir()
+        for index in indices:
+            stem, text = task_mutant(index, seed)
+            path = Path(folder) / "tasks" / f"{stem}.yaml"
+            path.write_text(text, encoding="utf-8", errors="surrogatepass")
+            tally.files += 1
+            if _judge_lint(tally, path, stem, text) != 0:
+                continue
+            rng = np.random.default_rng(index) if index % 2 else None
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                try:
+                    task = load_task_file(path)
+                    actions = step_actions_of(task)
+                    world = build_task_world(task, rng)
+                    tally.built += 1
+                    settle_task_world(world)
+                    for step, action in enumerate(actions):
+                        step_view(world, step, action)
+                    tally.passed += 1
+                except SecrunError as exc:
+                    tally.refused += 1
+                    for line in unlocated(str(exc).splitlines()):
+                        tally.note("unlocated", f"{type(exc).__name__}: {line}", stem, text)
+                except Exception as exc:
+                    tally.note("tracebacks", _last_line(exc), stem, text)
+            for warning in caught:
+                tally.note("warnings", f"{warning.category.__name__}: {warning.message}", stem, text)
+    tally.seconds = time.perf_counter() - began
+    return tally
+
+
 def _chunks(total: int, size: int) -> Iterator[range]:
     for start in range(0, total, size):
         yield range(start, min(total, start + size))
 
 
-def sweep(actions: int, scenes: int, *, jobs: int = 2, seed: int = 0) -> dict[str, Tally]:
-    """Judge ``actions`` action mutants and ``scenes`` scene mutants, in ``jobs`` processes (spawned)."""
-    tallies = {"actions": Tally(), "scenes": Tally()}
+def sweep(actions: int, scenes: int, tasks: int = 0, *, jobs: int = 2, seed: int = 0) -> dict[str, Tally]:
+    """Judge ``actions`` action mutants, ``scenes`` scene mutants and ``tasks`` task mutants, in ``jobs``
+    processes (spawned)."""
+    tallies = {"actions": Tally(), "scenes": Tally(), "tasks": Tally()}
     work = [("actions", judge_actions, r) for r in _chunks(actions, 500)]
     work += [("scenes", judge_scenes, r) for r in _chunks(scenes, 50)]
+    work += [("tasks", judge_tasks, r) for r in _chunks(tasks, 50)]
     began = time.perf_counter()
     if jobs == 1:
         results = (judge(r, seed) for _, judge, r in work)
@@ -713,11 +774,12 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--actions", type=int, default=100_000, help="action mutants to lint")
     parser.add_argument("--scenes", type=int, default=2_000, help="scene mutants to lint, build and settle")
+    parser.add_argument("--tasks", type=int, default=1_000, help="task mutants to lint, build and settle")
     parser.add_argument("--jobs", type=int, default=2, help="processes")
     parser.add_argument("--seed", type=int, default=0, help="draws another set of mutants")
     parser.add_argument("--keep", type=Path, help="write each distinct problem's mutant into this folder")
     args = parser.parse_args(argv)
-    tallies = sweep(args.actions, args.scenes, jobs=args.jobs, seed=args.seed)
+    tallies = sweep(args.actions, args.scenes, args.tasks, jobs=args.jobs, seed=args.seed)
     print(table(tallies))
     print(
         f"{sum(t.files for t in tallies.values())} files in {tallies['actions'].seconds:.0f} s, "

@@ -3,11 +3,11 @@ exception.
 
 The mutations and their vocabulary are tests/mutants.py's (tags, huge and odd numbers, YAML 1.1 booleans,
 unicode line breaks, every key and enum value of the JSON Schemas), driven here by hypothesis: text, value
-and tree mutations of the library's action and scene files, and random YAML or bytes. Each is checked as
+and tree mutations of the library's action, scene and task files, and random YAML or bytes. Each is checked as
 `secrun lint` checks it (:func:`secrun.spec.lint_text`), a clean action also compiled as `secrun FILE` does.
 A number written as a boolean or a string anywhere is refused where it stands. A small sweep (tests/mutants.py
-through the command line, scenes built and settled) runs in CI; ``-m slow`` runs the full one: 100,000 action
-mutants and 2,000 scene mutants.
+through the command line, scenes and tasks built and settled) runs in CI; ``-m slow`` runs the full one:
+100,000 action mutants, 2,000 scene mutants and 1,000 task mutants.
 """
 
 from __future__ import annotations
@@ -22,22 +22,26 @@ from hypothesis import strategies as st
 import mutants
 from secrun.exceptions import SpecError
 from secrun.fsm import compile_action
-from secrun.paths import ACTIONS, SCENES
+from secrun.paths import ACTIONS, SCENES, TASKS
 from secrun.spec import Action, lint_text, load_text, validate
 from secrun.spec.library import file_kind
 
 FUZZ = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-FILES = sorted(ACTIONS.glob("*.yaml")) + sorted(SCENES.glob("*.yaml"))
-#: (kind, stem) of every file of the library, actions and scenes.
-LIBRARY = [("action", stem) for stem in mutants.ACTION_TEXTS] + [
-    ("scene", stem) for stem in mutants.SCENE_TEXTS
-]
+FILES = sorted(ACTIONS.glob("*.yaml")) + sorted(SCENES.glob("*.yaml")) + sorted(TASKS.glob("*.yaml"))
+#: (kind, stem) of every file of the library: actions, scenes and tasks.
+LIBRARY = (
+    [("action", stem) for stem in mutants.ACTION_TEXTS]
+    + [("scene", stem) for stem in mutants.SCENE_TEXTS]
+    + [("task", stem) for stem in mutants.TASK_TEXTS]
+)
 TOKENS = st.sampled_from(mutants.TOKENS)
 
 
 def _source(kind: str, stem: str) -> tuple[str, Path]:
     if kind == "scene":
         return mutants.SCENE_TEXTS[stem], SCENES / f"{stem}.yaml"
+    if kind == "task":
+        return mutants.TASK_TEXTS[stem], TASKS / f"{stem}.yaml"
     return mutants.ACTION_TEXTS[stem], ACTIONS / f"{stem}.yaml"
 
 
@@ -80,9 +84,12 @@ def test_values_the_schema_allows_give_located_findings(file: tuple[str, str], r
 
 
 @FUZZ
-@given(st.text(max_size=300) | st.lists(TOKENS, max_size=40).map("".join), st.booleans())
-def test_random_text_gives_located_findings(text: str, as_scene: bool) -> None:
-    check(text, (SCENES if as_scene else ACTIONS) / "fuzzed.yaml")
+@given(
+    st.text(max_size=300) | st.lists(TOKENS, max_size=40).map("".join),
+    st.sampled_from([ACTIONS, SCENES, TASKS]),
+)
+def test_random_text_gives_located_findings(text: str, folder: Path) -> None:
+    check(text, folder / "fuzzed.yaml")
 
 
 @FUZZ
@@ -129,10 +136,11 @@ def _assert_nothing_broke(tallies: dict[str, mutants.Tally]) -> None:
     problems = [p for t in tallies.values() for p in t.problems]
     assert all(t.tracebacks == t.unlocated == t.warnings == 0 for t in tallies.values()), "\n".join(problems)
     assert tallies["actions"].passed > 0 and tallies["scenes"].built > 0, mutants.table(tallies)
+    assert tallies["tasks"].built > 0, mutants.table(tallies)
 
 
 def test_a_sample_sweep_gives_no_traceback_and_no_unlocated_line(capsys: pytest.CaptureFixture) -> None:
-    tallies = mutants.sweep(400, 20, jobs=1)
+    tallies = mutants.sweep(400, 20, 20, jobs=1)
     with capsys.disabled():
         print("\n" + mutants.table(tallies))
     _assert_nothing_broke(tallies)
@@ -140,7 +148,7 @@ def test_a_sample_sweep_gives_no_traceback_and_no_unlocated_line(capsys: pytest.
 
 @pytest.mark.slow
 def test_the_full_sweep_gives_no_traceback_and_no_unlocated_line(capsys: pytest.CaptureFixture) -> None:
-    tallies = mutants.sweep(100_000, 2_000, jobs=2)
+    tallies = mutants.sweep(100_000, 2_000, 1_000, jobs=2)
     with capsys.disabled():
         print("\n" + mutants.table(tallies))
     _assert_nothing_broke(tallies)
