@@ -109,3 +109,29 @@ def test_the_failure_picture_is_made_by_the_commands_beside_it(tmp_path: Path) -
         result = subprocess.run(argv, capture_output=True, text=True, timeout=600, check=False)
         assert result.returncode == code and "Traceback" not in result.stderr, result.stdout + result.stderr
     assert (tmp_path / Path(picture).name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_readmes_task_and_parse_commands_do_what_it_says(tmp_path: Path) -> None:
+    """The README's "Chained tasks" block, run: the task succeeds in all six steps, step 4 of its trace draws,
+    and the parse finds the hand and recognises every step."""
+    text = README.read_text()
+    section = text.split("## Chained tasks, and parsing them back", 1)[1]
+    block = section.split("```text\n", 1)[1].split("```")[0]
+    lines = [line.split("  ")[0] for line in block.splitlines() if line.startswith("secrun ")]
+    assert lines == [
+        "secrun task tidy_table --trace tidy.jsonl",
+        "secrun plot tidy.jsonl --step 4 -o hide.png",
+        "secrun parse tidy.jsonl",
+    ]
+    outputs = []
+    for line in lines:
+        done = subprocess.run(
+            [str(BIN / "secrun"), *shlex.split(line)[1:]], cwd=tmp_path, capture_output=True, text=True
+        )
+        assert done.returncode == 0, done.stderr
+        outputs.append(done.stdout)
+    assert "6 of 6 succeeded: put_on → take_down → push" in outputs[0]
+    assert (tmp_path / "hide.png").read_bytes().startswith(b"\x89PNG")
+    assert "manipulator 1 (hand)" in outputs[2]
+    assert "recognition 6 of 6 steps (100 %)" in outputs[2]
+    assert block.rstrip().splitlines()[-1] in outputs[2]  # the README's closing line is the one printed
