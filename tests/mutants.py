@@ -622,22 +622,26 @@ def judge_actions(indices: range, seed: int = 0) -> Tally:
     return tally
 
 
-def judge_scenes(indices: range, seed: int = 0) -> Tally:
-    """Each scene mutant through ``secrun lint FILE``; when clean, loaded for its action, built (the
-    randomised variant for odd indices) and settled, as a run does before the action starts."""
+def _judge_built(
+    indices: range,
+    seed: int,
+    folder_name: str,
+    mutant: Callable[[int, int], tuple[str, str]],
+    prepare: Callable[[Path, str, Any, Tally], None],
+) -> Tally:
+    """Each mutant through ``secrun lint FILE`` (written in a folder ``folder_name``, so the lint reads it as
+    such a file); when clean, ``prepare(path, stem, rng, tally)`` does what a run does before it starts (the
+    randomised variant, ``rng``, for odd indices), counting ``tally.built`` once built. A secrun error is a
+    refusal, whose lines must be located; anything else a traceback; every Python warning is counted."""
     import numpy as np
-
-    from secrun.sim.scene import build_scene, settle
-    from secrun.spec import load_action, load_scene_for
 
     tally = Tally()
     began = time.perf_counter()
-    actions = {stem: load_action(ACTIONS / f"{stem}.yaml") for stem in SCENE_TEXTS}
     with tempfile.TemporaryDirectory() as folder:
-        (Path(folder) / "scenes").mkdir()
+        (Path(folder) / folder_name).mkdir()
         for index in indices:
-            stem, text = scene_mutant(index, seed)
-            path = Path(folder) / "scenes" / f"{stem}.yaml"
+            stem, text = mutant(index, seed)
+            path = Path(folder) / folder_name / f"{stem}.yaml"
             path.write_text(text, encoding="utf-8", errors="surrogatepass")
             tally.files += 1
             if _judge_lint(tally, path, stem, text) != 0:
@@ -646,10 +650,7 @@ def judge_scenes(indices: range, seed: int = 0) -> Tally:
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
                 try:
-                    scene = load_scene_for(path, actions[stem])
-                    built = build_scene(scene, actions[stem], rng)
-                    tally.built += 1
-                    settle(built)
+                    prepare(path, stem, rng, tally)
                     tally.passed += 1
                 except SecrunError as exc:
                     tally.refused += 1
@@ -661,51 +662,37 @@ def judge_scenes(indices: range, seed: int = 0) -> Tally:
                 tally.note("warnings", f"{warning.category.__name__}: {warning.message}", stem, text)
     tally.seconds = time.perf_counter() - began
     return tally
+
+
+def judge_scenes(indices: range, seed: int = 0) -> Tally:
+    """Each scene mutant through ``secrun lint FILE``; when clean, loaded for its action, built (the
+    randomised variant for odd indices) and settled, as a run does before the action starts."""
+    from secrun.sim.scene import build_scene, settle
+    from secrun.spec import load_action, load_scene_for
+
+    actions = {stem: load_action(ACTIONS / f"{stem}.yaml") for stem in SCENE_TEXTS}
+
+    def prepare(path: Path, stem: str, rng: Any, tally: Tally) -> None:
+        built = build_scene(load_scene_for(path, actions[stem]), actions[stem], rng)
+        tally.built += 1
+        settle(built)
+
+    return _judge_built(indices, seed, "scenes", scene_mutant, prepare)
 
 
 def judge_tasks(indices: range, seed: int = 0) -> Tally:
     """Each task mutant through ``secrun lint FILE``; when clean, what ``secrun task FILE`` does before its
-    first step runs: the world built (the randomised variant for odd indices) and settled, every step's
-    view of it checked (its goal, and its objects where the scene puts them, in reach)."""
-    import numpy as np
-
-    from secrun.sim.task import step_actions_of
-    from secrun.sim.task_scene import build_task_world, settle_task_world, step_view
+    first step runs (:func:`secrun.sim.task.prepare_task_world`: the world built, the randomised variant for
+    odd indices, settled, and what the file fixes checked)."""
+    from secrun.sim.task import prepare_task_world, step_actions_of
     from secrun.spec.task import load_task_file
 
-    tally = Tally()
-    began = time.perf_counter()
-    with tempfile.TemporaryDirectory() as folder:
-        (Path(folder) / "tasks").mkdir()
-        for index in indices:
-            stem, text = task_mutant(index, seed)
-            path = Path(folder) / "tasks" / f"{stem}.yaml"
-            path.write_text(text, encoding="utf-8", errors="surrogatepass")
-            tally.files += 1
-            if _judge_lint(tally, path, stem, text) != 0:
-                continue
-            rng = np.random.default_rng(index) if index % 2 else None
-            with warnings.catch_warnings(record=True) as caught:
-                warnings.simplefilter("always")
-                try:
-                    task = load_task_file(path)
-                    actions = step_actions_of(task)
-                    world = build_task_world(task, rng)
-                    tally.built += 1
-                    settle_task_world(world)
-                    for step, action in enumerate(actions):
-                        step_view(world, step, action)
-                    tally.passed += 1
-                except SecrunError as exc:
-                    tally.refused += 1
-                    for line in unlocated(str(exc).splitlines()):
-                        tally.note("unlocated", f"{type(exc).__name__}: {line}", stem, text)
-                except Exception as exc:
-                    tally.note("tracebacks", _last_line(exc), stem, text)
-            for warning in caught:
-                tally.note("warnings", f"{warning.category.__name__}: {warning.message}", stem, text)
-    tally.seconds = time.perf_counter() - began
-    return tally
+    def prepare(path: Path, stem: str, rng: Any, tally: Tally) -> None:
+        task = load_task_file(path)
+        prepare_task_world(task, step_actions_of(task), rng)
+        tally.built += 1  # built, settled and checked: a task's `built` is its `next: ok`
+
+    return _judge_built(indices, seed, "tasks", task_mutant, prepare)
 
 
 def _chunks(total: int, size: int) -> Iterator[range]:

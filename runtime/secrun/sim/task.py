@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from secrun.fsm import Hook, Machine, Outcome, compile_action, execute
+from secrun.sim.controller import Controller
 from secrun.sim.task_scene import TaskWorld, build_task_world, settle_task_world, step_view
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Action, load_action
@@ -98,6 +99,28 @@ def step_actions_of(task: Task) -> list[Action]:
     return [load_action(action_path(step.action, where)) for step in task.steps]
 
 
+def prepare_task_world(
+    task: Task, actions: Sequence[Action], rng: np.random.Generator | None = None
+) -> tuple[TaskWorld, Controller]:
+    """What :func:`run_task` does before any step runs: the world built (the variant ``rng`` draws, or the
+    nominal one) and settled, and what the file fixes checked: every step's goal in reach, and every object
+    where the scene puts it, at the first step that binds it. Where an object an earlier step bound is now
+    is the run's doing: a move toward one taken out of reach fails that step (a primitive failure naming the
+    target), exit 1.
+
+    Raises:
+        SpecError: located in the task file (the world cannot be built or come to rest; out of reach).
+    """
+    world = build_task_world(task, rng)
+    controller = settle_task_world(world)
+    bound_before: set[str] = set()
+    for index, (step, action) in enumerate(zip(task.steps, actions, strict=True)):
+        names = step.roles()
+        step_view(world, index, action, reach={r for r, name in names.items() if name not in bound_before})
+        bound_before |= set(names.values())
+    return world, controller
+
+
 def run_task(
     task: Task,
     *,
@@ -143,17 +166,9 @@ def run_task(
     actions = list(actions) if actions is not None else step_actions_of(task)
     machines = [compile_action(a) for a in actions]
     began = time.perf_counter()
-    world = build_task_world(task, np.random.default_rng(seed) if seed is not None else None)
-    controller = settle_task_world(world)
-    # Before any step runs, what the file fixes: every step's goal in reach, and every object where the
-    # scene puts it, at the first step that binds it. Where an object an earlier step bound is now is the
-    # run's doing: a move toward one taken out of reach fails that step (a primitive failure naming the
-    # target), exit 1.
-    bound_before: set[str] = set()
-    for index, (step, action) in enumerate(zip(task.steps, actions, strict=True)):
-        names = step.roles()
-        step_view(world, index, action, reach={r for r, name in names.items() if name not in bound_before})
-        bound_before |= set(names.values())
+    world, controller = prepare_task_world(
+        task, actions, np.random.default_rng(seed) if seed is not None else None
+    )
     setup = time.perf_counter() - began
     watchers = [f for f in (on_step, on_ready(world) if on_ready is not None else None) if f is not None]
     origin = float(world.data.time)
