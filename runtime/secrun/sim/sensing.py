@@ -17,7 +17,8 @@ Each relation is decided by the sensor its action file names:
 - **force**: the wrist force, with the gripper's own weight removed, pushes back along the pair's axis (up
   for the place, from the object toward the tool otherwise) by more than ``force``, while the tool touches
   that object. The gate is needed because the wrist cannot tell *which* object pushes. The push is
-  low-pass filtered (20 ms) and released only below half the threshold, so an impact's bounce is one touch.
+  low-pass filtered (20 ms) and released only below half the threshold, so an impact's bounce is one touch
+  (:mod:`secrun.sim.push_latch`).
 - **position**: proprioception: the tool's working point (TCP, or a held tool's tip) lies inside the
   object's bounding box grown by ``contact_margin`` (a pair without the tool is decided as by vision).
 
@@ -39,8 +40,9 @@ from enum import Enum
 import mujoco
 import numpy as np
 
-from secrun.sim.nearness import near_with_nothing_between
+from secrun.sim.nearness import PairBounds, near_with_nothing_between
 from secrun.sim.objects import SceneObject, geom_boxes
+from secrun.sim.push_latch import FORCE_MEMORY, FORCE_RELEASE, FORCE_TIME_CONSTANT, PushLatch
 from secrun.sim.robot import GRIPPER_MAX_OPENING, LEFT_TOUCH, RIGHT_TOUCH
 from secrun.sim.scene import BuiltScene
 from secrun.sim.visibility import Visibility
@@ -51,13 +53,6 @@ ROLES: tuple[Role, ...] = (Role.TOOL, Role.OBJ1, Role.OBJ2, Role.PLACE)
 _INDEX = {role: i for i, role in enumerate(ROLES)}
 #: Role indices of the six pairs, row order R1..R6.
 PAIR_INDEX = np.array([(_INDEX[a], _INDEX[b]) for a, b in PAIRS])
-#: Low-pass time constant of the wrist force [s], and the fraction of ``force`` below which a push ends.
-FORCE_TIME_CONSTANT = 0.02
-FORCE_RELEASE = 0.5
-#: The force filter forgets its state after this long without a read [s]: five time constants leave
-#: under 1 % of it, so a restart is then exact. It only matters when ``sense()`` is called sporadically
-#: (tests, a paused run); once per control tick (20 ms) the filter runs on while the previous call read.
-FORCE_MEMORY = 5 * FORCE_TIME_CONSTANT
 
 
 class _How(Enum):
@@ -141,26 +136,15 @@ class Sensing:
         )
         self.touch_adr = np.array([model.sensor_adr[model.sensor(n).id] for n in (LEFT_TOUCH, RIGHT_TOUCH)])
         self.content = [i for i, obj in enumerate(self.objects) if obj is not None and obj.kind == "content"]
-        # Per role: its colliding geoms, and a sphere fixed in its body frame that holds them all, for the
-        # cheap first test of nearness. The hand's is centred among its geoms (not at the flange) and grows
-        # by what the fingers can still open.
+        # Per role: its colliding geoms; and the cheap first test of nearness, which grows the hand's bound by
+        # what the fingers can still open.
         self._members = {
             i: np.array(o.geoms, dtype=np.int64) for i, o in enumerate(self.objects) if o and o.geoms
         }
-        self._body = np.array([o.body if o is not None else 0 for o in self.objects])
-        self._radius = np.zeros(4)
-        self._centre_local = np.zeros((4, 3))
-        data = built.data
-        for i, geoms in self._members.items():
-            body_pos, body_rot = data.xpos[self._body[i]], data.xmat[self._body[i]].reshape(3, 3)
-            local = (data.geom_xpos[geoms] - body_pos) @ body_rot
-            rbound = model.geom_rbound[geoms]
-            centre = ((local - rbound[:, None]).min(0) + (local + rbound[:, None]).max(0)) / 2
-            opening = 0.0
-            if i == 0 and self.hand:
-                opening = max(0.0, GRIPPER_MAX_OPENING - self.robot.opening(data)) / 2
-            self._centre_local[i] = centre
-            self._radius[i] = float((np.linalg.norm(local - centre, axis=1) + rbound).max()) + opening
+        opening = max(0.0, GRIPPER_MAX_OPENING - self.robot.opening(built.data)) / 2 if self.hand else 0.0
+        self._bounds = PairBounds(
+            model, built.data, self.objects, self._members, opening, self.thresholds.contact_margin
+        )
         self._all_members = (
             np.concatenate(list(self._members.values())) if self._members else np.zeros(0, int)
         )
@@ -173,24 +157,10 @@ class Sensing:
         self._fromto = np.zeros(6)
         self._lo = self._hi = np.zeros((0, 3))
         self._pair_a, self._pair_b = PAIR_INDEX[:, 0].copy(), PAIR_INDEX[:, 1].copy()
-        self._pair_radius = self._radius[self._pair_a] + self._radius[self._pair_b]
-        # A static place (the table) is a box, far better bounded by its own world box than by a sphere.
-        place = self.objects[3]
-        self._place_box = None
-        if place is not None and place.geoms and model.body_dofnum[place.body] == 0 and place.shape == "box":
-            lo, hi = geom_boxes(model, data, self._members[3])
-            self._place_box = (lo.min(0), hi.max(0))
-        self._place_rows = np.flatnonzero(self._pair_b == 3)
-        self._place_other = self._pair_a[self._place_rows]
-        reach = self._pair_radius + self.thresholds.contact_margin
-        if self._place_box is not None:
-            reach[self._place_rows] = self._radius[self._place_other] + self.thresholds.contact_margin
-        self._reach2 = reach**2
         # What the camera sees, checked every hidden_every ticks.
         self.visibility = Visibility(model, built.camera, self.objects, hidden_every)
         self._ticks = 0  # sense() calls so far (never reset: it keys the per-tick caches)
-        # role -> (the call that read it, time, filtered push, pushing)
-        self._force: dict[int, tuple[int, float, float, bool]] = {}
+        self._push = PushLatch()
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
         # The rows a sensor decides (an absent role's row reads A whatever the sensors say).
         self._decided = [
@@ -356,23 +326,8 @@ class Sensing:
         return contact.reshape(4, 4), pads.reshape(2, 4)
 
     def _far(self, data: mujoco.MjData) -> np.ndarray:
-        """Per pair row: surely farther apart than the margin (bounding spheres; the place's static box).
-
-        One vectorised test for all six pairs; only pairs it cannot rule out go to :meth:`_near`.
-        """
-        # Squared distances against squared reach (radii + margin): no square roots, few numpy calls (each
-        # costs about a microsecond on arrays this small, whatever it computes).
-        body = self._body
-        centre = (
-            data.xpos[body] + (data.xmat[body].reshape(-1, 3, 3) @ self._centre_local[:, :, None])[:, :, 0]
-        )
-        apart = centre[self._pair_a] - centre[self._pair_b]
-        distance2 = (apart * apart).sum(1)
-        if self._place_box is not None:
-            lo, hi = self._place_box
-            outside = np.maximum(np.maximum(lo - centre, centre - hi), 0.0)
-            distance2[self._place_rows] = (outside * outside).sum(1)[self._place_other]
-        return distance2 >= self._reach2
+        """Per pair row: surely farther apart than the margin (:class:`secrun.sim.nearness.PairBounds`)."""
+        return self._bounds.far(data)
 
     def _near(self, data: mujoco.MjData, a: int, b: int, between: list[int]) -> bool:
         """Roles ``a`` and ``b`` (not in contact, not ruled out by :meth:`_far`) are closer than the margin,
@@ -411,28 +366,9 @@ class Sensing:
             axis = self.working_point(data) - obj.position(data)
             norm = np.linalg.norm(axis)
             axis = axis / norm if norm > 1e-9 else np.array([0.0, 0.0, 1.0])
-        return self._latch(role, data.time, float(f_env @ axis))
-
-    def _latch(self, role: int, now: float, push: float) -> bool:
-        """Low-pass the push [N] (time constant FORCE_TIME_CONSTANT) and threshold it with hysteresis.
-
-        An impedance-controlled hand striking a rigid object bounces for a few tens of milliseconds; the raw
-        wrist force then dips under the threshold although the hand never left the object. The filter
-        state restarts whenever the force was not read on the previous ``sense()`` call (it is read only
-        while the tool touches the object, so the tool had left it), whatever the tick, or when more than
-        FORCE_MEMORY has passed since (the filter has forgotten it anyway).
-        """
-        call = self._ticks  # this sense() call (counted before the relations are read)
-        last = self._force.get(role)
-        if last is None or last[0] != call - 1 or not 0.0 < now - last[1] <= FORCE_MEMORY:
-            filtered, on = push, False
-        else:
-            alpha = 1.0 - np.exp(-(now - last[1]) / FORCE_TIME_CONSTANT)
-            filtered, on = last[2] + alpha * (push - last[2]), last[3]
-        threshold = self.thresholds.force * (FORCE_RELEASE if on else 1.0)
-        on = filtered > threshold
-        self._force[role] = (call, now, filtered, on)
-        return on
+        # counted before the relations are read: this sense() call
+        push = float(f_env @ axis)
+        return self._push.pushing(role, self._ticks, float(data.time), push, self.thresholds.force)
 
     def working_point(self, data: mujoco.MjData) -> np.ndarray:
         """The TCP, or a held tool's tip: what the position relation and the traces follow [m]."""
@@ -453,4 +389,4 @@ class Sensing:
         return False
 
 
-__all__ = ("PAIR_INDEX", "ROLES", "Sensing")
+__all__ = ("FORCE_MEMORY", "FORCE_RELEASE", "FORCE_TIME_CONSTANT", "PAIR_INDEX", "ROLES", "Sensing")
