@@ -37,13 +37,11 @@ short for a fault to land in it) and not run. Timing comes from a nominal run (:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-from enum import Enum
-from typing import Any
 
 from secrun.fsm import FailureKind, Machine
+from secrun.sim.faults.cells import Case, Cell, ChainView, Expected, Status
 from secrun.sim.faults.profile import Profile
-from secrun.spec import PAIRS, Action, Move, RelationType, RelationValue, Role, Sensor, pair_label
+from secrun.spec import PAIRS, Action, Move, RelationValue, Role, Sensor, pair_label
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
 #: A state must last this long [s] for a fault in its middle to act and be seen within it (a vision change
@@ -57,194 +55,7 @@ FLICKER_P = 0.9
 SLIP_EARLY = 0.1
 
 
-class Status(str, Enum):
-    """Whether a case can be detected."""
-
-    DETECTABLE = "detectable"
-    """The chain watches what the fault changes: it must be detected and attributed."""
-    UNDETECTABLE = "undetectable"
-    """No sensor of the chain can see it: it must raise no alarm."""
-    INAPPLICABLE = "inapplicable"
-    """The fault cannot be made for this cell (the reason says why); not run."""
-
-
-@dataclass(frozen=True)
-class Expected:
-    """The diagnosis a case predicts: the failure kind, the state and the row (None for a primitive)."""
-
-    kind: FailureKind
-    state: str
-    row: int | None
-
-    def __str__(self) -> str:
-        row = f" {pair_label(self.row)}" if self.row is not None else ""
-        return f"{self.kind.value} in {self.state}{row}"
-
-
-@dataclass(frozen=True)
-class Case:
-    """One generated case.
-
-    Attributes:
-        action: the action's name. family: ``constant``, ``change``, ``sensor`` or ``reach``.
-        kind: the fault's name. state: the state of the cell. row: the cell's row (None: the state).
-        fault: the fault as written (``knock@S3:role=obj2,after=1.52``); empty when inapplicable.
-        status: detectable, undetectable or inapplicable. expected: the predicted diagnosis (detectable).
-        reason: what the fault does (detectable), or why it cannot be seen or made.
-        recovery: the fault as a transient one for a retry to recover from, or None.
-    """
-
-    action: str
-    family: str
-    kind: str
-    state: str
-    row: int | None
-    fault: str
-    status: Status
-    expected: Expected | None = None
-    reason: str = ""
-    recovery: str | None = None
-
-    @property
-    def cell(self) -> str:
-        return f"{self.state} {pair_label(self.row)}" if self.row is not None else self.state
-
-    def as_dict(self) -> dict[str, Any]:
-        return {
-            "action": self.action,
-            "family": self.family,
-            "fault_kind": self.kind,
-            "state": self.state,
-            "row": self.row,
-            "relation": pair_label(self.row) if self.row is not None else None,
-            "fault": self.fault,
-            "status": self.status.value,
-            "expected": None
-            if self.expected is None
-            else {"kind": self.expected.kind.value, "state": self.expected.state, "row": self.expected.row},
-            "reason": self.reason,
-            "recovery": self.recovery,
-        }
-
-
-@dataclass
-class _Chain:
-    """What the generator reads of an action and its nominal run, and the cases it has made so far."""
-
-    machine: Machine
-    action: Action
-    profile: Profile
-    cases: list[Case] = field(default_factory=list)
-
-    def col(self, state: int, row: int) -> RelationValue:
-        return self.machine.columns[state][row]
-
-    def state(self, index: int) -> str:
-        return self.machine.states[index]
-
-    @property
-    def hand(self) -> bool:
-        return self.profile.kinds.get("tool") == "hand"
-
-    def held(self, state: int) -> str | None:
-        """The object the hand holds through ``state`` (its tactile row T in columns i and i+1)."""
-        if not self.hand or state >= self.machine.last:
-            return None
-        for row in (0, 1):  # tool-obj1, tool-obj2
-            if self.machine.sensors[row] is not Sensor.TACTILE:
-                continue
-            if self.col(state, row) is T and self.col(state + 1, row) is T:
-                return PAIRS[row][1].value
-        return None
-
-    def tool_row(self, role: str) -> int:
-        return next(r for r, (a, b) in enumerate(PAIRS) if a is Role.TOOL and b.value == role)
-
-    def approach(self, state: int) -> int | None:
-        """The index of the last motion (move or exert) that started in ``state`` up to the primitive that
-        made its change: the approach during which an arrival happens."""
-        timing = self.profile.states.get(state)
-        if timing is None:
-            return None
-        outputs = self.machine.outputs[state]
-        last = timing.producer if timing.producer is not None else len(outputs) - 1
-        started = {i for i, _, _ in timing.starts}
-        motions = [i for i in range(min(last, len(outputs) - 1) + 1) if outputs[i].kind in ("move", "exert")]
-        motions = [i for i in motions if i in started] or motions
-        return motions[-1] if motions else None
-
-    def pressed(self, state: int, role: str) -> bool:
-        """The tool touches ``role``'s object in ``state`` while one of its outputs exerts a force down."""
-        if role not in ("obj1", "obj2") or self.col(state, self.tool_row(role)) is not T:
-            return False
-        return any(p.kind == "exert" and p.direction.value == "down" for p in self.machine.outputs[state])
-
-    def movable(self, role: str) -> bool:
-        return role in self.profile.movable or self.profile.kinds.get(role) == "content"
-
-    def violation(self, row: int) -> FailureKind:
-        """What a wrong value on ``row`` is: a constant violation, or an unexpected change."""
-        constant = self.machine.types[row] is RelationType.CONSTANT
-        return FailureKind.CONSTANT_VIOLATION if constant else FailureKind.UNEXPECTED_CHANGE
-
-
-@dataclass
-class _Cell:
-    """One cell of the chain (a state, a row or the whole state) and the family of cases it gets."""
-
-    chain: _Chain
-    family: str
-    state: int
-    row: int | None
-
-    @property
-    def name(self) -> str:
-        return self.chain.state(self.state)
-
-    def expects(self, kind: FailureKind, row: int | None = None) -> Expected:
-        """The diagnosis ``kind`` in this state, on ``row`` (default: the cell's own)."""
-        return Expected(kind, self.name, self.row if row is None else row)
-
-    def case(
-        self, kind: str, fault: str, expected: Expected, reason: str, recovery: str | None = None
-    ) -> None:
-        self._add(kind, fault, Status.DETECTABLE, expected, reason, recovery)
-
-    def unseen(self, kind: str, fault: str, reason: str) -> None:
-        """A case no sensor of the chain can see: run, to check it raises no alarm."""
-        self._add(kind, fault, Status.UNDETECTABLE, None, reason, None)
-
-    def skip(self, kind: str, reason: str) -> None:
-        """A case no fault can make here: listed with its reason, not run."""
-        self._add(kind, "", Status.INAPPLICABLE, None, reason, None)
-
-    def _add(
-        self,
-        kind: str,
-        fault: str,
-        status: Status,
-        expected: Expected | None,
-        reason: str,
-        recovery: str | None,
-    ) -> None:
-        chain = self.chain
-        chain.cases.append(
-            Case(
-                chain.machine.name,
-                self.family,
-                kind,
-                self.name,
-                self.row,
-                fault,
-                status,
-                expected,
-                reason,
-                recovery,
-            )
-        )
-
-
-def _too_short(chain: _Chain, state: int) -> str:
+def _too_short(chain: ChainView, state: int) -> str:
     """Why a fault in the middle of ``state`` could not be seen within it, or "" when it can."""
     duration, name = chain.profile.duration(state), chain.state(state)
     if duration >= MIN_STATE:
@@ -257,7 +68,7 @@ def _too_short(chain: _Chain, state: int) -> str:
     )
 
 
-def _constant_cases(cell: _Cell) -> None:
+def _constant_cases(cell: Cell) -> None:
     chain, row, name = cell.chain, cell.row, cell.name
     assert row is not None
     value = chain.col(cell.state, row)
@@ -317,7 +128,7 @@ def _constant_cases(cell: _Cell) -> None:
         )
 
 
-def _hidden_here(chain: _Chain, state: int, held: str | None) -> list[str]:
+def _hidden_here(chain: ChainView, state: int, held: str | None) -> list[str]:
     """The objects that become hidden (A) in the transition out of ``state``, but the one held."""
     out = []
     for r, pair in enumerate(PAIRS):
@@ -326,7 +137,7 @@ def _hidden_here(chain: _Chain, state: int, held: str | None) -> list[str]:
     return out
 
 
-def _change_cases(cell: _Cell) -> None:
+def _change_cases(cell: Cell) -> None:
     chain, state, row, name = cell.chain, cell.state, cell.row, cell.name
     assert row is not None
     outputs = chain.machine.outputs[state]
@@ -443,7 +254,7 @@ def _change_cases(cell: _Cell) -> None:
     )
 
 
-def _reach_case(cell: _Cell) -> None:
+def _reach_case(cell: Cell) -> None:
     chain, name = cell.chain, cell.name
     for primitive in chain.machine.outputs[cell.state]:
         if not isinstance(primitive, Move):
@@ -466,11 +277,11 @@ def _reach_case(cell: _Cell) -> None:
         return
 
 
-def _sensor_cases(chain: _Chain, row: int) -> None:
+def _sensor_cases(chain: ChainView, row: int) -> None:
     m = chain.machine
     label = pair_label(row)
     a, b = (r.value for r in PAIRS[row])
-    first = _Cell(chain, "sensor", 0, row)
+    first = Cell(chain, "sensor", 0, row)
     if not m.mask[row]:
         unbound = [r for r in (a, b) if r not in chain.profile.kinds or not chain.action.roles.used(Role(r))]
         for kind, extra in (("stuck", ""), ("flicker", f",p={FLICKER_P}")):
@@ -493,7 +304,7 @@ def _sensor_cases(chain: _Chain, row: int) -> None:
                 f"{label} never changes: held or late, it reads what the chain expects",
             )
     for i in changing:
-        cell = _Cell(chain, "sensor", i, row)
+        cell = Cell(chain, "sensor", i, row)
         post = cell.expects(FailureKind.POSTCONDITION)
         cell.case(
             "stuck",
@@ -510,7 +321,7 @@ def _sensor_cases(chain: _Chain, row: int) -> None:
             "settle window can take",
         )
     for i in steady:
-        cell = _Cell(chain, "sensor", i, row)
+        cell = Cell(chain, "sensor", i, row)
         duration = chain.profile.duration(i)
         if duration < MIN_FLICKER_STATE:
             cell.skip(
@@ -530,14 +341,14 @@ def _sensor_cases(chain: _Chain, row: int) -> None:
 
 def generate(machine: Machine, action: Action, profile: Profile) -> list[Case]:
     """The suite of ``action`` (compiled to ``machine``), timed from ``profile`` (its nominal run)."""
-    chain = _Chain(machine, action, profile)
+    chain = ChainView(machine, action, profile)
     for state in range(machine.n_states):
         for row in machine.constant_rows:
-            _constant_cases(_Cell(chain, "constant", state, row))
+            _constant_cases(Cell(chain, "constant", state, row))
         if state < machine.last:
             for row in machine.changes(state):
-                _change_cases(_Cell(chain, "change", state, row))
-            _reach_case(_Cell(chain, "reach", state, None))
+                _change_cases(Cell(chain, "change", state, row))
+            _reach_case(Cell(chain, "reach", state, None))
     for row in range(6):
         _sensor_cases(chain, row)
     return chain.cases
