@@ -43,6 +43,8 @@ class TaskSceneReader:
         self.world = world
         self.names: tuple[str, ...] = tuple(world.objects)
         self.pairs: tuple[tuple[int, int], ...] = tuple(combinations(range(len(self.names)), 2))
+        self._pair_of = {pair: k for k, pair in enumerate(self.pairs)}  # looked up in every read
+        self._hand = self.names.index("hand")
         index = {name: i for i, name in enumerate(self.names)}
         objects = [world.objects[n] for n in self.names]
         self._objects = objects
@@ -129,8 +131,7 @@ class TaskSceneReader:
                 touching[k] = self._near(data, a, b, contact, margin, lo, hi)
         for i in self._content:
             touching[self._pair(i, self._container[i])] = True
-            hand = self.names.index("hand")
-            touching[self._pair(i, hand)] = self._objects[i].contains(
+            touching[self._pair(i, self._hand)] = self._objects[i].contains(
                 data, data.site_xpos[step.built.robot.tcp_site]
             )
         if self._role_pairs.size:
@@ -160,7 +161,7 @@ class TaskSceneReader:
         return scene_state(self.names, self.pairs, self._bodies, relations, data, tool, wrench)
 
     def _pair(self, a: int, b: int) -> int:
-        return self.pairs.index((min(a, b), max(a, b)))
+        return self._pair_of[(min(a, b), max(a, b))]
 
     def _cast(self, data: mujoco.MjData) -> None:
         carried = 0 if self._carried(data) else None
