@@ -244,59 +244,6 @@ def add_content(spec: mujoco.MjSpec, obj: ObjectSpec, container: ObjectSpec, siz
     geom.density = obj.mass / _volume(geom)
 
 
-#: Name of the contact sensor that counts contacts between a role's object (or a pad) and another role's.
-CONTACT_SENSOR = "secrun_contact_{first}_{second}"
-
-
-def _contact_sides(
-    bound: dict[Role, ObjectSpec],
-) -> list[tuple[str, Role, mujoco.mjtObj, str, mujoco.mjtObj, str]]:
-    """(first, second, objtype 1, name 1, objtype 2, name 2) of every sensed contact pair."""
-    obj = mujoco.mjtObj
-    sides: dict[Role, tuple[mujoco.mjtObj, str]] = {}
-    for role, spec_ in bound.items():
-        if spec_.shape is ObjectShape.HAND:
-            sides[role] = (obj.mjOBJ_XBODY, "gripper")  # the gripper's subtree: palm, fingers and pads
-        elif spec_.shape is ObjectShape.TABLE:
-            sides[role] = (obj.mjOBJ_BODY, TABLE_BODY)
-        elif spec_.shape is not ObjectShape.CONTENT:
-            sides[role] = (obj.mjOBJ_BODY, spec_.name)
-    out = []
-    roles = list(sides)
-    for i, a in enumerate(roles):
-        for b in roles[i + 1 :]:
-            out.append((a.value, b, *sides[a], *sides[b]))
-    hand = bound.get(Role.TOOL)
-    if hand is not None and hand.shape is ObjectShape.HAND:
-        for pad in ("left_pad", "right_pad"):
-            out += [(pad, b, obj.mjOBJ_GEOM, pad, *sides[b]) for b in roles if b is not Role.TOOL]
-    return out
-
-
-def add_contact_sensors(spec: mujoco.MjSpec, bound: dict[Role, ObjectSpec]) -> None:
-    """MuJoCo contact sensors (data "found") for every pair of roles and every pad × role.
-
-    They are evaluated in C inside ``mj_step``, so sensing reads touching flags from ``sensordata`` instead
-    of scanning ``data.contact`` in Python.
-    """
-    for first, second, type1, name1, type2, name2 in _contact_sides(bound):
-        sensor = spec.add_sensor(
-            name=CONTACT_SENSOR.format(first=first, second=second.value), type=mujoco.mjtSensor.mjSENS_CONTACT
-        )
-        sensor.objtype, sensor.objname, sensor.reftype, sensor.refname = type1, name1, type2, name2
-        sensor.intprm = [1, 0, 1]  # data = found, no reduction, one slot: the number of matching contacts
-
-
-def contact_sensor_addresses(
-    model: mujoco.MjModel, bound: dict[Role, ObjectSpec]
-) -> dict[tuple[str, Role], int]:
-    out = {}
-    for first, second, *_ in _contact_sides(bound):
-        sensor = model.sensor(CONTACT_SENSOR.format(first=first, second=second.value))
-        out[(first, second)] = int(model.sensor_adr[sensor.id])
-    return out
-
-
 def add_camera(spec: mujoco.MjSpec, scene: Scene) -> str:
     if scene.camera is None:
         return CAMERA
@@ -400,7 +347,6 @@ def _descends(model: mujoco.MjModel, body: int, root: int) -> bool:
 
 
 __all__ = (
-    "CONTACT_SENSOR",
     "CONTENT_GROUP",
     "HELD_SOLIMP",
     "HELD_SOLREF",
@@ -410,11 +356,9 @@ __all__ = (
     "TABLE_TOP",
     "WALL_SEGMENTS",
     "add_camera",
-    "add_contact_sensors",
     "add_content",
     "add_held_tool",
     "add_object",
-    "contact_sensor_addresses",
     "free_joint",
     "home_tcp",
     "open_box_names",

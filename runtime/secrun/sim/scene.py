@@ -22,19 +22,23 @@ import numpy as np
 from secrun.exceptions import SecrunError
 from secrun.paths import ACTIONS
 from secrun.sim.bodies import (
-    CONTACT_SENSOR,
     CONTENT_GROUP,
     OBJECT_GROUP,
     add_camera,
-    add_contact_sensors,
     add_content,
     add_held_tool,
     add_object,
-    contact_sensor_addresses,
     home_tcp,
     place_robot,
     prepare_table,
     scene_object,
+)
+from secrun.sim.contact_sensors import (
+    CONTACT_SENSOR,
+    ContactPair,
+    add_contact_sensors,
+    contact_pairs,
+    contact_sensor_addresses,
 )
 from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
@@ -44,7 +48,7 @@ from secrun.sim.objects import SceneObject
 from secrun.sim.robot import FINGER_JOINTS, GRIPPER_MAX_OPENING, HOME_KEY, Robot, scene_spec
 from secrun.sim.scene_checks import check_held_fits, check_names, check_reach, check_roles, mujoco_rejects
 from secrun.spec import Action, Role, load_action
-from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, Scene
+from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
 
 
 @dataclass
@@ -141,7 +145,8 @@ def build_scene(
                 with mujoco_rejects(scene, role):
                     add_content(spec, obj, bound[obj.inside], sizes[obj.inside])
         camera_name = add_camera(spec, scene)
-        add_contact_sensors(spec, bound)
+        sensed = _role_contact_pairs(bound)
+        add_contact_sensors(spec, sensed)
         movable = [
             obj.name
             for obj in bound.values()
@@ -167,7 +172,7 @@ def build_scene(
         mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera_name),
         placements,
         opening,
-        contact_sensor_addresses(model, bound),
+        contact_sensor_addresses(model, sensed),
         Fixtures.of(model, data),
     )
     squeeze_held_tool(built)
@@ -338,7 +343,15 @@ def _body_velocity(model: mujoco.MjModel, data: mujoco.MjData, body: int) -> np.
     return vel[3:]
 
 
-# The geom groups and the contact sensors' name are built in bodies.py; the sensing modules read them here.
+def _role_contact_pairs(bound: dict[Role, ObjectSpec]) -> list[ContactPair]:
+    """The contact sensors of a scene: every pair of its bound roles, and each pad × role when the tool is
+    the hand (:mod:`secrun.sim.contact_sensors`)."""
+    tool = bound.get(Role.TOOL)
+    hand = Role.TOOL if tool is not None and tool.shape is ObjectShape.HAND else None
+    return contact_pairs(bound, lambda role: role.value, hand)
+
+
+# The geom groups (bodies.py) and the contact sensors' name (contact_sensors.py), for the sensing modules.
 __all__ = (
     "CONTACT_SENSOR",
     "CONTENT_GROUP",

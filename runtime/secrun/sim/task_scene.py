@@ -17,15 +17,12 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Collection
 from dataclasses import dataclass, field
-from itertools import combinations
 
 import mujoco
 import numpy as np
 
 from secrun.exceptions import SecrunError
 from secrun.sim.bodies import (
-    CONTACT_SENSOR,
-    TABLE_BODY,
     add_camera,
     add_content,
     add_held_tool,
@@ -35,6 +32,7 @@ from secrun.sim.bodies import (
     prepare_table,
     scene_object,
 )
+from secrun.sim.contact_sensors import PADS, add_contact_sensors, contact_pairs, contact_sensor_addresses
 from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
@@ -47,9 +45,6 @@ from secrun.spec import Action, Role
 from secrun.spec.scene import ObjectShape, ObjectSpec, Variation
 from secrun.spec.task import HAND, Task
 from secrun.spec.task_scenes import step_scene, world_scene
-
-#: The pads' names as contact sensors' first side.
-PADS = ("left_pad", "right_pad")
 
 
 @dataclass
@@ -113,13 +108,8 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
             if entry.shape is ObjectShape.CONTENT:
                 add_content(spec, specs[name], specs[entry.inside], sizes[entry.inside])
         camera = add_camera(spec, scene)
-        sensed = _sensed(specs)
-        for first, second, *sides in _contact_sides(sensed):
-            sensor = spec.add_sensor(
-                name=CONTACT_SENSOR.format(first=first, second=second), type=mujoco.mjtSensor.mjSENS_CONTACT
-            )
-            sensor.objtype, sensor.objname, sensor.reftype, sensor.refname = sides
-            sensor.intprm = [1, 0, 1]  # data = found, no reduction, one slot
+        sensed = contact_pairs(specs, str, HAND)  # every pair of the task's objects, and each pad x object
+        add_contact_sensors(spec, sensed)
         add_fixtures(spec, [n for n in placements if not specs[n].fixed])
         model = spec.compile()
     except ValueError as err:
@@ -130,12 +120,7 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
     mujoco.mj_resetDataKeyframe(model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, HOME_KEY))
     robot = Robot(model)
     objects = {name: scene_object(model, Role.OBJ1, s, sizes[name], table) for name, s in specs.items()}
-    sensors = {
-        (first, second): int(
-            model.sensor_adr[model.sensor(CONTACT_SENSOR.format(first=first, second=second)).id]
-        )
-        for first, second, *_ in _contact_sides(sensed)
-    }
+    sensors = contact_sensor_addresses(model, sensed)
     world = TaskWorld(
         task,
         spec,
@@ -271,28 +256,6 @@ def _key(world: TaskWorld, a: str, b: str) -> tuple[str, str] | None:
         if key in world.contact_sensors:
             return key
     return None
-
-
-def _sensed(specs: dict[str, ObjectSpec]) -> dict[str, tuple[mujoco.mjtObj, str]]:
-    """The MuJoCo side of each object that collides: the gripper's subtree, the table body, its own body."""
-    obj = mujoco.mjtObj
-    out: dict[str, tuple[mujoco.mjtObj, str]] = {}
-    for name, s in specs.items():
-        if s.shape is ObjectShape.HAND:
-            out[name] = (obj.mjOBJ_XBODY, "gripper")
-        elif s.shape is ObjectShape.TABLE:
-            out[name] = (obj.mjOBJ_BODY, TABLE_BODY)
-        elif s.shape is not ObjectShape.CONTENT:
-            out[name] = (obj.mjOBJ_BODY, name)
-    return out
-
-
-def _contact_sides(sensed: dict[str, tuple[mujoco.mjtObj, str]]) -> list[tuple]:
-    """(first, second, objtype 1, name 1, objtype 2, name 2) of every pair, then every pad x object."""
-    out: list[tuple] = [(a, b, *sensed[a], *sensed[b]) for a, b in combinations(sensed, 2)]
-    for pad in PADS:
-        out += [(pad, b, mujoco.mjtObj.mjOBJ_GEOM, pad, *sensed[b]) for b in sensed if b != HAND]
-    return out
 
 
 def _draw(task: Task, specs: dict[str, ObjectSpec], rng: np.random.Generator | None) -> dict[str, Placement]:
