@@ -2,8 +2,9 @@
 
 The timeline panel: the machine's states as shaded bands named above it, one lane per relation R1..R6
 (its label, the expected strip, the observed bar, mismatches hatched), the primitives lane above them, each
-injected fault at its onset and the failure with a callout on every row at fault. Beside it the chain panel:
-the SEC's columns, rows level with their lanes. :mod:`secrun.report.plot` sizes the page and places them.
+injected fault at its onset and the failure with a callout on every row at fault. Beside it the chain panel
+(:mod:`secrun.report.sec_panel`): the SEC's columns, rows level with their lanes. :mod:`secrun.report.plot`
+sizes the page and places them.
 """
 
 from __future__ import annotations
@@ -34,13 +35,14 @@ from secrun.spec import RelationType, pair_label
 __all__ = (
     "COLOURS",
     "LABEL_ROW",
+    "DARK_VALUES",
     "PRIMITIVE_Y",
     "draw_failure",
     "draw_fault",
     "draw_lanes",
     "draw_primitives",
-    "draw_sec",
     "draw_states",
+    "lane_y",
 )
 
 #: The picture's palette: the relation values, the state bands, the lane tints, the marks.
@@ -60,14 +62,14 @@ COLOURS = {
     "edge": "#6b7785",
 }
 #: Letters drawn in white on these fills, in black on the others.
-_DARK = {"T"}
+DARK_VALUES = {"T"}
 
 # One y unit is one lane, time runs along x in sim seconds.
 LABEL_ROW = 0.5  # one row of fault / failure labels above the lanes [lanes]
 PRIMITIVE_Y = 1.0  # centre of the primitives lane; relation row r is centred at y = -r
 
 
-def _lane_y(row: int) -> float:
+def lane_y(row: int) -> float:
     """The centre of row ``row``'s lane (R1 on top)."""
     return -float(row)
 
@@ -115,7 +117,7 @@ def draw_lanes(ax: Axes, chain: Chain, records: Sequence[dict[str, Any]], per_ch
     observed, expected, mismatched = timeline(records), expected_timeline(records), mismatch_spans(records)
     spans = state_spans(records)
     for row in range(6):
-        y = _lane_y(row)
+        y = lane_y(row)
         watched = chain.watched(row)
         _draw_lane_label(ax, chain, row, spans[0].t0, spans[-1].t1)
         # The machine expects nothing of a dont_care row, so it gets no expected strip.
@@ -127,7 +129,7 @@ def draw_lanes(ax: Axes, chain: Chain, records: Sequence[dict[str, Any]], per_ch
                 _letter(ax, seg, y + 0.3, text, per_char=per_char, fontsize=6.5, colour="#333333")
         for seg in observed[row]:
             _bar(ax, seg, y - 0.38, 0.5, alpha=1.0 if watched else 0.35)
-            ink = COLOURS["muted"] if not watched else "white" if seg.value in _DARK else "black"
+            ink = COLOURS["muted"] if not watched else "white" if seg.value in DARK_VALUES else "black"
             # Lettered once per state, so each band reads on its own against its expected strip.
             for span in spans:
                 piece = Segment(max(seg.t0, span.t0), min(seg.t1, span.t1), seg.value)
@@ -150,7 +152,7 @@ def draw_lanes(ax: Axes, chain: Chain, records: Sequence[dict[str, Any]], per_ch
 def _draw_lane_label(ax: Axes, chain: Chain, row: int, t0: float, t1: float) -> None:
     """A lane's pair, type and sensor left of the axes; constant lanes tinted and dont_care lanes hatched
     over the run from ``t0`` to ``t1`` [s]."""
-    y, kind, watched = _lane_y(row), chain.types[row], chain.watched(row)
+    y, kind, watched = lane_y(row), chain.types[row], chain.watched(row)
     if kind in (RelationType.CONSTANT.value, RelationType.DONT_CARE.value):
         ax.add_patch(
             Rectangle(
@@ -343,7 +345,7 @@ def draw_failure(ax: Axes, failure: dict[str, Any], y: float, t0: float, xmax: f
         row, seen = int(m["row"]), m.get("observed") or UNSETTLED
         ax.plot(
             [t],
-            [_lane_y(row) - 0.13],
+            [lane_y(row) - 0.13],
             marker="o",
             markersize=12,
             markerfacecolor=COLOURS.get(seen, "white"),
@@ -356,7 +358,7 @@ def draw_failure(ax: Axes, failure: dict[str, Any], y: float, t0: float, xmax: f
         observed = seen if seen != UNSETTLED else "unsettled"
         ax.text(
             t + 0.012 * (xmax - t0),
-            _lane_y(row) - 0.13,
+            lane_y(row) - 0.13,
             f"R{row + 1} is {observed} ({m.get('sensor', '?')}), expected {expected}",
             ha="left",
             va="center",
@@ -365,74 +367,3 @@ def draw_failure(ax: Axes, failure: dict[str, Any], y: float, t0: float, xmax: f
             weight="bold",
             zorder=8,
         )
-
-
-def _failed_column(failure: dict[str, Any]) -> int:
-    """The column the failure did not meet: the next one for a postcondition, else its own state's."""
-    return int(failure["index"]) + (failure["kind"] == "postcondition")
-
-
-def draw_sec(ax: Axes, chain: Chain, spans: Sequence[StateSpan], failure: dict[str, Any] | None) -> None:
-    """The chain on the right, rows beside their lanes: unvisited columns faded, broken cells outlined."""
-    m = len(chain.states)
-    ax.set_xlim(0, m)
-    ax.set_axis_off()
-    visited = {s.index for s in spans}
-    broken: set[tuple[int, int]] = set()
-    if failure is not None:
-        column = min(_failed_column(failure), m - 1)
-        broken = {(column, int(mm["row"])) for mm in failure["mismatches"]}
-    ax.text(
-        m / 2, PRIMITIVE_Y + 0.1, "the chain (SEC)", ha="center", va="bottom", fontsize=8.5, style="italic"
-    )
-    for i, name in enumerate(chain.states):
-        seen = i in visited
-        ax.text(
-            i + 0.5,
-            PRIMITIVE_Y - 0.3,
-            name,
-            ha="center",
-            va="center",
-            fontsize=8.5,
-            weight="bold",
-            color="black" if seen else COLOURS["muted"],
-        )
-        for row in range(6):
-            value = chain.columns[i][row]
-            watched = chain.watched(row)
-            alpha = (1.0 if seen else 0.3) * (1.0 if watched else 0.35)
-            y = _lane_y(row) - 0.4
-            ax.add_patch(
-                Rectangle(
-                    (i + 0.06, y),
-                    0.88,
-                    0.8,
-                    facecolor=COLOURS.get(value, "white"),
-                    edgecolor=COLOURS["edge"],
-                    linewidth=0.5,
-                    alpha=alpha,
-                )
-            )
-            ax.text(
-                i + 0.5,
-                y + 0.4,
-                value if watched else value.lower(),
-                ha="center",
-                va="center",
-                fontsize=9,
-                weight="bold",
-                alpha=max(alpha, 0.45),
-                color="white" if value in _DARK else "black",
-            )
-            if (i, row) in broken:
-                ax.add_patch(
-                    Rectangle(
-                        (i + 0.02, y - 0.04),
-                        0.96,
-                        0.88,
-                        fill=False,
-                        edgecolor=COLOURS["failure"],
-                        linewidth=2.2,
-                        zorder=5,
-                    )
-                )

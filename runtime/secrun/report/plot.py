@@ -41,9 +41,9 @@ from secrun.report.lanes import (
     draw_fault,
     draw_lanes,
     draw_primitives,
-    draw_sec,
     draw_states,
 )
+from secrun.report.sec_panel import draw_sec
 from secrun.report.timeline import (
     UNSETTLED,
     Chain,
