@@ -351,13 +351,19 @@ def test_stall_locks_the_arm_and_a_retry_after_it_clears_recovers() -> None:
     assert recovered.outcome.success and recovered.outcome.retries == 1
 
 
-def test_a_stalled_hand_keeps_its_grip_and_the_arm_carries_the_cup_off() -> None:
+def test_a_stalled_hand_is_named_as_the_ungrasp_that_could_not_open() -> None:
     result, _ = _run(PUT_ON, "stall@S4:what=hand")
     failure = result.outcome.failure
-    # The ungrasp cannot open; the arm, free, goes on to lift: the cup leaves the bucket in the hand.
-    assert failure.kind is FailureKind.UNEXPECTED_CHANGE and failure.state == "S4"
-    assert [m.row for m in failure.mismatches] == [3]
+    # The root cause, not the symptom: the ungrasp could not open, so the lift after it never runs (it
+    # would carry the cup off the bucket and be blamed on R4).
+    assert failure.kind is FailureKind.POSTCONDITION and failure.state == "S4"
+    assert [m.row for m in failure.mismatches] == [0]
+    assert failure.shortfall is not None and failure.shortfall.primitive == "ungrasp"
+    assert failure.sentence.startswith("In S4, ungrasp could not open the hand: "), failure.sentence
+    assert "R1 r(tool,obj1) stays T (tactile), expected N" in failure.sentence
     assert min(result.world.built.robot.touch(result.world.data)) > 5.0, "still squeezing the cup"
+    cup, bucket = (result.world.built.objects[r] for r in (Role.OBJ1, Role.OBJ2))
+    assert cup.bottom_z(result.world.data) >= bucket.top_z(result.world.data) - 0.005, "still on the bucket"
 
 
 def test_perturbations_change_the_world_and_restore_it() -> None:

@@ -405,8 +405,8 @@ def test_grasp_on_nothing_ends_and_says_so() -> None:
     world.run(moves)
     took = world.run([grasp])
     assert took < 2.0, f"the grasp gave up after {took:.2f} s"
-    assert grasp.missed.startswith("closed on nothing: the fingers stopped at"), grasp.missed  # type: ignore[attr-defined]
-    assert "no pad touches" in grasp.missed  # type: ignore[attr-defined]
+    assert grasp.shortfall.startswith("closed on nothing: the fingers stopped at"), grasp.shortfall  # type: ignore[attr-defined]
+    assert "no pad touches" in grasp.shortfall  # type: ignore[attr-defined]
     assert world.ctx.robot.touch(world.ctx.data) == (0.0, 0.0)
 
 
@@ -467,7 +467,7 @@ def test_exert_without_contact_ends_after_its_approach() -> None:
     (exert,) = world.build(Exert(force=5.0, direction="up", approach_speed=0.1))
     start = world.ctx.robot.tcp_pose(world.ctx.data)[0]
     world.run([exert])
-    assert exert.missed.startswith("no contact within 0.30 m up"), exert.missed  # type: ignore[attr-defined]
+    assert exert.shortfall.startswith("no contact within 0.30 m up"), exert.shortfall  # type: ignore[attr-defined]
     assert exert.contact_point is None  # type: ignore[attr-defined]
     rise = world.ctx.robot.tcp_pose(world.ctx.data)[0][2] - start[2]
     assert rise == pytest.approx(0.30, abs=0.02), "it went its whole approach, then stopped"

@@ -11,9 +11,15 @@ on entering a state, ``world.start(f2(state))`` → ``world.step()``. The lifecy
    window passes without reaching column i+1, Y(i) runs again up to ``retry`` times (seed 002 §III's
    correction), then the run fails with a postcondition failure. A state that lasts longer than its
    timeout (counted from entering it, retries included) fails with a timeout.
+   A primitive that ends without doing its part (the world's :attr:`Progress.shortfall`: an ungrasp that
+   cannot open the hand) ends Y(i) there, so the postcondition that follows names it as the root cause.
+   A world that can tell where its moves take things (:class:`~secrun.fsm.world.Placing`) is asked at
+   every transition whether the change happened where the running move was taking what it moves: a cup
+   that touches the table 22 cm short of the goal is a ``misplaced`` failure, not the expected change.
 3. **Finish.** Reaching the final state is success. With ``finish=True`` (the default) the outputs still
    running when it is reached (``move(home)`` after the ``ungrasp`` that made the transition) play to
-   their end while the monitor keeps watching: undoing the final column then is still a failure.
+   their end while the monitor keeps watching: undoing the final column then is still a failure, and so
+   is an object no longer where a move put it (``misplaced``, from a :class:`Placing` world).
 
 Hooks (:mod:`secrun.fsm.hooks`) see this lifecycle: S1 is entered at the start, before its precondition
 is checked, so a fault at the very start breaks the precondition (a ``precondition`` failure), while one
@@ -33,7 +39,7 @@ from secrun.fsm.failure import Failure
 from secrun.fsm.hooks import Hook, as_hooks
 from secrun.fsm.machine import Machine
 from secrun.fsm.monitor import Monitor
-from secrun.fsm.world import Progress, World
+from secrun.fsm.world import Placing, Progress, Shortfall, World
 from secrun.spec import RelationValue
 
 
@@ -101,6 +107,8 @@ class _Run:
         self.raw: tuple[RelationValue, ...] | None = None
         self.primitive: str | None = None  # running now
         self.last_primitive: str | None = None  # the last one that ran in this state
+        self.shortfall: Shortfall | None = None  # the one that fell short of its part in this state
+        self.placing: Placing | None = world if isinstance(world, Placing) else None
 
     # -- what hooks read (secrun.fsm.hooks.Execution) -------------------------------------------------
 
@@ -137,6 +145,7 @@ class _Run:
     def start(self, state: int) -> None:
         self.end_primitive()
         self.last_primitive = None
+        self.shortfall = None
         self.world.start(self.machine.f2(state), state)
 
     def tick(self) -> Progress:
@@ -152,6 +161,9 @@ class _Run:
     def step(self) -> bool:
         """One world tick; True when the outputs of the last ``start`` have all finished."""
         progress = self.tick()
+        if progress.shortfall is not None:
+            self.shortfall = progress.shortfall
+            self.end_primitive(progress.shortfall)
         if progress.primitive != self.primitive:
             self.end_primitive()
             if progress.primitive is not None:
@@ -161,10 +173,35 @@ class _Run:
                 )
         return progress.primitive is None
 
-    def end_primitive(self) -> None:
+    def end_primitive(self, shortfall: Shortfall | None = None) -> None:
         if self.primitive is not None:
-            self.emit(EventKind.PRIMITIVE_END, {"primitive": self.primitive})
+            data: dict[str, Any] = {"primitive": self.primitive}
+            if shortfall is not None:
+                data["shortfall"] = shortfall.reason
+            self.emit(EventKind.PRIMITIVE_END, data)
             self.primitive = None
+
+    def misplaced_change(self, state: int, nxt: int) -> Failure | None:
+        """The transition from ``state`` to ``nxt`` is about to fire: did it happen where the running move
+        was taking what it moves? (Only a :class:`Placing` world can tell.)"""
+        if self.placing is None:
+            return None
+        columns = self.machine.columns
+        rows = self.machine.changes(state) if nxt == state + 1 else ()
+        changes = [(r, columns[state][r], columns[nxt][r]) for r in rows]
+        misplacement = self.placing.judge_change(state, changes)
+        if misplacement is None:
+            return None
+        return self.monitor.misplaced(state, self.world.time, misplacement, rows)
+
+    def misplaced_at_end(self) -> Failure | None:
+        """The run reached its final state: is everything its moves put somewhere still there?"""
+        if self.placing is None:
+            return None
+        away = self.placing.judge_end()
+        if not away:
+            return None
+        return self.monitor.misplaced(self.state, self.world.time, away[0])
 
     def outcome(self, failure: Failure | None) -> Outcome:
         self.end_primitive()
@@ -230,6 +267,9 @@ class _Run:
                     return failure
                 nxt = machine.f1(state, monitor.values)
                 if nxt != state:
+                    failure = self.misplaced_change(state, nxt)
+                    if failure is not None:
+                        return failure
                     self.emit(
                         EventKind.TRANSITION,
                         {
@@ -244,7 +284,7 @@ class _Run:
                     if nxt == last:
                         if not self.finish or self.primitive is None:
                             self.start(nxt)
-                            return None
+                            return self.misplaced_at_end()
                         finishing = True
                     else:
                         self.start(nxt)
@@ -252,7 +292,7 @@ class _Run:
             state = self.state
             if finished_at is not None and now - finished_at > settle:
                 if attempts >= self.retry:
-                    return monitor.postcondition(state, now, self.last_primitive)
+                    return monitor.postcondition(state, now, self.last_primitive, self.shortfall)
                 attempts += 1
                 self.retries += 1
                 self.emit(EventKind.RETRY, {"attempt": attempts, "primitive": self.last_primitive})
@@ -265,7 +305,7 @@ class _Run:
                 return monitor.timeout(state, now, self.primitive, self.deadline - self.t0, " (max_time)")
             if self.step():
                 if finishing:
-                    return None
+                    return self.misplaced_at_end()
                 if finished_at is None:
                     finished_at = world.time
 

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from enum import Enum
 from typing import Any
 
+from secrun.fsm.world import Misplacement, Shortfall
 from secrun.spec import PAIRS, RelationValue, Sensor, pair_label
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
@@ -26,7 +27,12 @@ class FailureKind(str, Enum):
     UNEXPECTED_CHANGE = "unexpected_change"
     """A variable relation took a value in neither the current column nor the next (an object slipped)."""
     POSTCONDITION = "postcondition"
-    """The state's outputs finished but the relations did not reach the next column (seed 002 §III, 2)."""
+    """The state's outputs finished (or one of them fell short of its part) but the relations did not
+    reach the next column (seed 002 §III, case 2)."""
+    MISPLACED = "misplaced"
+    """The chain held, but not where the moves were taking things: an expected contact was made away from
+    the running move's target (a cup put down short), or an object a move put somewhere was no longer
+    there when the run ended."""
     PRIMITIVE = "primitive"
     """A primitive could not run (unreachable target, joint limit, missing object)."""
     TIMEOUT = "timeout"
@@ -93,6 +99,8 @@ class Failure:
         time: when it was detected, in world time [s].
         primitive: label of the primitive running then, or None.
         sentence: one plain sentence a person can act on.
+        shortfall: the primitive that ended without doing its part, the root cause (postcondition).
+        misplacement: what was away from where the moves were taking it, and how far (misplaced).
     """
 
     kind: FailureKind
@@ -102,6 +110,8 @@ class Failure:
     time: float
     primitive: str | None
     sentence: str
+    shortfall: Shortfall | None = None
+    misplacement: Misplacement | None = None
 
     def __str__(self) -> str:
         return self.sentence
@@ -115,6 +125,8 @@ class Failure:
             "time": self.time,
             "primitive": self.primitive,
             "sentence": self.sentence,
+            "shortfall": self.shortfall.as_dict() if self.shortfall is not None else None,
+            "misplacement": self.misplacement.as_dict() if self.misplacement is not None else None,
         }
 
 
@@ -170,6 +182,47 @@ def _observations(mismatches: Sequence[Mismatch]) -> str:
     )
 
 
+def _stays(mismatches: Sequence[Mismatch]) -> str:
+    return "; ".join(
+        f"{m.label} stays {m.observed_text} ({m.sensor.value}), expected {m.expected_text}"
+        for m in mismatches
+    )
+
+
+def _centimetres(metres: float) -> str:
+    return f"{metres * 100:.1f} cm"
+
+
+def misplaced_sentence(
+    state: str,
+    misplacement: Misplacement,
+    mismatches: Sequence[Mismatch],
+    names: Mapping[str, str],
+    *,
+    at_end: bool,
+) -> str:
+    """The sentence of a ``misplaced`` failure: found as a change happened, or when the run ended."""
+    what = names.get(misplacement.role, misplacement.role)
+    away = _centimetres(misplacement.distance)
+    within = f"within {_centimetres(misplacement.tolerance)} counts"
+    if at_end:
+        return (
+            f"When the run ended in {state}, {what} stood {away} from where {misplacement.primitive} put it "
+            f"{misplacement.target} in {misplacement.state} ({within}): it was moved after it was put there."
+        )
+    changes = " and ".join(f"{m.label} became {m.observed_text} ({m.sensor.value})" for m in mismatches)
+    if misplacement.role == "tool":
+        cause = f"{what} touched something before it got there"
+    else:
+        other = {m.roles[1] if m.roles[0] == misplacement.role else m.roles[0] for m in mismatches}
+        touched = " and ".join(names.get(r, r) for r in sorted(other)) or "something"
+        cause = f"{what} met {touched} away from where it was being taken"
+    return (
+        f"In {state}, while {misplacement.primitive} ran, {changes} with {what} {away} from where the move "
+        f"was taking it (its target {misplacement.target}; {within}): {cause}."
+    )
+
+
 def describe(
     kind: FailureKind,
     state: str,
@@ -179,8 +232,9 @@ def describe(
     *,
     next_state: str | None = None,
     detail: str = "",
+    shortfall: Shortfall | None = None,
 ) -> str:
-    """The one sentence of a failure."""
+    """The one sentence of a failure (a ``misplaced`` one: :func:`misplaced_sentence`)."""
     during = f"In {state}, while {primitive} ran, " if primitive else f"In {state}, "
     if kind is FailureKind.PRECONDITION:
         return (
@@ -195,6 +249,8 @@ def describe(
         )
         causes = "; ".join(dict.fromkeys(likely_cause(m, names) for m in mismatches))
         return f"{during}{changes}: {causes}."
+    if kind is FailureKind.POSTCONDITION and shortfall is not None:
+        return f"In {state}, {shortfall}: {_stays(mismatches)}; {next_state} was not reached."
     if kind is FailureKind.POSTCONDITION:
         after = f"after {primitive} finished" if primitive else "after the outputs finished"
         causes = "; ".join(stall_cause(m, names) for m in mismatches)

@@ -17,8 +17,9 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from secrun.exceptions import PrimitiveError, SecrunError
-from secrun.fsm.failure import Failure, FailureKind, Mismatch, default_names, describe
+from secrun.fsm.failure import Failure, FailureKind, Mismatch, default_names, describe, misplaced_sentence
 from secrun.fsm.machine import Machine
+from secrun.fsm.world import Misplacement, Shortfall
 from secrun.spec import RelationValue, pair_label
 
 
@@ -133,16 +134,41 @@ class Monitor:
         rows = self.machine.differing(0, self._values)
         return self._failure(FailureKind.PRECONDITION, 0, time, None, self._expecting(0, rows))
 
-    def postcondition(self, state: int, time: float, primitive: str | None) -> Failure:
-        """Y(state) finished and the settle window passed without reaching the next column."""
+    def postcondition(
+        self, state: int, time: float, primitive: str | None, shortfall: Shortfall | None = None
+    ) -> Failure:
+        """Y(state) finished, or ``shortfall`` ended it early, and the settle window passed without
+        reaching the next column."""
         rows = self.machine.differing(state + 1, self._values)
         return self._failure(
             FailureKind.POSTCONDITION,
             state,
             time,
-            primitive,
+            shortfall.primitive if shortfall is not None else primitive,
             self._expecting(state + 1, rows),
             next_state=self.machine.states[state + 1],
+            shortfall=shortfall,
+        )
+
+    def misplaced(
+        self, state: int, time: float, misplacement: Misplacement, rows: Sequence[int] = ()
+    ) -> Failure:
+        """The world says something is away from where a move was taking it: as ``rows`` changed (the
+        transition out of ``state``), or, with no rows, when the run ended in ``state``."""
+        mismatches = tuple(self._mismatch(r, (self._values[r],)) for r in rows)  # type: ignore[arg-type]
+        if not mismatches and misplacement.row is not None:
+            mismatches = (self._mismatch(misplacement.row, (self.machine.columns[state][misplacement.row],)),)
+        name = self.machine.states[state]
+        sentence = misplaced_sentence(name, misplacement, mismatches, self.names, at_end=not rows)
+        return Failure(
+            FailureKind.MISPLACED,
+            name,
+            state,
+            mismatches,
+            time,
+            misplacement.primitive,
+            sentence,
+            misplacement=misplacement,
         )
 
     def timeout(
@@ -182,9 +208,17 @@ class Monitor:
         *,
         next_state: str | None = None,
         detail: str = "",
+        shortfall: Shortfall | None = None,
     ) -> Failure:
         name = self.machine.states[state]
         sentence = describe(
-            kind, name, primitive, mismatches, self.names, next_state=next_state, detail=detail
+            kind,
+            name,
+            primitive,
+            mismatches,
+            self.names,
+            next_state=next_state,
+            detail=detail,
+            shortfall=shortfall,
         )
-        return Failure(kind, name, state, mismatches, time, primitive, sentence)
+        return Failure(kind, name, state, mismatches, time, primitive, sentence, shortfall=shortfall)

@@ -13,6 +13,16 @@ executor words a failure alike.
 
 A world raises :class:`secrun.exceptions.PrimitiveError` from ``start`` or ``step`` when a primitive cannot
 run (unreachable target, joint limit); the executor reports it as a failure of kind ``primitive``.
+
+A world may also account for what its primitives did, so that a verdict names the root cause and
+success means the world got there (each part is optional; the executor uses what a world offers):
+
+- a primitive that ends without doing its part (an ungrasp that cannot open the hand, a move that does
+  not arrive) is reported in :attr:`Progress.shortfall`, and the world runs none of the state's later
+  outputs: they would build on what did not happen;
+- :meth:`Placing.judge_change` is asked at every transition whether the change happened where the
+  running move was taking what it moves, and :meth:`Placing.judge_end` when the run ends whether
+  everything a move put somewhere is still there (:class:`Misplacement`).
 """
 
 from __future__ import annotations
@@ -28,16 +38,73 @@ Relations = tuple[RelationValue, RelationValue, RelationValue, RelationValue, Re
 
 
 @dataclass(frozen=True)
+class Shortfall:
+    """A primitive that ended without doing its part, in the world's own measurements.
+
+    Attributes:
+        primitive: its label, ``ungrasp`` or ``move(onto_goal)``.
+        reason: what it could not do and what was measured, a clause that follows the label:
+            ``could not open the hand: the fingers stayed at 48.2 mm with both pads touching``.
+    """
+
+    primitive: str
+    reason: str
+
+    def __str__(self) -> str:
+        return f"{self.primitive} {self.reason}"
+
+    def as_dict(self) -> dict[str, str]:
+        return {"primitive": self.primitive, "reason": self.reason}
+
+
+@dataclass(frozen=True)
+class Misplacement:
+    """An object (or the tool) away from where a move of the action was taking it, or had put it.
+
+    Attributes:
+        role: what is away: ``obj1``, ``obj2`` or ``tool``.
+        primitive: the move that was taking it there, ``move(onto_goal)``.
+        distance: how far it is from there, horizontally [m].
+        tolerance: how far it may be [m].
+        target: where that is, in words: ``onto the goal``, ``on the bucket``.
+        state: the state that move ran in, ``S3``.
+        row: 0-based index of the relation whose change put it there (None: none did).
+    """
+
+    role: str
+    primitive: str
+    distance: float
+    tolerance: float
+    target: str
+    state: str
+    row: int | None = None
+
+    def as_dict(self) -> dict[str, object]:
+        return {
+            "role": self.role,
+            "primitive": self.primitive,
+            "distance": self.distance,
+            "tolerance": self.tolerance,
+            "target": self.target,
+            "state": self.state,
+            "row": self.row,
+        }
+
+
+@dataclass(frozen=True)
 class Progress:
     """What the world is doing after a step.
 
     Attributes:
         primitive: label of the primitive running now (``move(above_obj1)``), or None when all are done.
         index: 0-based index of that primitive in the state's output list (len(outputs) when done).
+        shortfall: the primitive that ended on this step without doing its part (the state's later outputs
+            then do not run), or None.
     """
 
     primitive: str | None
     index: int
+    shortfall: Shortfall | None = None
 
     @property
     def done(self) -> bool:
@@ -79,4 +146,20 @@ class World(Protocol):
     @property
     def names(self) -> Mapping[str, str]:
         """Noun phrases for the roles this world binds, ``{"obj1": "the cup"}`` (may be empty)."""
+        ...
+
+
+@runtime_checkable
+class Placing(Protocol):
+    """A world that can tell where its moves take things (the MuJoCo world is one; a script is not)."""
+
+    def judge_change(
+        self, state: int, changes: Sequence[tuple[int, RelationValue, RelationValue]]
+    ) -> Misplacement | None:
+        """The machine is about to leave ``state`` on ``changes`` (row, old value, new value): None when
+        the change happened where the running move was taking what it moves, else how far away."""
+        ...
+
+    def judge_end(self) -> Sequence[Misplacement]:
+        """The run ended in its final state: what is no longer where a move of the run put it."""
         ...

@@ -49,6 +49,8 @@ ARM_JOINTS: tuple[str, ...] = (
 )
 ARM_ACTUATORS: tuple[str, ...] = tuple(name.replace("joint_", "motor_") for name in ARM_JOINTS)
 FINGER_JOINTS: tuple[str, str] = ("left_finger", "right_finger")
+#: The bodies of the fingers and their pads (the pads' sensors feel only their inner faces).
+FINGER_BODIES: tuple[str, ...] = ("left_finger", "left_pad", "right_finger", "right_pad")
 GRIPPER_ACTUATOR = "gripper"
 TCP_SITE = "tcp"
 BASE_BODY = "base"
@@ -257,6 +259,7 @@ class Robot:
         self.tcp_site = _require_id(model, obj.mjOBJ_SITE, TCP_SITE)
         self.wrist_site = _require_id(model, obj.mjOBJ_SITE, WRIST_SITE)
         self._gripper_body = _require_id(model, obj.mjOBJ_BODY, GRIPPER_BODY)
+        self._finger_bodies = np.array([_require_id(model, obj.mjOBJ_BODY, n) for n in FINGER_BODIES])
         self.gripper_mass = float(model.body_subtreemass[self._gripper_body])
         self.home = model.key_qpos[_require_id(model, obj.mjOBJ_KEY, HOME_KEY), self.qpos_adr].copy()
         self.limits = JointLimits(
@@ -292,6 +295,11 @@ class Robot:
     def opening(self, data: mujoco.MjData) -> float:
         """The current opening between the pads [m]."""
         return float(data.qpos[self.finger_qpos_adr].sum())
+
+    def fingers_touch(self, data: mujoco.MjData) -> bool:
+        """True when a finger or a pad is in contact with anything, on any face."""
+        bodies = self.model.geom_bodyid[data.contact.geom[: data.ncon]]
+        return bool(np.isin(bodies, self._finger_bodies).any())
 
     def touch(self, data: mujoco.MjData) -> tuple[float, float]:
         """Normal force on the left and right pad [N] (the touch sensors; 0 when nothing touches)."""

@@ -3,6 +3,9 @@
 One ``step`` is one control tick (20 ms): the running primitive sets the controller's references, then the
 controller updates its gravity feed-forward and steps the physics for one control period. ``sense`` reads
 the relations the sensors see now. A state's outputs run one after another; ``start`` replaces whatever ran.
+A primitive that ends without doing its part (its ``shortfall``) ends the state's outputs there, and the
+step's :class:`~secrun.fsm.world.Progress` says so. The world is ``Placing`` (:mod:`secrun.sim.placements`):
+it judges whether each change happened where the running move was taking things, and what stays put.
 
 Lifecycle::
 
@@ -19,13 +22,14 @@ import mujoco
 import numpy as np
 
 from secrun.exceptions import SceneError
-from secrun.fsm.world import Progress, Relations
+from secrun.fsm.world import Misplacement, Progress, Relations, Shortfall
 from secrun.sim.controller import Controller
+from secrun.sim.placements import Placements
 from secrun.sim.precondition import check_first_column
 from secrun.sim.primitives import PrimitiveContext, SimPrimitive, build
 from secrun.sim.scene import BuiltScene, mujoco_warnings, settle, unstable
 from secrun.sim.sensing import Sensing
-from secrun.spec import Primitive
+from secrun.spec import Primitive, RelationValue
 
 
 class MujocoWorld:
@@ -81,6 +85,9 @@ class MujocoWorld:
         self._queue: list[Primitive] = []
         self._index = 0
         self._running: SimPrimitive | None = None
+        self.placements = Placements(
+            self.data, built.objects, [f"S{i + 1}" for i in range(built.action.n_states)]
+        )
         self._quat = np.zeros(4)
         #: The 0-based state whose outputs run now (None while holding still before the run).
         self.state: int | None = None
@@ -110,6 +117,7 @@ class MujocoWorld:
         unreachable target is reported before any motion."""
         self.state = state
         self._stop_running()
+        self.placements.begin(state)
         self._queue = list(outputs)
         self._index = 0
         self._start_next()
@@ -129,7 +137,11 @@ class MujocoWorld:
             # MuJoCo has reset the state of a blown-up simulation: nothing it shows from here is the world.
             raise unstable(self.built, mujoco_warnings(self.built), f"at {self.data.time:.2f} s of the run")
         if prim is not None and prim.done:
-            self._stop_running()
+            self._stop_running(finished=True)
+            if prim.shortfall:
+                # What follows would build on what did not happen (lift a cup the hand could not let go).
+                self._index = len(self._queue)
+                return Progress(None, self._index, Shortfall(prim.label, prim.shortfall))
             self._index += 1
             self._start_next()
         return self.progress
@@ -137,6 +149,16 @@ class MujocoWorld:
     @property
     def done(self) -> bool:
         return self._running is None
+
+    # --- the Placing protocol (secrun.sim.placements) -----------------------------------------------
+
+    def judge_change(
+        self, state: int, changes: Sequence[tuple[int, RelationValue, RelationValue]]
+    ) -> Misplacement | None:
+        return self.placements.judge_change(state, changes)
+
+    def judge_end(self) -> Sequence[Misplacement]:
+        return self.placements.judge_end()
 
     # --- beyond the protocol ------------------------------------------------------------------------
 
@@ -159,8 +181,10 @@ class MujocoWorld:
         prim = build(self._queue[self._index], self.ctx)
         self._running = prim
         prim.start()
+        self.placements.started(prim)
 
-    def _stop_running(self) -> None:
+    def _stop_running(self, finished: bool = False) -> None:
         if self._running is not None:
             self._running.stop()
+            self.placements.ended(self._running, finished)
             self._running = None

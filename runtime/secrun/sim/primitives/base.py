@@ -89,10 +89,15 @@ class PrimitiveContext:
 
 class SimPrimitive(ABC):
     """One running primitive. Lifecycle: ``start()`` once, ``step()`` each control tick until ``done``,
-    ``stop()`` when it ends or is interrupted. Hooks are no-ops by default except ``step``."""
+    ``stop()`` when it ends or is interrupted. Hooks are no-ops by default except ``step``. A primitive
+    that is done without having done its part says why in :attr:`shortfall`."""
 
     #: The spec primitive's label, e.g. ``move(above_obj1)``: what traces and failures name.
     label: str = ""
+    #: Why it ended without doing its part, a clause that follows its label (``could not open the hand:
+    #: ...``), or "" (it did its part, or has not ended). The world then runs none of the state's later
+    #: outputs: they would build on what did not happen.
+    shortfall: str = ""
 
     def __init__(self, ctx: PrimitiveContext) -> None:
         self.ctx = ctx

@@ -36,8 +36,8 @@ DIRECTIONS = {
     Direction.PLUS_Y: (0.0, 1.0, 0.0),
     Direction.MINUS_Y: (0.0, -1.0, 0.0),
 }
-#: The guarded approach gives up after this travel without contact [m]: the exert then ends, and whether
-#: the tool touches what it should is the monitor's to judge (a postcondition failure), as for a grasp.
+#: The guarded approach gives up after this travel without contact [m]: the exert then ends with its
+#: shortfall, which the postcondition failure names as the cause, as for a grasp on nothing.
 MAX_APPROACH = 0.3
 #: Time constant of the force loop [s]: the integrator gain is 1 / (stiffness · this).
 FORCE_TIME_CONSTANT = 0.15
@@ -68,8 +68,6 @@ class ExertPrimitive(SimPrimitive):
         self.contact_point: np.ndarray | None = None
         self.pressing_time = 0.0
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
-        #: Why the approach ended without contact, or "" (it touched, or has not ended).
-        self.missed = ""
         self._reference: JointReference | None = None
         self._depth = 0.0
         self._gain = 0.0
@@ -134,7 +132,7 @@ class ExertPrimitive(SimPrimitive):
                 self._gain = 1.0 / (self._stiffness() * FORCE_TIME_CONSTANT)
             else:
                 if self._travel >= MAX_APPROACH:
-                    self.missed = (
+                    self.shortfall = (
                         f"no contact within {MAX_APPROACH:.2f} m {self.spec.direction.value} "
                         f"(wrist force {self.force:.1f} N, threshold {ctx.thresholds.force:g} N)"
                     )
@@ -164,6 +162,6 @@ class ExertPrimitive(SimPrimitive):
 
     @property
     def done(self) -> bool:
-        return bool(self.missed) or (
+        return bool(self.shortfall) or (
             self.contact_point is not None and self.pressing_time >= self.spec.duration
         )

@@ -4,6 +4,11 @@ The gripper's actuator is a position servo on the pad opening (stiffness ``kp`` 
 is the grip force on each pad. A grip force F is held by commanding the opening at contact minus F/kp, so
 the servo presses with F (at most the actuator's force limit). Contact is judged by the pad touch sensors
 only, as the real hand would: nothing is welded and nothing is read from the simulator's ground truth.
+
+Each one checks that it did its part before the next output runs (its ``shortfall`` says what went
+wrong): ``grasp`` that both pads hold the object, ``ungrasp`` that both let go, ``open`` and ``close`` that
+the fingers moved (fingers blocked by something they meet, as in a box, did their part: they went as far
+as there was room).
 """
 
 from __future__ import annotations
@@ -28,6 +33,9 @@ HAND_TIMEOUT = 2.0
 CLOSED_ON_NOTHING = 0.002
 #: How far ungrasp opens beyond the opening where the pads let go [m].
 RELEASE_MARGIN = 0.02
+#: ``open`` and ``close`` fell short when the fingers moved less than this toward a command this much
+#: farther [m], and touch nothing (a locked drive); a hair of travel is not moving.
+STUCK_TRAVEL = 0.001
 
 
 class HandPrimitive(SimPrimitive):
@@ -79,6 +87,22 @@ class HandPrimitive(SimPrimitive):
     def _tick(self) -> None:
         self._elapsed += self.ctx.dt
 
+    def _forces(self) -> str:
+        return ", ".join(
+            f"{side} pad {f:.1f} N" for side, f in zip(("left", "right"), self.touch, strict=True)
+        )
+
+    def _check_moved(self, start: float, goal: float, verb: str) -> None:
+        """Done: the fingers should have gone from ``start`` toward ``goal`` [m] unless something stopped
+        them; a hand that did not move and touches nothing could not ``verb``."""
+        opening = self.opening
+        far = abs(goal - start) > 2 * STUCK_TRAVEL and abs(goal - opening) > 2 * STUCK_TRAVEL
+        if far and abs(opening - start) < STUCK_TRAVEL and not self.ctx.robot.fingers_touch(self.ctx.data):
+            self.shortfall = (
+                f"could not {verb} the hand: the fingers stayed at {opening * 1e3:.1f} mm "
+                f"(commanded {goal * 1e3:.1f} mm) and touch nothing"
+            )
+
     @property
     def timed_out(self) -> bool:
         return self._elapsed >= HAND_TIMEOUT
@@ -94,12 +118,19 @@ class OpenPrimitive(HandPrimitive):
     def __init__(self, spec: Open, ctx: PrimitiveContext) -> None:
         super().__init__(ctx, spec.label)
         self.width = GRIPPER_MAX_OPENING if spec.width is None else min(spec.width, GRIPPER_MAX_OPENING)
+        self._from = 0.0
+
+    def start(self) -> None:
+        super().start()
+        self._from = self.opening
 
     def step(self) -> None:
         self._tick()
         self._command(self.width)
         reached = abs(self.opening - self.width) < OPENING_TOLERANCE
         self._done = self._count(reached or self._stalled()) or self.timed_out
+        if self._done:
+            self._check_moved(self._from, self.width, "open")
 
 
 class ClosePrimitive(HandPrimitive):
@@ -107,20 +138,26 @@ class ClosePrimitive(HandPrimitive):
 
     def __init__(self, spec: Close, ctx: PrimitiveContext) -> None:
         super().__init__(ctx, spec.label)
+        self._from = 0.0
+
+    def start(self) -> None:
+        super().start()
+        self._from = self.opening
 
     def step(self) -> None:
         self._tick()
         self._command(0.0)
         self._done = self._count(self.opening < OPENING_TOLERANCE or self._stalled()) or self.timed_out
+        if self._done:
+            self._check_moved(self._from, 0.0, "close")
 
 
 class GraspPrimitive(HandPrimitive):
     """``grasp``: close until both pads touch, then hold the grip force; done once both pads feel it.
 
     A grasp that closes on nothing (the pads meet, or the fingers stop with one pad or none touching)
-    also ends: whether the object is held is the tactile relation's to say, and the monitor's to judge
-    (seed 002 §III case 2: a postcondition failure naming the tactile row, expected T, observed N), as in
-    any world. :attr:`missed` then says what the pads felt.
+    also ends, with :attr:`shortfall` saying what the pads felt: the monitor's postcondition failure then
+    names the grasp as the cause and the tactile row (seed 002 §III case 2: expected T, observed N).
     """
 
     def __init__(self, spec: Grasp, ctx: PrimitiveContext) -> None:
@@ -131,8 +168,6 @@ class GraspPrimitive(HandPrimitive):
         #: The grip force actually held [N]: the file's, within the actuator's force limit.
         self.force = min(spec.force, float(model.actuator_forcerange[actuator, 1]))
         self.contact_opening: float | None = None
-        #: Why the grasp ended without holding anything, or "" (it holds, or has not ended).
-        self.missed = ""
 
     def step(self) -> None:
         self._tick()
@@ -156,16 +191,14 @@ class GraspPrimitive(HandPrimitive):
         """Cut short (the tactile relation changed and the next state began) while closing on an object
         one pad already touches: squeeze from here with the grip force, rather than stop half-closed.
         The position servo closes on until both pads press the object; its force then holds the grip."""
-        if self.contact_opening is None and not self.missed and any(self._touching()):
+        if self.contact_opening is None and not self.shortfall and any(self._touching()):
             self._command(self.opening - self.force / self.stiffness)
 
     def _miss(self, left: bool, right: bool) -> None:
-        forces = ", ".join(
-            f"{side} pad {f:.1f} N" for side, f in zip(("left", "right"), self.touch, strict=True)
-        )
         which = "no pad touches" if not (left or right) else "only one pad touches"
-        self.missed = (
-            f"closed on nothing: the fingers stopped at {self.opening * 1e3:.1f} mm and {which} ({forces})"
+        self.shortfall = (
+            f"closed on nothing: the fingers stopped at {self.opening * 1e3:.1f} mm and {which} "
+            f"({self._forces()})"
         )
         self._done = True
 
@@ -185,3 +218,9 @@ class UngraspPrimitive(HandPrimitive):
         released = not any(self._touching())
         opened = self.opening > self.command - OPENING_TOLERANCE or self._stalled()
         self._done = self._count(released and opened) or self.timed_out
+        if self._done and not released:
+            which = "both pads still touch" if all(self._touching()) else "a pad still touches"
+            self.shortfall = (
+                f"could not open the hand: the fingers stayed at {self.opening * 1e3:.1f} mm "
+                f"(commanded {self.command * 1e3:.1f} mm) and {which} ({self._forces()})"
+            )

@@ -17,8 +17,14 @@ The target is checked with a full IK solve in :meth:`start`, so an unreachable t
 A move that puts something down is guarded: to an ``onto``, ``covering`` or ``inside`` position with an
 object in the hand (``inside``: always), its last leg, if it goes down, stops where the wrist first feels
 the environment push up by more than ``thresholds.force``: what it carries has met the place, the rim of a
-box too narrow for it, or something in the way. Pressing on would squeeze the object up out of the pads;
-whether it landed where the chain wanted is the monitor's to judge (a postcondition names the relation).
+box too narrow for it, or something in the way. Pressing on would squeeze the object up out of the pads.
+
+A move may carry an object (the one the hand holds as it starts, not a held tool):
+:meth:`MovePrimitive.destination` is where it goes (:mod:`secrun.sim.primitives.arrival`). A move
+that ends without getting there says so in its ``shortfall``: it timed out farther than ARRIVAL_TOLERANCE
+from its target, its guarded leg stopped with the carried object that far above where it should rest, or
+a push that should bring an object to the goal (``behind ... toward: goal, arrived: true``) left it
+farther than its placement tolerance from the goal.
 """
 
 from __future__ import annotations
@@ -26,9 +32,11 @@ from __future__ import annotations
 import numpy as np
 
 from secrun.exceptions import PrimitiveError
+from secrun.sim.objects import SceneObject
+from secrun.sim.primitives.arrival import ARRIVAL_TOLERANCE, horizontal_distance, placement_tolerance
 from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
 from secrun.sim.primitives.cartesian import CartesianLine, rotation_vector
-from secrun.sim.primitives.positions import Target, held_object, resolve
+from secrun.sim.primitives.positions import Target, held_object, held_tool, resolve
 from secrun.sim.primitives.shapes import shape_path
 from secrun.sim.primitives.tracking import CartesianPath, JointReference, PathFollower
 from secrun.sim.primitives.transit import waypoints
@@ -62,6 +70,8 @@ class MovePrimitive(SimPrimitive):
     Attributes:
         spec: the spec primitive. target: the resolved final TCP pose (after :meth:`start`).
         reference: the current Cartesian reference (position [m], rotation), for traces and tests.
+        carried: the object the hand carried as the move started (what it takes somewhere), or None.
+        pushed: for a push that should bring an object to the goal, that object and the goal point [m].
     """
 
     def __init__(self, spec: Move, ctx: PrimitiveContext) -> None:
@@ -78,6 +88,9 @@ class MovePrimitive(SimPrimitive):
         self._guard_from: int | None = None  # the path sample from which a push up ends the move
         self._held = False  # the hand carried an object when the move started
         self._payload = 0.0  # its mass [kg] (the wrist carries its weight)
+        self.carried: SceneObject | None = None
+        self.pushed: tuple[SceneObject, np.ndarray] | None = None
+        self._offset = np.zeros(3)  # the carried object's centre in the TCP frame at the start [m]
 
     def start(self) -> None:
         """Resolves the target, checks it (and a shaped path) with a full IK solve, and plans the reference.
@@ -90,6 +103,11 @@ class MovePrimitive(SimPrimitive):
         held = held_object(ctx)
         self._held = held is not None
         self._payload = float(ctx.model.body_subtreemass[held.body]) if held is not None else 0.0
+        self.carried = held if held is not None and held is not held_tool(ctx) else None
+        if self.carried is not None:
+            tcp_pos, tcp_rot = ctx.robot.tcp_pose(ctx.data)
+            self._offset = tcp_rot.T @ (self.carried.position(ctx.data) - tcp_pos)
+        self.pushed = self._push_to_goal()
         self._reference = JointReference(ctx, self.label)
         self._check_reachable(target.pos, target.rot, target.what)
         start_pos, start_rot = self._reference.tcp_pose()
@@ -150,6 +168,56 @@ class MovePrimitive(SimPrimitive):
         assert path is not None
         return path
 
+    def _push_to_goal(self) -> tuple[SceneObject, np.ndarray] | None:
+        """A push that should end with its object at the goal: that object and the goal point."""
+        position = self._position()
+        if position is None or position.relation != "behind" or not position.arrived:
+            return None
+        if position.toward is None or position.toward.value != "goal" or self.ctx.goal is None:
+            return None
+        obj = self.ctx.objects.get(Role(position.anchor.value))
+        return (obj, np.asarray(self.ctx.goal, dtype=float)) if obj is not None else None
+
+    def destination(self) -> np.ndarray | None:
+        """Where the carried object's centre goes once the TCP is at the target [m]; None when the move
+        carries nothing, or is shaped (it has no one place to go)."""
+        if self.target is None or self.carried is None or self.spec.shape is not Shape.LINE:
+            return None
+        return self.target.pos + self.target.rot @ self._offset
+
+    def _arrival_shortfall(self, guarded: bool) -> str:
+        """Why the move, ending now, did not get where it was going, or ""."""
+        assert self.target is not None
+        if self.pushed is not None:
+            obj, goal = self.pushed
+            away = horizontal_distance(obj.position(self.ctx.data), goal)
+            if away > placement_tolerance(obj):
+                within = placement_tolerance(obj) * 100
+                return (
+                    f"left the {obj.name.replace('_', ' ')} {away * 100:.1f} cm from the goal "
+                    f"(within {within:.1f} cm counts): the push did not bring it there"
+                )
+        destination = self.destination()
+        if guarded and self.carried is not None and destination is not None:
+            above = float(self.carried.position(self.ctx.data)[2] - destination[2])
+            if above > ARRIVAL_TOLERANCE:
+                push = float(self.ctx.robot.environment_force(self.ctx.data, self._payload)[2])
+                return (
+                    f"stopped with the {self.carried.name.replace('_', ' ')} {above * 100:.1f} cm above "
+                    f"where it should rest ({self.target.what}): it met something on the way down (the "
+                    f"wrist felt {push:.1f} N up)"
+                )
+            return ""
+        if guarded:
+            return ""
+        away, _ = pose_error(*self.ctx.robot.tcp_pose(self.ctx.data), self.target)
+        if away > ARRIVAL_TOLERANCE:
+            return (
+                f"stopped {away * 100:.1f} cm from its target {self.target.what}: the arm did not get there "
+                f"in {SETTLE_TIMEOUT:g} s after its reference did"
+            )
+        return ""
+
     def _inside(self) -> bool:
         position = self._position()
         return position is not None and position.relation == "inside"
@@ -182,6 +250,7 @@ class MovePrimitive(SimPrimitive):
         if self._blocked():
             self._reference.stop()
             self._done = True
+            self.shortfall = self._arrival_shortfall(guarded=True)
             return
         if self._path is not None and not self._path.finished:
             self.reference = self._path.step()
@@ -196,6 +265,8 @@ class MovePrimitive(SimPrimitive):
         self._settle += self.ctx.dt
         dp, da = pose_error(*self.ctx.robot.tcp_pose(self.ctx.data), self.target)
         self._done = (dp < POSITION_TOLERANCE and da < ANGLE_TOLERANCE) or self._settle >= SETTLE_TIMEOUT
+        if self._done:
+            self.shortfall = self._arrival_shortfall(guarded=False)
 
     def _blocked(self) -> bool:
         """On a guarded leg: the environment pushes the hand up by more than ``thresholds.force``."""
