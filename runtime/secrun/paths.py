@@ -43,18 +43,24 @@ def shipped_actions() -> list[str]:
     return sorted(p.stem for p in ACTIONS.glob("*.yaml"))
 
 
-def action_file(name_or_path: str | Path) -> Path:
+def action_file(name_or_path: str | Path, base: str | Path | None = None) -> Path:
     """The action file a user names: a path as given, or the shipped action a bare name names.
 
     ``put_on`` is ``actions/put_on.yaml`` of the shipped library unless a file of that very name is in the
     working folder; anything with a suffix or a folder in it is a path. A name that is neither comes back
     as it was, for the caller to say it does not exist.
+
+    Args:
+        name_or_path: a shipped action's name (``"put_on"``) or an action file's path.
+        base: the folder a relative path is taken from (None: the working folder, as the command line
+            takes it; a test's own folder for :mod:`secrun.testing`). The path comes back joined to it.
     """
     path = Path(name_or_path)
-    if path.exists() or path.suffix or len(path.parts) != 1:
-        return path
+    local = path if base is None else Path(base) / path  # an absolute path stays itself
+    if local.exists() or path.suffix or len(path.parts) != 1:
+        return local
     shipped = ACTIONS / f"{path.name}.yaml"
-    return shipped if shipped.is_file() else path
+    return shipped if shipped.is_file() else local
 
 
 def task_file(name_or_path: str | Path) -> Path:

@@ -8,14 +8,19 @@ failure-injection tests, with assertions that print the whole diagnosis when the
 - :func:`assert_fails`, :func:`assert_succeeds`, :func:`describe` (:mod:`.asserts`).
 - a pytest plugin (:mod:`.plugin`), loaded by pytest itself: fixtures ``secrun_run`` and ``secrun_machine``.
 
+An action is named by a shipped action's name (``"put_on"``) or by a path: absolute, or relative to the
+folder of the test file, wherever pytest is started from (:mod:`.locate`); a name that is neither raises
+:class:`NoSuchFile`, saying what was tried and what secrun ships.
+
 Typical use, in a user's own test::
 
     import math
 
-    from secrun.fsm import FailureKind, compile_file, execute
+    import secrun
+    from secrun.fsm import FailureKind, execute
     from secrun.testing import ScriptedWorld, assert_fails, run_action
 
-    machine = compile_file("actions/put_on.yaml")
+    machine = secrun.compile("put_on")
     assert execute(machine, ScriptedWorld.nominal(machine)).success
     # The grasp in S1 closes on nothing: R1 never becomes T, and the failure says so.
     stalled = ScriptedWorld.nominal(machine, scripts={0: [[(math.inf, machine.columns[0])]]})
@@ -23,11 +28,12 @@ Typical use, in a user's own test::
     assert outcome.failure.kind is FailureKind.POSTCONDITION
     assert outcome.failure.mismatches[0].label == "R1 r(tool,obj1)"
     # The same, in MuJoCo: the cup is moved away as the hand comes down to grasp it.
-    run = run_action("actions/put_on.yaml", inject=["displace@S1:role=obj1,at=2"], retry=0)
+    run = run_action("put_on", inject=["displace@S1:role=obj1,at=2"], retry=0)
     assert_fails(run, kind="postcondition", state="S1", relation="R1")
 """
 
 from secrun.testing.asserts import assert_fails, assert_succeeds, describe
+from secrun.testing.locate import NoSuchFile
 from secrun.testing.runs import ActionRun, run_action
 from secrun.testing.scripted import (
     DEFAULT_DT,
@@ -45,6 +51,7 @@ __all__ = (
     "DEFAULT_DT",
     "DEFAULT_DURATION",
     "ActionRun",
+    "NoSuchFile",
     "RelationsLike",
     "ScriptedWorld",
     "Segment",

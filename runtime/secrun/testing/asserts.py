@@ -2,7 +2,9 @@
 
 A failure-injection test checks three things of a failure — its kind, the state it happened in and the
 relation at fault — and, when one differs, needs to see all of them, the sentence, the faults injected
-(with their onset times) and where the trace is, to know why without re-running anything.
+(with their onset times) and where the trace is, to know why without re-running anything. Each helper
+hides itself from pytest's traceback (``__tracebackhide__``): a failing assertion shows the test's line and
+the diagnosis.
 """
 
 from __future__ import annotations
@@ -15,11 +17,29 @@ from secrun.spec import PAIR_NAMES, pair_label
 
 def _outcome(run: Any) -> Outcome:
     """The outcome of an ActionRun, a RunResult or an Outcome."""
-    return run if isinstance(run, Outcome) else run.outcome
+    __tracebackhide__ = True
+    outcome = run if isinstance(run, Outcome) else getattr(run, "outcome", None)
+    if not isinstance(outcome, Outcome):
+        raise TypeError(
+            f"{type(run).__name__} is not a run: give an ActionRun (secrun_run, run_action), a RunResult "
+            "(secrun.run) or an Outcome (secrun.fsm.execute)"
+        )
+    return outcome
+
+
+def _kind(kind: FailureKind | str) -> FailureKind:
+    """A failure kind from its value (``"postcondition"``) or the enum."""
+    __tracebackhide__ = True
+    try:
+        return FailureKind(kind)
+    except ValueError:
+        kinds = ", ".join(k.value for k in FailureKind)
+        raise ValueError(f"{kind!r} is not a failure kind: write one of {kinds}") from None
 
 
 def _row(relation: str | int) -> int:
     """A relation as a 0-based row: ``"R6"``, ``"obj2-place"`` or 5."""
+    __tracebackhide__ = True
     if isinstance(relation, int):
         return relation
     word = relation.strip()
@@ -32,6 +52,7 @@ def _row(relation: str | int) -> int:
 
 def describe(run: Any) -> str:
     """The whole diagnosis of a run, several lines: result, failure, relations, faults, states, trace."""
+    __tracebackhide__ = True
     outcome = _outcome(run)
     lines = []
     failure = outcome.failure
@@ -69,6 +90,7 @@ def assert_succeeds(run: Any) -> Outcome:
     Raises:
         AssertionError: with :func:`describe`'s whole diagnosis.
     """
+    __tracebackhide__ = True  # pytest shows the test's line and this message, not this function's source
     outcome = _outcome(run)
     if not outcome.success:
         raise AssertionError("expected the action to succeed, but\n" + describe(run))
@@ -96,9 +118,10 @@ def assert_fails(
     Raises:
         AssertionError: with :func:`describe`'s whole diagnosis and what was expected.
     """
+    __tracebackhide__ = True  # pytest shows the test's line and this message, not this function's source
     outcome = _outcome(run)
     failure = outcome.failure
-    wanted = FailureKind(kind) if kind is not None else None
+    wanted = _kind(kind) if kind is not None else None
     row = _row(relation) if relation is not None else None
     expected = " ".join(
         part

@@ -51,6 +51,7 @@ DEFAULT_DT = 0.02
 
 def relations(value: RelationsLike) -> Relations:
     """Six relation values from ``"N T T T N N"``, ``"NTTTNN"`` or a sequence of values."""
+    __tracebackhide__ = True
     items = value.split() if isinstance(value, str) and " " in value.strip() else list(value)
     try:
         parsed = tuple(v if isinstance(v, RelationValue) else RelationValue(str(v).strip()) for v in items)
@@ -63,6 +64,7 @@ def relations(value: RelationsLike) -> Relations:
 
 def column_with(column: RelationsLike, changes: Mapping[int, RelationValue | str]) -> Relations:
     """``column`` with some rows (0-based) set to other values: a quick way to script a fault."""
+    __tracebackhide__ = True
     values = list(relations(column))
     for row, value in changes.items():
         values[row] = RelationValue(value)
