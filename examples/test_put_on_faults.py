@@ -1,13 +1,14 @@
 """Failure-injection tests for put_on, written as a user writes them (the README shows this file; CI runs it).
 
-Run from the repository root:  pytest examples/test_put_on_faults.py
-The fixture ``secrun_run`` comes with secrun (a pytest plugin); each run's trace lands in the test's
-temporary folder and is named in the message when an assertion fails.
+Copy it into your project's tests and run pytest; in secrun's checkout: pytest examples/test_put_on_faults.py.
+"put_on" names the action secrun ships; your own is a path from this file's folder: "my_action.yaml" beside
+it runs in scenes/my_action.yaml beside that. The fixture ``secrun_run`` comes with secrun (a pytest plugin);
+each run's trace lands in the test's temporary folder and is named in the message when an assertion fails.
 """
 
 from secrun.testing import assert_fails, assert_succeeds
 
-PUT_ON = "actions/put_on.yaml"
+PUT_ON = "put_on"
 
 
 def test_put_on_succeeds_in_its_scene(secrun_run):

@@ -6,12 +6,15 @@ The sdist and the wheel are built from this checkout with no index to fetch from
 sdist is shown to carry what the wheel needs). The wheel is installed into a new venv that has no secrun and
 reads the dependencies from this interpreter's site-packages through a ``.pth`` file (a venv's
 ``--system-site-packages`` would give the base interpreter's, which need not have MuJoCo); every command
-runs from an empty folder, and ``import secrun`` there is the wheel's, not the checkout's.
+runs from an empty folder, and ``import secrun`` there is the wheel's, not the checkout's. The README's
+failure-injection example is run there too, copied alone into an empty project, as a user runs it.
 """
 
 from __future__ import annotations
 
 import os
+import re
+import shutil
 import subprocess
 import sys
 import sysconfig
@@ -136,3 +139,20 @@ def test_the_installed_wheel_copies_its_library_out_and_the_copy_lints_and_runs(
     again = _run(venv, tmp_path, "secrun", "init", "lib")
     assert again.returncode == 2
     assert again.stderr.count("\n") == 1 and "lib is not empty" in again.stderr, again.stderr
+
+
+def test_the_readmes_failure_injection_example_passes_in_an_empty_project_with_only_the_wheel(
+    venv: Path, tmp_path: Path
+) -> None:
+    """The example copied alone into a project's tests/ and pytest run from the project's root: the plugin
+    and the shipped put_on come from the wheel, and no file of the checkout is in reach."""
+    example = ROOT / "examples" / "test_put_on_faults.py"
+    (tmp_path / "tests").mkdir()
+    shutil.copy(example, tmp_path / "tests")
+    ran = _run(venv, tmp_path, "python", "-m", "pytest", "-q", "-p", "no:xdist", "-p", "no:cacheprovider")
+    tests = len(re.findall(r"^def test_", example.read_text(), flags=re.MULTILINE))
+    assert ran.returncode == 0 and f"{tests} passed" in ran.stdout, ran.stdout + ran.stderr
+    left = sorted(
+        p.relative_to(tmp_path).as_posix() for p in tmp_path.rglob("*") if "__pycache__" not in p.parts
+    )
+    assert left == ["tests", "tests/test_put_on_faults.py"], f"the runs left files in the project: {left}"
