@@ -10,7 +10,7 @@ from secrun.fsm.failure import Failure, FailureKind, Mismatch
 from secrun.fsm.hooks import Execution, Hook, ListenerHook
 from secrun.fsm.machine import Machine, check_machine, compile_action, compile_file
 from secrun.fsm.monitor import Monitor
-from secrun.fsm.world import Progress, Relations, World
+from secrun.fsm.world import Misplacement, Placing, Progress, Relations, Shortfall, World
 
 __all__ = (
     "Event",
@@ -22,11 +22,14 @@ __all__ = (
     "Listener",
     "ListenerHook",
     "Machine",
+    "Misplacement",
     "Mismatch",
     "Monitor",
     "Outcome",
+    "Placing",
     "Progress",
     "Relations",
+    "Shortfall",
     "World",
     "check_machine",
     "compile_action",

@@ -356,10 +356,16 @@ def draw_failure(ax: Axes, failure: dict[str, Any], y: float, t0: float, xmax: f
         )
         expected = " or ".join(m.get("expected") or ()) or "?"
         observed = seen if seen != UNSETTLED else "unsettled"
+        said = f"R{row + 1} is {observed} ({m.get('sensor', '?')}), expected {expected}"
+        away = failure.get("misplacement")
+        if isinstance(away, dict):
+            # The relation is what the chain wants; where it happened is what is wrong.
+            off = float(away.get("distance", 0.0)) * 100
+            said = f"R{row + 1} {observed}, with {away.get('role')} {off:.1f} cm from where it was going"
         ax.text(
             t + 0.012 * (xmax - t0),
             lane_y(row) - 0.13,
-            f"R{row + 1} is {observed} ({m.get('sensor', '?')}), expected {expected}",
+            said,
             ha="left",
             va="center",
             fontsize=8,

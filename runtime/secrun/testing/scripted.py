@@ -23,7 +23,7 @@ from collections.abc import Mapping, Sequence
 
 from secrun.exceptions import PrimitiveError, SecrunError
 from secrun.fsm.machine import Machine
-from secrun.fsm.world import Progress, Relations
+from secrun.fsm.world import Progress, Relations, Shortfall
 from secrun.spec import Primitive, RelationValue
 
 __all__ = (
@@ -129,6 +129,8 @@ class ScriptedWorld:
         durations: seconds per primitive: one number, or a mapping by label (``"move(lifted)"``) or by
             kind (``"move"``); unlisted primitives take :data:`DEFAULT_DURATION`.
         failing: primitive labels that raise :class:`PrimitiveError` when they begin, with the message.
+        short: primitive labels that end without doing their part, with the reason (a clause after the
+            label: ``"could not open the hand"``); the state's later outputs then do not run, as in MuJoCo.
         dt: the control period [s].
         names: noun phrases for the roles in failure sentences (``{"obj1": "the cup"}``).
     """
@@ -141,6 +143,7 @@ class ScriptedWorld:
         initial: RelationsLike | None = None,
         durations: float | Mapping[str, float] = DEFAULT_DURATION,
         failing: Mapping[str, str] | None = None,
+        short: Mapping[str, str] | None = None,
         dt: float = DEFAULT_DT,
         names: Mapping[str, str] | None = None,
     ) -> None:
@@ -155,6 +158,7 @@ class ScriptedWorld:
         self._names = dict(names or {})
         self._durations = durations
         self._failing = dict(failing or {})
+        self._short = dict(short or {})
         self._shown: Relations | None = relations(initial) if initial is not None else None
         self._clip: _Clip | None = None
         self._clip_t0 = 0.0
@@ -176,6 +180,7 @@ class ScriptedWorld:
         initial: RelationsLike | None = None,
         durations: float | Mapping[str, float] = DEFAULT_DURATION,
         failing: Mapping[str, str] | None = None,
+        short: Mapping[str, str] | None = None,
         dt: float = DEFAULT_DT,
         names: Mapping[str, str] | None = None,
     ) -> ScriptedWorld:
@@ -193,6 +198,7 @@ class ScriptedWorld:
             initial=initial if initial is not None else cols[0],
             durations=durations,
             failing=failing,
+            short=short,
             dt=dt,
             names=names,
         )
@@ -272,7 +278,10 @@ class ScriptedWorld:
                 raise PrimitiveError(label, self._failing[label])
             self._elapsed += 1
             if self._elapsed >= ticks:
-                self._index += 1
                 self._elapsed = 0
+                if label in self._short:
+                    self._index = len(self._queue)  # what follows would build on what did not happen
+                    return Progress(None, self._index, Shortfall(label, self._short[label]))
+                self._index += 1
         running = self._queue[self._index][0] if self._index < len(self._queue) else None
         return Progress(running, self._index)
