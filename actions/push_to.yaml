@@ -1,5 +1,5 @@
 # yaml-language-server: $schema=../schemas/action.schema.json
-# Push until it touches (the push variant of sec_algorithms.md §3.4): the closed hand pushes a box along
+# Push until it touches (the variant of push that ends on a contact): the closed hand pushes a box along
 # the table until it touches a second object, then withdraws. Both stay on the table throughout.
 name: push_to
 description: Push obj1 along the place with the closed hand until it touches obj2, then withdraw.

@@ -1,4 +1,4 @@
-"""secrun's public names resolve, and each layer imports only the layers above it (DESIGN.md §2)."""
+"""secrun's public names resolve, and each layer imports only the layers above it (docs/design.md §2)."""
 
 from __future__ import annotations
 
@@ -91,7 +91,7 @@ def test_errors_are_secrun_errors() -> None:
     ("module", "forbidden"),
     [
         ("secrun.spec", FORBIDDEN_FOR_SPEC),
-        # The chains are values: numpy and the spec layer, no machine, no physics (DESIGN.md §2).
+        # The chains are values: numpy and the spec layer, no machine, no physics (docs/design.md §2).
         ("secrun.sec", tuple(m for m in FORBIDDEN_FOR_SPEC if m != "secrun.sec")),
         # `secrun lint` runs in pre-commit hooks: it must not pay for loading the physics stack (it compares
         # chains for type-similar, so it loads secrun.sec: numpy and the spec layer).

@@ -227,7 +227,7 @@ def test_the_orderings_role_aware() -> None:
 
 
 def test_put_on_and_take_down_differ_only_when_rows_carry_roles() -> None:
-    assert _like("put_on", "take_down", RowMatch.FREE) == pytest.approx(100)  # reference §3.8
+    assert _like("put_on", "take_down", RowMatch.FREE) == pytest.approx(100)
     assert _like("put_on", "take_down", RowMatch.LABELS) < TYPE_SIMILAR
     free = similarity(LIBRARY["put_on"], LIBRARY["take_down"])
     assert {(str(p), str(q)) for p, q in free.rows} == {
@@ -237,8 +237,8 @@ def test_put_on_and_take_down_differ_only_when_rows_carry_roles() -> None:
     }
 
 
-def test_the_reference_anchors_that_are_symmetric() -> None:
-    # reference §5.2: the pairs whose both directions agree there
+def test_pairs_that_are_alike_both_ways_score_100_both_ways() -> None:
+    # chains that repeat each other (push and poke), or each other's rows swapped (put_on and take_down)
     for first, second in [("push", "poke"), ("put_on", "take_down"), ("put_on", "put_on")]:
         result = similarity(LIBRARY[first], LIBRARY[second])
         assert (result.spatial, result.temporal) == (100, 100)

@@ -1,4 +1,4 @@
-"""The command line: argument parsing, wiring and exit codes only (DESIGN.md §6).
+"""The command line: argument parsing, wiring and exit codes only (docs/design.md §6).
 
 ``secrun ACTION.yaml [--scene [SCENE]] ...`` shows (or runs) an action; ``secrun COMMAND ...`` runs one of
 the subcommands. Exit codes everywhere: 0 success, 1 the action or lint failed, 2 bad input or usage, 130

@@ -1,4 +1,4 @@
-"""The events an execution emits, in order, to its listener (and from there into traces, DESIGN.md §7)."""
+"""The events an execution emits, in order, to its listener (and so into traces: docs/design.md §7)."""
 
 from __future__ import annotations
 

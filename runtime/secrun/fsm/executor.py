@@ -1,4 +1,4 @@
-"""The executor: runs a machine in a world, one control tick at a time (DESIGN.md §2, §4).
+"""The executor: runs a machine in a world, one control tick at a time (docs/design.md §2, §4).
 
 Each tick: ``world.sense()`` → the monitor debounces and checks the relations → f1 decides the state →
 on entering a state, ``world.start(f2(state))`` → ``world.step()``. The lifecycle of one execution:

@@ -1,4 +1,4 @@
-"""What went wrong, said precisely (DESIGN.md §4): the failure kinds, the relations at fault, one sentence.
+"""What went wrong, said precisely (docs/design.md §4): the failure kinds, the rows at fault, one sentence.
 
 A :class:`Failure` is built by the monitor or the executor; everything a trace or a person needs is in it,
 and :meth:`Failure.as_dict` is its JSON form.

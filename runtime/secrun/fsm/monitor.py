@@ -3,7 +3,7 @@
 The monitor is fed the world's raw relation vector every tick. A row's debounced value changes only after
 the new value has been seen on ``k`` consecutive samples (the action's ``thresholds.debounce``), so
 sensor flicker shorter than that never reaches the machine. On the debounced values it detects, at once,
-the two failures that depend only on the state and the relations (DESIGN.md §4):
+the two failures that depend only on the state and the relations (docs/design.md §4):
 
 - constant violation: a constant row is not its (single) value;
 - unexpected change: a variable row is neither column i's value nor column i+1's.

@@ -1,6 +1,6 @@
 """The World protocol: what the machine needs from whatever it runs in (MuJoCo, or a script in tests).
 
-The executor loop (DESIGN.md §2) is::
+The executor loop (docs/design.md §2) is::
 
     relations = world.sense()      # the six relations R1..R6 now, undebounced
     ... monitor + f1 decide the state ...

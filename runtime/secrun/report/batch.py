@@ -29,6 +29,7 @@ _COLOURS = {
     "constant_violation": "#d62728",
     "postcondition": "#ff7f0e",
     "unexpected_change": "#9467bd",
+    "misplaced": "#1f77b4",
     "precondition": "#8c564b",
     "primitive": "#e377c2",
     "timeout": "#17becf",

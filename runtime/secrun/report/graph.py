@@ -48,7 +48,8 @@ _COLOURS = {
     "muted": "#8a8a8a",
 }
 _FAILURE_KINDS = (
-    "precondition (at S1) · unexpected change · constant violation · postcondition · timeout · primitive"
+    "precondition (at S1) · unexpected change · constant violation · postcondition · misplaced · timeout · "
+    "primitive"
 )
 
 

@@ -1,5 +1,5 @@
-"""JSONL traces of a run (DESIGN.md §7; docs/trace.md): one JSON object per line, written to the OS as each
-event happens.
+"""JSONL traces of a run (docs/design.md §7; docs/trace.md): one JSON object per line, written to the OS
+as each event happens.
 
 A trace cut off by a kill is valid up to its last line, because every line goes to the OS in one write
 before the run goes on (nothing waits in a buffer). A write that fails (a full disk, an I/O error) takes

@@ -1,5 +1,5 @@
 """The sec layer: semantic event chains as values — their forms, how alike two are, chains from actions and
-from observed relations (DESIGN.md §2; docs/sec.md).
+from observed relations (docs/design.md §2; docs/sec.md).
 
 Imports the spec layer and numpy only: nothing of the fsm, sim, report or cli layers, nor of MuJoCo.
 """

@@ -1,7 +1,7 @@
 """The chain an action file declares: its ``sec:`` rows labelled by their role pairs.
 
-The sec layer reads action files through the spec layer, which sits above it (DESIGN.md §2), so the file is
-loaded, validated and (by default) linted exactly as ``secrun lint`` does.
+The sec layer reads action files through the spec layer, which sits above it (docs/design.md §2), so the
+file is loaded, validated and (by default) linted exactly as ``secrun lint`` does.
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ transition from the previous column, written as two letters (``"NT"`` where a to
 nothing changes). An :class:`Event` is a transition that changes something: these are the temporal anchor
 points at which seed 000's action descriptors (objects, relative pose, trajectory, force) are taken.
 Per row, the events alone (``("NT", "TN")``) are what Aksoy 2011 calls the compressed row, which the
-spatial similarity compares (reference §1.1: derivative S′ and compressed Ŝ).
+spatial similarity compares (Aksoy et al. 2011: the derivative S′ and the compressed Ŝ).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""How alike two chains are, in percent, after Aksoy et al. 2011 (reference §1; docs/sec.md).
+"""How alike two chains are, in percent, after Aksoy et al. 2011 (docs/sec.md §3).
 
 Both chains are first reduced to what is compared: role-free, their cores (:meth:`Sec.core`: what they
 assert happens, dont_care rows and rows that never change dropped, consecutive equal columns merged, as the
@@ -12,7 +12,7 @@ row that never changes is its one value, equal only to a row of the same value).
 2. **temporal** ζ_t (:mod:`secrun.sec.temporal`): under that correspondence, the columns of the two
    derivatives are aligned in order; ties in step 1 are all tried and the best ζ_t kept (as the paper
    resolves them);
-3. the **similarity** is the mean of the two, in percent. The paper reports ζ_t alone (reference §1.4),
+3. the **similarity** is the mean of the two, in percent. The paper reports ζ_t alone,
    but ζ_t forgives surplus columns entirely (a chain against a longer one repeating its events scores
    100); ζ_s, normalised by the longer row, is what charges for them. Both parts are in the result.
 

@@ -1,4 +1,4 @@
-"""Spatial similarity (Aksoy 2011, reference §1.2): how alike two chains' rows are, whatever their order.
+"""Spatial similarity (Aksoy et al. 2011): how alike two chains' rows are, whatever their order.
 
 Each row is compared by its changes alone (the compressed row, ``("NT", "TN")``). Of two rows, the shorter
 slides along the longer; at each offset that keeps it inside, equal entries are counted; the best count
@@ -6,7 +6,7 @@ divided by the *longer* length is the rows' similarity Ψ in [0, 1], so missing 
 
 Rows then correspond one to one (each row used once; the rows of the bigger chain left over get none):
 among all such correspondences, those with the largest total Ψ are kept — every one of them, since ties
-are resolved by the temporal similarity (reference §1.2, "ties are kept as alternative hypotheses"). A
+are resolved by the temporal similarity (the paper keeps ties "as alternative hypotheses"). A
 one-to-one assignment makes the measure symmetric, which the paper's arg-max per row is not.
 
 Everything here works on integer codes (:func:`secrun.sec.similarity` makes them) and on many pairs of

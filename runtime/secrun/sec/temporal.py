@@ -1,10 +1,10 @@
-"""Temporal similarity (Aksoy 2011, reference §1.3): how alike two chains' columns are, in their order.
+"""Temporal similarity (Aksoy et al. 2011): how alike two chains' columns are, in their order.
 
 The rows of the second chain are put in the order the row correspondence gives; rows left without a partner
 become dummy rows that never match, so both chains have M rows. Column a of the first chain's derivative and
 column b of the second's agree on θ(a, b) = (number of rows with the same transition) / M.
 
-The columns are then aligned in order (Zeng's order-preserving reading of the paper, reference §1.3 step 4):
+The columns are then aligned in order (an order-preserving reading of the paper):
 of all monotone one-to-one pairings of columns, the one with the largest total θ is taken, and the total
 is divided by the smaller number of columns. So events in another order cost, and a chain that repeats
 the other's events (chop's two strikes against cut's one) still agrees on all of the shorter one's columns

@@ -1,4 +1,4 @@
-"""The MuJoCo world: the fsm layer's World protocol over a built scene (DESIGN.md §2, §5).
+"""The MuJoCo world: the fsm layer's World protocol over a built scene (docs/design.md §2, §5).
 
 One ``step`` is one control tick (20 ms): the running primitive sets the controller's references, then the
 controller updates its gravity feed-forward and steps the physics for one control period. ``sense`` reads

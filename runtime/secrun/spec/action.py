@@ -1,4 +1,4 @@
-"""The action file: the contract users write (DESIGN.md §3, seed 002 §II).
+"""The action file: the contract users write (docs/design.md §3, seed 002 §II).
 
 The relations and the SEC rows are both keyed by the pair names ``tool-obj1`` ... ``obj2-place`` so that
 a row can never be misread by its position; the row order R1..R6 is fixed by :data:`PAIRS`.

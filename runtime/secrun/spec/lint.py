@@ -1,4 +1,4 @@
-"""Semantic lint of an action file, beyond what the schema can say (DESIGN.md §3).
+"""Semantic lint of an action file, beyond what the schema can say (docs/design.md §3).
 
 Every finding is a located :class:`SpecError`; :func:`lint_action` returns them all, in file order: the
 errors, and the warnings of :mod:`secrun.spec.producible` (``severity="warning"``). :func:`lint_file` (and

@@ -1,6 +1,6 @@
 """The SEC table's own checks: every row as long as the others, constant rows that stay constant and
 variable ones that change, no column the machine could not tell from the one before, and a first column the
-robot can start from (DESIGN.md §3).
+robot can start from (docs/design.md §3).
 """
 
 from __future__ import annotations

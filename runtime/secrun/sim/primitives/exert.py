@@ -10,7 +10,8 @@ Phases:
 
 Retracting is left to the next move. Why an integrator on the reference rather than a force term in the
 torque: the 1 kHz feedback then stays in C inside ``mj_step`` (see controller.py), and the integrator,
-latched on contact and clamped, cannot wind up before contact (mujoco_stack_facts.md §6, pitfall 2).
+latched on contact and clamped, cannot wind up before contact (an integrator latched on the raw wrist
+force winds up before contact and slams the surface when it comes).
 
 The contact force is estimated from the wrist F/T sensor (:meth:`Robot.environment_force`: the reading less
 the weight of the gripper and of whatever it holds).
