@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import json
+import shlex
 from pathlib import Path
 
 import pytest
 
 from secrun.cli import main
-from secrun.paths import ACTIONS
+from secrun.paths import ACTIONS, ROOT
 from secrun.report.trace import read_trace
 from secrun.sim.faults import FAULTS
 
@@ -123,3 +124,53 @@ def test_a_bad_injected_fault_exits_2_before_any_physics(
 def test_inject_needs_a_run(capsys: pytest.CaptureFixture[str]) -> None:
     assert main([str(PUT_ON), "--inject", "knock@S3"]) == 2
     assert "--inject applies only to a run: add --scene" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("fault", "line"),
+    [
+        (
+            "knock:role=place",
+            "secrun: fault 'knock:role=place' cannot be made in this scene: the table (place) is fixed in "
+            "the scene: it cannot be knocked",
+        ),
+        (
+            "slip@S1:after=0.3",
+            "secrun: fault 'slip@S1:after=0.3' cannot be made at its onset in S1 (0.30 s): the hand holds "
+            "nothing at onset: there is no grip to give way",
+        ),
+        (
+            "knock@S3:when=R5:T",
+            "secrun: fault 'knock@S3:when=R5:T' was never made, in a run that succeeded: R5 r(obj1,place) "
+            "never became T once S3 was entered",
+        ),
+    ],
+)
+def test_a_fault_that_cannot_be_made_exits_2_with_one_line_saying_why(
+    fault: str, line: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main([str(PUT_ON), "--scene", "--inject", fault]) == 2
+    captured = capsys.readouterr()
+    assert captured.err.splitlines() == [line]
+    assert "result" not in captured.out, "no summary of a run that tested nothing"
+
+
+def test_a_fault_the_scene_cannot_make_begins_no_trace(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    trace = tmp_path / "never.jsonl"
+    assert main([str(PUT_ON), "--scene", "--inject", "remove:role=tool", "--trace", str(trace)]) == 2
+    assert "the hand (tool) is the robot's own hand" in capsys.readouterr().err
+    assert not trace.exists(), "refused before the run"
+
+
+def test_the_readme_shows_what_a_fault_not_made_prints(capsys: pytest.CaptureFixture[str]) -> None:
+    text = (ROOT / "README.md").read_text()
+    section = text[text.index("A fault that cannot be made is bad input") :]
+    start = section.index("```text\n") + len("```text\n")
+    block = section[start : section.index("\n```", start)]
+    command, shown = block.splitlines()
+    argv = shlex.split(command.removeprefix("$ "))
+    assert argv[0] == "secrun"
+    assert main(argv[1:]) == 2
+    assert capsys.readouterr().err.splitlines() == [shown]

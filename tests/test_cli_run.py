@@ -113,3 +113,22 @@ def test_no_arguments_is_usage_on_stderr_and_exit_2(capsys: pytest.CaptureFixtur
     assert main([]) == 2
     captured = capsys.readouterr()
     assert captured.out == "" and "usage: secrun ACTION.yaml" in captured.err
+
+
+def test_a_fault_the_onset_cannot_make_stops_the_run_its_trace_ending_with_why(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The held cup has just left the table: no obstacle fits between it and the table."""
+    trace = tmp_path / "blocked.jsonl"
+    fault = "block@S3:role=place,how=obstacle"
+    assert main([str(PUT_ON), "--scene", "--inject", fault, "--trace", str(trace)]) == 2
+    captured = capsys.readouterr()
+    (line,) = captured.err.splitlines()
+    assert line.startswith(f"secrun: fault {fault!r} cannot be made at its onset in S3 (2.96 s): ")
+    assert line.endswith("no room for an obstacle between them")
+    assert f"S3  fault not made {fault}" in captured.out
+    records = list(read_trace(trace))
+    last = records[-1]
+    assert (last["event"], last["phase"], last["state"]) == ("fault", "not_made", "S3")
+    assert line.endswith(last["reason"]) and trace.read_text().endswith("}\n"), "whole lines, the reason last"
+    assert not any(r["event"] in ("failure", "end", "summary") for r in records), "the run stopped there"

@@ -381,14 +381,6 @@ def test_faults_that_end_with_the_run_are_restored_quietly() -> None:
     assert math.isclose(float(model.geom_friction[model.geom("left_pad").id, 0]), 1.0)
 
 
-def test_an_obstacle_with_no_room_is_skipped_and_says_why() -> None:
-    # At the start of S2 the hand holds the cup on the table: nothing fits between it and the cup.
-    result = run_files(PUT_ON, faults=["block@S2:role=obj1,at=0"], retry=0)
-    (fault,) = result.faults
-    assert fault.onset is None and fault.skipped, fault
-    assert result.outcome.success, "a fault that could not be made changed nothing"
-
-
 def test_fault_fixtures_change_no_nominal_run() -> None:
     """The parked obstacle, inactive pins and locks are in every scene: a run without faults is unaffected
     (every action's nominal and randomised runs in tests/test_run.py succeed with them)."""

@@ -152,6 +152,39 @@ class FaultError(SecrunError, ValueError):
     """
 
 
+class FaultNotMade(FaultError):
+    """A well-formed fault that this scene or this run cannot make: the role's object cannot be moved (a
+    fixed table knocked), no room for an obstacle where the mover is at onset, a trigger that never came
+    in a run that succeeded. Bad input as a misspelt fault is: a run that says nothing of it would pass a
+    failure-injection test that tested nothing.
+
+    Attributes:
+        fault: the fault as written. reason: why it cannot be made.
+        state: the state it was to start in, when the run told (None: known from the scene, before the run).
+        time: the run's time then [s], or None.
+        never: True when the run succeeded without the fault's trigger ever coming.
+    """
+
+    def __init__(
+        self,
+        fault: str,
+        reason: str,
+        *,
+        state: str | None = None,
+        time: float | None = None,
+        never: bool = False,
+    ) -> None:
+        self.fault, self.reason = fault, one_line(reason)
+        self.state, self.time, self.never = state, time, never
+        if never:
+            head = "was never made, in a run that succeeded"
+        elif state is None:
+            head = "cannot be made in this scene"
+        else:
+            head = f"cannot be made at its onset in {state} ({time or 0.0:.2f} s)"
+        super().__init__(f"fault {fault!r} {head}: {self.reason}")
+
+
 class PrimitiveError(SecrunError):
     """A primitive that cannot run: unreachable target, joint limit, missing object.
 

@@ -168,8 +168,8 @@ def cases_table(coverage: Coverage, *, everything: bool = False) -> Table | None
         o = r.observed
         if o is None:
             observed = r.case.reason
-        elif o.skipped:
-            observed = f"not made: {o.skipped}"
+        elif o.not_made:
+            observed = f"not made: {o.not_made}"
         elif o.success:
             observed = "success"
         else:

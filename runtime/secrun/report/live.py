@@ -53,7 +53,7 @@ class LiveView:
             )
         elif kind is EventKind.FAULT:
             data = event.data
-            what = {"onset": "fault", "clear": "fault cleared", "skipped": "fault skipped"}.get(
+            what = {"onset": "fault", "clear": "fault cleared", "not_made": "fault not made"}.get(
                 data.get("phase"), "fault"
             )
             detail = data.get("reason") or data.get("target", "")

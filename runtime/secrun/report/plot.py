@@ -55,6 +55,7 @@ from secrun.report.timeline import (
     fault_marks,
     headline,
     mismatch_spans,
+    not_made_record,
     state_spans,
     summary_record,
 )
@@ -94,6 +95,13 @@ def _subtitle(records: Sequence[dict[str, Any]], marks: Sequence[FaultMark]) -> 
 def _caption(records: Sequence[dict[str, Any]]) -> tuple[str, str]:
     """The caption under the picture and its colour."""
     failure, outcome = failure_record(records), end_record(records)
+    not_made = not_made_record(records)
+    if not_made is not None:
+        return (
+            f"Fault {not_made['fault']} could not be made, so the run tested nothing of it: "
+            f"{not_made.get('reason') or 'no reason given'}.",
+            COLOURS["failure"],
+        )
     if failure is not None:
         return f"{failure_kind(failure).capitalize()}: {failure['sentence']}", COLOURS["failure"]
     end, last = end_time(records), state_spans(records)[-1]

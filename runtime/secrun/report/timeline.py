@@ -36,6 +36,7 @@ __all__ = (
     "fault_marks",
     "headline",
     "mismatch_spans",
+    "not_made_record",
     "primitive_spans",
     "state_spans",
     "summary_record",
@@ -146,9 +147,9 @@ class FaultMark:
 
     Attributes:
         fault: the fault as written, ``knock@S3:role=obj2,after=1``.
-        t: when it set in, or when it was skipped [s]; None if it was armed but never triggered.
+        t: when it set in, or when it could not be made [s]; None if it was armed but never triggered.
         clear: when it cleared [s], or None if it lasted to the end.
-        skipped: why it could not be made at its onset, or "".
+        skipped: why it could not be made (the run stopped there), or "".
         target: what it did, in words.
     """
 
@@ -164,7 +165,7 @@ class FaultMark:
         if self.t is None:
             return f"{self.fault} · armed, never triggered"
         if self.skipped:
-            return f"{self.fault} · skipped at {self.t:.2f} s: {self.skipped}"
+            return f"{self.fault} · not made at {self.t:.2f} s: {self.skipped}"
         cleared = f", cleared {self.clear:.2f} s" if self.clear is not None else ""
         return f"{self.fault} · onset {self.t:.2f} s{cleared}"
 
@@ -187,6 +188,12 @@ def end_record(records: Sequence[dict[str, Any]]) -> dict[str, Any] | None:
 def failure_record(records: Sequence[dict[str, Any]]) -> dict[str, Any] | None:
     """The ``failure`` record; None when the run did not fail."""
     return next((r for r in records if r["event"] == "failure"), None)
+
+
+def not_made_record(records: Sequence[dict[str, Any]]) -> dict[str, Any] | None:
+    """The ``fault`` record of a fault that could not be made (the run stopped there, or succeeded
+    without it), or None."""
+    return next((r for r in records if r["event"] == "fault" and r["phase"] == "not_made"), None)
 
 
 def failure_kind(failure: dict[str, Any]) -> str:
@@ -287,7 +294,7 @@ def fault_marks(records: Sequence[dict[str, Any]]) -> list[FaultMark]:
         elif phase == "clear" and name in marks:
             mark = marks[name]
             marks[name] = FaultMark(name, mark.t, clear=t, target=mark.target)
-        elif phase == "skipped":
+        elif phase in ("not_made", "skipped"):  # "skipped": what an earlier secrun wrote
             marks[name] = FaultMark(name, t, skipped=str(record.get("reason") or "no reason given"))
     summary = summary_record(records) or {}
     for fault in summary.get("faults") or ():
@@ -302,6 +309,9 @@ def headline(records: Sequence[dict[str, Any]]) -> str:
     chain = Chain.of(records)
     failure, outcome = failure_record(records), end_record(records)
     end, last = end_time(records), state_spans(records)[-1]
+    not_made = not_made_record(records)
+    if not_made is not None:
+        return f"{chain.action}: FAULT NOT MADE in {not_made['state']} at {float(not_made['t']):.2f} s"
     if failure is not None:
         when = float(failure["time"])
         return f"{chain.action}: FAILED, {failure_kind(failure)} in {failure['state']} at {when:.2f} s"

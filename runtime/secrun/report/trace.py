@@ -37,9 +37,10 @@ R1..R6 (letters, ``-`` unsettled) and the tool's working-point pose. The event d
 six-letter string per state; ``types`` and ``sensors`` per row), so a trace can be read (``secrun plot``)
 without the action file; ``relations`` the ``rows`` that changed; ``transition`` ``from``, ``to``,
 ``rows``; ``primitive_start`` / ``primitive_end`` the ``primitive`` and its ``index``; ``retry`` the
-``attempt``; ``fault`` its ``phase`` (onset, clear or skipped), ``name``, ``fault`` as written, ``params``,
-``trigger``, ``target`` and ``onset`` time; ``failure`` the failure's kind, state, mismatches and sentence;
-``end`` the outcome. The closing ``summary`` adds the scene, the seed and the faults injected.
+``attempt``; ``fault`` its ``phase`` (onset, clear, or not_made with the ``reason``, the trace's last line:
+the run stopped there, or succeeded without it), ``name``, ``fault`` as written, ``params``, ``trigger``,
+``target`` and ``onset`` time; ``failure`` the failure's kind, state, mismatches and sentence; ``end`` the
+outcome. The closing ``summary`` adds the scene, the seed and the faults injected.
 
 Every reader (:func:`read_trace`, :func:`secrun.report.trace_records.read_records`, ``secrun plot``,
 :mod:`secrun.sec.trace`) refuses a file whose first line is not this header:

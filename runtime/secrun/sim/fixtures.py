@@ -165,6 +165,11 @@ class Fixtures:
     def has_obstacle(self) -> bool:
         return self._mocap >= 0
 
+    @property
+    def obstacle_placed(self) -> bool:
+        """Whether the obstacle is out of its parking place, in someone's way."""
+        return self._saved_obstacle is not None
+
     def place_obstacle(self, centre: np.ndarray, rotation: np.ndarray, half_size: np.ndarray) -> None:
         """Puts the obstacle box (half extents ``half_size`` [m]) at ``centre`` with ``rotation`` (3x3)."""
         model, geom = self.model, self._obstacle_geom

@@ -15,7 +15,7 @@ import numpy as np
 
 from secrun.fsm import Hook, Listener, ListenerHook, Machine, Outcome, compile_action, execute
 from secrun.paths import default_scene_path
-from secrun.sim.faults import Fault, FaultSpec, build_faults, inject
+from secrun.sim.faults import Fault, FaultSpec, build_faults, check_made, inject
 from secrun.sim.scene import BuiltScene, build_scene
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Action, load_action
@@ -100,22 +100,28 @@ def run_in_scene(
 
     Raises:
         SpecError, SceneError: the scene cannot serve the action.
-        FaultError: a fault that does not exist, or cannot act on this scene.
+        FaultError: a fault that does not exist.
+        FaultNotMade: a fault this scene cannot make (before the run, so no trace is begun), or that the
+            run could not make at its onset (the run ends there, its events so far delivered), or whose
+            trigger never came although the run succeeded.
     """
     machine = machine if machine is not None else compile_action(action)
     built_faults = build_faults(faults, machine)  # a misspelt fault is found before any physics
     began = time.perf_counter()
     world = prepare(action, scene, seed)
     ready = time.perf_counter()
-    extra = on_ready(world) if on_ready is not None else None
+    # Bound before on_ready: a fault the scene cannot make is refused before a trace or video begins.
     run_world, bound = inject(world, built_faults, machine, seed=0 if seed is None else seed)
+    extra = on_ready(world) if on_ready is not None else None
     lifecycle: list[Hook] = []
     if isinstance(extra, Sequence):
         lifecycle += extra
     elif extra is not None:
         lifecycle.append(extra if isinstance(extra, Hook) else ListenerHook(extra))
     lifecycle += [*hooks, *bound]
+    # A fault not made at its onset raises out of execute; the world, built for this run, goes with it.
     outcome = execute(machine, run_world, listener=listener, hooks=lifecycle, retry=retry, max_time=max_time)
+    check_made(bound)
     return RunResult(outcome, world, time.perf_counter() - ready, ready - began, seed, bound)
 
 

@@ -21,6 +21,11 @@ Use::
 
     world, hooks = inject(world, ["knock@S3:role=obj2"], machine)
     outcome = execute(machine, world, hooks=hooks)
+    check_made(hooks)  # a fault whose trigger never came in a run that succeeded is an error
+
+A fault this scene or run cannot make (a fixed table knocked, no room for an obstacle) is a
+:class:`~secrun.exceptions.FaultNotMade`: raised by ``inject`` when the scene tells, by ``execute`` at the
+fault's onset when only the onset tells, and by ``check_made`` after a run that succeeded without it.
 """
 
 from __future__ import annotations
@@ -31,7 +36,7 @@ import numpy as np
 
 from secrun.fsm import Machine, World
 from secrun.sim.faults import block, displace, knock, perturb, remove, sensor, slip, stall, unreachable
-from secrun.sim.faults.base import CannotApply, Fault, Phase
+from secrun.sim.faults.base import CannotApply, Fault, Phase, check_made
 from secrun.sim.faults.sensor import SensedWorld, SensorFault
 from secrun.sim.faults.syntax import (
     FAULTS,
@@ -73,7 +78,9 @@ def inject(
         seed: seeds each fault's own random generator (flicker), so a run is repeatable.
 
     Raises:
-        FaultError: a fault that cannot act on this world or scene (an unbound role, no physics).
+        FaultError: a fault, parameter, state or primitive that does not exist.
+        FaultNotMade: a fault this world or scene cannot make (an unbound role, no physics, a fixed object
+            to move, the robot's hand to take away).
     """
     faults = build_faults(specs, machine)
     for index, fault in enumerate(faults):
@@ -95,6 +102,7 @@ __all__ = (
     "Trigger",
     "build_fault",
     "build_faults",
+    "check_made",
     "describe_catalogue",
     "inject",
     "parse_fault",

@@ -20,18 +20,27 @@ A fault is a :class:`secrun.fsm.Hook`: it arms when its state is entered, waits 
 Onset and clear are events of the run (kind ``fault``), so traces record each fault with its name,
 parameters, target and onset time. An onset due at the moment a state is entered happens before that
 state's outputs start, so a target moved out of reach is found by the move that would go there.
+
+A fault that cannot be made is bad input, never a run that goes on without it: what the built scene tells
+is refused when the fault is bound (:meth:`Fault.bind`); what only the onset tells (no room for an
+obstacle where the mover is then) ends the run there, with a ``fault`` event of phase ``not_made`` that
+gives the reason and a :class:`~secrun.exceptions.FaultNotMade`; a fault whose trigger never came in a
+run that succeeded is recorded the same way at the run's end, and :func:`check_made` raises for it.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from enum import Enum
 from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
+from secrun.exceptions import FaultNotMade
 from secrun.fsm import Event, EventKind, Execution, Hook, Outcome
 from secrun.sim.faults.syntax import FaultSpec, Row, Trigger, parameters
+from secrun.spec import pair_label
 
 if TYPE_CHECKING:
     from secrun.fsm import World
@@ -39,7 +48,8 @@ if TYPE_CHECKING:
 
 class CannotApply(Exception):
     """Raised by a fault's ``apply`` when the world, at onset, offers no way to make it (no room for an
-    obstacle): the fault is then skipped, and says why, instead of acting on something else."""
+    obstacle): the run stops there with a :class:`~secrun.exceptions.FaultNotMade` that says why, rather
+    than going on without the fault or acting on something else."""
 
 
 class Phase(str, Enum):
@@ -63,7 +73,8 @@ class Fault(Hook):
         trigger: when it starts and how long it lasts.
         phase: where it is in its lifecycle. onset: the world time it started [s], or None.
         target: what it acted on, in words (set by ``apply``).
-        skipped: why it could not be made at its onset (:class:`CannotApply`), or "".
+        not_made: why it was not made (at its onset, or its trigger never came in a run that succeeded),
+            or "".
     """
 
     #: The name it is written with.
@@ -78,7 +89,7 @@ class Fault(Hook):
     phase: Phase = field(default=Phase.WAITING, init=False)
     onset: float | None = field(default=None, init=False)
     target: str = field(default="", init=False)
-    skipped: str = field(default="", init=False)
+    not_made: str = field(default="", init=False)
     _execution: Execution | None = field(default=None, init=False, repr=False)
     _state: int = field(default=-1, init=False, repr=False)
     _condition_at: float | None = field(default=None, init=False, repr=False)
@@ -89,7 +100,11 @@ class Fault(Hook):
         """Checks the parameters together (raise FaultError); called once, after they are set."""
 
     def bind(self, world: World, rng: np.random.Generator) -> None:
-        """Called once before the run with the world the fault will act on (and a seeded generator)."""
+        """Called once before the run with the world the fault will act on (and a seeded generator).
+
+        Raises:
+            FaultNotMade: the fault cannot be made in this world (a role unbound, a fixed object to move).
+        """
 
     def apply(self) -> str:
         """Acts on the world at onset; returns what it acted on, in words."""
@@ -186,6 +201,9 @@ class Fault(Hook):
     def on_end(self, outcome: Outcome) -> None:
         if self.phase is Phase.ACTIVE:
             self.restore()  # the run is over: restore quietly, after its END event
+        elif self.phase is not Phase.OVER and outcome.success:
+            # A success without the fault tested nothing: say so (check_made raises for it).
+            self._record_not_made(self._never_came(outcome))
         self.phase = Phase.OVER
 
     def _arm(self, index: int) -> None:
@@ -205,14 +223,39 @@ class Fault(Hook):
         try:
             self.target = self.apply()
         except CannotApply as why:
-            self.phase, self.skipped = Phase.OVER, str(why)
-            self.execution.emit(EventKind.FAULT, {**self._record("skipped"), "reason": self.skipped})
-            return
+            self._record_not_made(str(why))
+            execution = self.execution
+            state = execution.machine.states[execution.state]
+            raise FaultNotMade(self.label, self.not_made, state=state, time=self.now) from None
         self.phase = Phase.ACTIVE
         self.onset = self.now
         self.execution.emit(EventKind.FAULT, self._record("onset"))
         if self.spent:
             self._end()
+
+    def _record_not_made(self, reason: str) -> None:
+        self.phase, self.not_made = Phase.OVER, reason
+        self.execution.emit(EventKind.FAULT, {**self._record("not_made"), "reason": reason})
+
+    def _never_came(self, outcome: Outcome) -> str:
+        """Why the trigger never came in a run that ended (``outcome``), in words."""
+        trigger, machine = self.trigger, self.execution.machine
+        state = trigger.state or "the run"
+        if self.phase is Phase.WAITING:
+            return f"the run never entered {state}"
+        if self._condition_at is not None:
+            return (
+                f"the run ended {outcome.time - self._condition_at:.2f} s after its trigger, before "
+                f"after={trigger.after:g} s"
+            )
+        missing = []
+        if trigger.when is not None:
+            row, value = trigger.when
+            missing.append(f"{pair_label(row)} never became {value.value} once {state} was entered")
+        if trigger.at is not None and trigger.state is not None:
+            label = machine.outputs[machine.states.index(trigger.state)][trigger.at].label
+            missing.append(f"{trigger.state}'s primitive {trigger.at} ({label}) never started")
+        return "; ".join(missing) or f"it never set in after {state} began"
 
     def _end(self) -> None:
         self.clear()
@@ -231,4 +274,16 @@ class Fault(Hook):
         }
 
 
-__all__ = ("CannotApply", "Fault", "Phase")
+def check_made(faults: Sequence[Fault]) -> None:
+    """Raises for the first of ``faults`` (bound to a run that has ended) that was never made.
+
+    Raises:
+        FaultNotMade: a fault whose trigger never came although the run succeeded.
+    """
+    for fault in faults:
+        if fault.not_made:
+            state = fault.trigger.state
+            raise FaultNotMade(fault.label, fault.not_made, state=state, never=True)
+
+
+__all__ = ("CannotApply", "Fault", "Phase", "check_made")

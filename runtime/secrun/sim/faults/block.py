@@ -14,6 +14,11 @@ obstacle is invisible to the scene camera (it hides nothing) and touches no role
 relation by itself. For a liquid the slab covers its container, like a lid.
 
 ``how=pin`` holds the object where it stands (a weld to the world): it cannot be lifted or pushed.
+
+What cannot be made is refused: before the run, a pin on what cannot be pinned (the table, the hand, a
+fixed object) or a scene without the obstacle; at onset (the run stops there, saying why), an obstacle
+with no room between the mover and the object, one that would cut into another object, or the scene's one
+obstacle already in the way of another block.
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ from typing import Literal
 import numpy as np
 
 from secrun.exceptions import FaultError
+from secrun.sim.faults import stacks
 from secrun.sim.faults.base import CannotApply
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
@@ -54,23 +60,33 @@ class Block(PhysicalFault):
     role: Role = field(default=Role.OBJ1, metadata={"doc": "the object approached (obstacle) or held (pin)"})
     how: Literal["obstacle", "pin"] = field(default="obstacle", metadata={"doc": "an obstacle, or a pin"})
 
+    def check(self) -> None:
+        if self.how == "obstacle" and self.role is Role.TOOL:
+            raise FaultError(
+                f"fault {self.label!r}: an obstacle goes in the way of what the tool moves toward: "
+                "give role=obj1, obj2 or place"
+            )
+
     def bind_targets(self) -> None:
         obj = self.object(self.role)
         if obj.kind == "content":
-            containers = [o for o in self.world.built.objects.values() if o.kind == "container"]
-            if not containers:
-                raise FaultError(f"fault {self.label!r}: the content {obj.name} has no container")
-            obj = containers[0]
+            container = stacks.container_of(self.world, obj)
+            if container is None:
+                raise self.refuse(f"the {obj.name} ({self.role.value}) is in nothing that can be blocked")
+            obj = container
         if self.how == "pin" and not self.fixtures.can_pin(obj):
-            raise FaultError(f"fault {self.label!r}: {obj.name} cannot be pinned (it is fixed or built in)")
+            what = "the robot's own hand" if obj.kind == "hand" else "fixed in the scene or built in"
+            raise self.refuse(f"the {obj.name} ({self.role.value}) cannot be pinned: it is {what}")
         if self.how == "obstacle" and not self.fixtures.has_obstacle:
-            raise FaultError(f"fault {self.label!r}: this scene was built without the obstacle fixture")
+            raise self.refuse("this scene was built without the obstacle fixture")
         self._obj = obj
 
     def apply(self) -> str:
         if self.how == "pin":
             self.fixtures.pin(self._obj)
             return f"{self._obj.name} ({self.role.value}) pinned where it stands"
+        if self.fixtures.obstacle_placed:
+            raise CannotApply("the scene's one obstacle is already in the way of another block")
         centre, rotation, half = self._obstacle()
         self.fixtures.place_obstacle(centre, rotation, half)
         return (
@@ -126,7 +142,7 @@ class Block(PhysicalFault):
             half = np.array([*(hi - lo) / 2, thickness / 2])
             self._check_clear(centre, half, mover)
             return centre, np.eye(3), half
-        return self._wall_between(mover_lo, mover_hi)
+        return self._wall_between(mover, mover_lo, mover_hi)
 
     def _check_clear(self, centre: np.ndarray, half: np.ndarray, mover: SceneObject) -> None:
         """The obstacle must not cut into an object (it would fling it away instead of stopping the mover)."""
@@ -137,22 +153,25 @@ class Block(PhysicalFault):
             if np.all(hi > centre - half) and np.all(lo < centre + half):
                 raise CannotApply(f"an obstacle there would cut into the {other.name}")
 
-    def _wall_between(self, mover_lo: np.ndarray, mover_hi: np.ndarray) -> tuple[np.ndarray, ...]:
+    def _wall_between(
+        self, mover: SceneObject, mover_lo: np.ndarray, mover_hi: np.ndarray
+    ) -> tuple[np.ndarray, ...]:
         """A vertical wall in the middle of the horizontal gap between the mover and the object."""
         model, data, obj = self.model, self.data, self._obj
         obj_lo, obj_hi = obj.box(model, data)
-        here, mover = (obj_lo + obj_hi) / 2, (mover_lo + mover_hi) / 2
-        u = mover[:2] - here[:2]
+        here, there = (obj_lo + obj_hi) / 2, (mover_lo + mover_hi) / 2
+        u = there[:2] - here[:2]
         norm = float(np.linalg.norm(u))
         if norm < 1e-6:
-            raise CannotApply(f"the mover is right over {obj.name}, too close for an obstacle")
+            raise CannotApply(f"the {mover.name} is right at the {obj.name}: no room for an obstacle")
         u /= norm
         reach_obj = float(np.abs(u) @ ((obj_hi - obj_lo)[:2] / 2))
         reach_mover = float(np.abs(u) @ ((mover_hi - mover_lo)[:2] / 2))
         gap = norm - reach_obj - reach_mover
         if gap < LEAST_GAP:
             raise CannotApply(
-                f"the mover is {max(gap, 0.0) * 1e3:.0f} mm from {obj.name}: no room for an obstacle"
+                f"the {mover.name} is {max(gap, 0.0) * 1e3:.0f} mm from the {obj.name}: no room for an "
+                "obstacle between them"
             )
         thickness = min(THICKNESS, gap / 3)
         centre_xy = here[:2] + u * (reach_obj + gap / 2)

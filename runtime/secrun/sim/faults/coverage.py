@@ -2,14 +2,14 @@
 
 Each detectable case runs once with ``retry`` 0 (detection is what is measured) and is judged against its
 predicted diagnosis: **correct** when the failure's kind and state are the predicted ones and its relations
-include the predicted row; **wrong** when it failed otherwise; **missed** when the run succeeded. Detection
-latency is the sim time from the fault's onset to the failure. An undetectable case must run **clean**
-(any failure is a false **alarm**). A case whose fault could not be made in the run (no room for an
-obstacle there) is **not made**, with the reason. Each transient physical case (an obstacle or a stall
-that clears when the state is retried, an object nudged and still within reach) runs again with
-``retry``, and counts as **recovered** when the action then succeeds. (A retry re-runs the outputs: for a
-sensor that missed a change that did happen, that can undo it, so sensor faults are not retried.) Results
-travel as plain records, so cases can run in other processes (``jobs``).
+include the predicted row; **wrong** when it failed otherwise; **missed** when the run succeeded. Detection latency is the sim time from the fault's
+onset to the failure. An undetectable case must run **clean** (any failure is a false **alarm**). A case
+whose fault could not be made (no room for an obstacle where the mover is at onset; the run then stops
+there, see :class:`~secrun.exceptions.FaultNotMade`) is **not made**, with the reason. Each transient
+physical case (an obstacle or a stall that clears when the state is retried, an object nudged and still
+within reach) runs again with ``retry``, and counts as **recovered** when the action then succeeds. (A
+retry re-runs the outputs: for a sensor that missed a change that did happen, that can undo it, so sensor
+faults are not retried.) Results travel as plain records, so cases can run in other processes (``jobs``).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from enum import Enum
 from pathlib import Path
 from typing import Any
 
-from secrun.exceptions import SecrunError
+from secrun.exceptions import FaultNotMade, SecrunError
 from secrun.fsm import compile_file
 from secrun.paths import default_scene_path
 from secrun.sim.faults.profile import Profile, profile
@@ -41,7 +41,7 @@ class Observed:
         success: the action reached its final state. kind, state, rows: the failure's (None / empty on
         success). time: when the run ended or failed [s]. onset: when the fault began [s] (None: never).
         sentence: the failure's sentence. wall: wall-clock seconds of the run.
-        skipped: why the fault could not be made at its onset (no room for an obstacle), or "".
+        not_made: why the fault could not be made (no room for an obstacle at its onset), or "".
     """
 
     success: bool
@@ -52,7 +52,7 @@ class Observed:
     onset: float | None
     sentence: str
     wall: float
-    skipped: str = ""
+    not_made: str = ""
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -64,7 +64,7 @@ class Observed:
             "onset": None if self.onset is None else round(self.onset, 4),
             "sentence": self.sentence,
             "wall": round(self.wall, 3),
-            "skipped": self.skipped,
+            "not_made": self.not_made,
         }
 
 
@@ -75,6 +75,9 @@ def run_case(
     began = time.perf_counter()
     try:
         result = run_files(action_path, scene_path, seed=seed, faults=[fault] if fault else [], retry=retry)
+    except FaultNotMade as err:
+        wall = time.perf_counter() - began
+        return Observed(False, None, err.state or "", (), err.time or 0.0, None, "", wall, err.reason)
     except SecrunError as err:
         return Observed(False, "error", "", (), 0.0, None, str(err), time.perf_counter() - began)
     failure = result.outcome.failure
@@ -88,7 +91,6 @@ def run_case(
         min(onsets) if onsets else None,
         failure.sentence if failure else "",
         result.wall_time + result.setup_time,
-        "; ".join(f.skipped for f in result.faults if f.skipped),
     )
 
 
@@ -102,8 +104,8 @@ class Verdict(str, Enum):
     MISSED = "missed"
     """The run succeeded although the fault should have been detected."""
     NOT_MADE = "not_made"
-    """The fault could not be made in the run (no room for an obstacle, its trigger never came): the case
-    tested nothing, and says why."""
+    """The fault could not be made (no room for an obstacle at its onset, its trigger never came in a run
+    that succeeded): the case tested nothing, and says why."""
     ERROR = "error"
     """The case could not be run: the fault or the scene raised an error (a defect to fix)."""
     CLEAN = "clean"
@@ -116,10 +118,12 @@ def judge(case: Case, observed: Observed) -> Verdict:
     """The verdict on one run of ``case``."""
     if observed.kind == "error":
         return Verdict.ERROR
+    if observed.not_made:
+        return Verdict.NOT_MADE
     if case.status is Status.UNDETECTABLE:
         return Verdict.CLEAN if observed.success else Verdict.ALARM
     if observed.onset is None:
-        return Verdict.NOT_MADE
+        return Verdict.NOT_MADE  # the run failed before the fault's trigger came: it tested nothing
     if observed.success:
         return Verdict.MISSED
     expected = case.expected
@@ -194,7 +198,7 @@ class Coverage:
             "correct": self.count(Verdict.CORRECT),
             "wrong": self.count(Verdict.WRONG),
             "missed": self.count(Verdict.MISSED),
-            "not_made": self.count(Verdict.NOT_MADE),
+            "not_made": sum(1 for r in self.detectable if r.verdict is Verdict.NOT_MADE),
             "errors": self.count(Verdict.ERROR),
             "latency_median": statistics.median(latencies) if latencies else None,
             "latency_max": max(latencies) if latencies else None,

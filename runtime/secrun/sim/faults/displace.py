@@ -1,12 +1,15 @@
 """``displace``: an object moved by an offset on what it stands on (the grasp closes on nothing).
 
-The object moves with what it forms one stack with, so its other relations hold: what stands on it (a cup
-on a tray), what it stands on when that can move (a cup on a bucket: the bucket moves, carrying it), what a
-cover hides; a liquid moves with its container. A position a primitive resolved before the displacement
-still points where the object was: that is the fault. Without an offset, the object goes far enough
-that what approaches it misses (its and the mover's half widths plus a margin, at least
+The object moves with what it forms one stack with (:func:`~secrun.sim.faults.stacks.stack`, from the scene
+as sensed at onset), all by the same offset, so its other relations hold: what stands on it or in it (a
+cup on a tray, a cube in an open box), what it stands on or in when that can move (a cup on a bucket, a
+cube in a box: the bucket or the box moves, carrying it), what a cover hides; a liquid moves with its
+container. An object on or in something fixed moves alone, off it. A position a primitive resolved before
+the displacement still points where the object was: that is the fault. Without an offset, the object goes
+far enough that what approaches it misses (its and the mover's half widths plus a margin, at least
 ``AUTO_DISTANCE``), in the direction with the most room: on the table, within the arm's workspace, clear of
-the other objects and of the tool.
+the other objects and of the tool. A displacement that would put the objects off the table or into
+something else cannot be made (the run stops there, saying so).
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from secrun.sim.faults import stacks
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
@@ -41,20 +45,15 @@ class Displace(PhysicalFault):
     dy: float = field(default=0.0, metadata={"doc": "offset along world y [m]"})
 
     def bind_targets(self) -> None:
-        obj = self.object(self.role)
-        if self.free_joint(obj) is None and obj.kind == "content":
-            # A liquid moves with its container.
-            obj = next(o for o in self.world.built.objects.values() if o.kind == "container")
-        self._obj = obj
+        self._obj = self.movable(self.role, "moved")  # a liquid: its container
 
     def apply(self) -> str:
         moved = self.stack(self._obj)
         offset = np.array([self.dx, self.dy, 0.0])
         if not offset.any():
             offset = self._out_of_the_way(moved)
-        self.move_by(moved, offset)
-        names = " and ".join(o.name for o in moved)
-        return f"{names} moved by ({offset[0]:+.3f}, {offset[1]:+.3f}) m"
+        self.shift(moved, offset)
+        return f"{stacks.names(self.world, moved)} moved by ({offset[0]:+.3f}, {offset[1]:+.3f}) m"
 
     def _out_of_the_way(self, moved: list[SceneObject]) -> np.ndarray:
         """The offset with the most clearance from the other objects and the tool, staying in reach."""

@@ -2,7 +2,11 @@
 
 The push is an external force at the object's centre of mass for ``push`` seconds, sized to change its
 velocity by ``speed`` along ``direction`` (its weight is compensated while an upward push lasts), and then
-it is gone: what follows is the object's own flight and fall.
+it is gone: what follows is the object's own flight and fall. What the object carries (a cube in an open
+box, a cup on a bucket, the soup in a bowl: :mod:`~secrun.sim.faults.stacks`) is pushed by it through
+their contacts, as in a real knock, and counts in the force: the push changes the velocity of the object
+with its load by ``speed``. A liquid is knocked with its container. The table and fixed objects cannot be
+knocked.
 """
 
 from __future__ import annotations
@@ -13,6 +17,7 @@ from typing import Literal
 import numpy as np
 
 from secrun.exceptions import FaultError
+from secrun.sim.faults import stacks
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.spec import Role
@@ -52,9 +57,14 @@ class Knock(PhysicalFault):
             raise FaultError(f"fault {self.label!r}: speed and push must be positive")
         if (self.direction == "toward") != (self.toward is not None):
             raise FaultError(f"fault {self.label!r}: give toward=ROLE exactly with direction=toward")
+        if self.toward is self.role:
+            raise FaultError(f"fault {self.label!r}: toward names the object knocked; give another role")
 
     def bind_targets(self) -> None:
-        self._obj = self.object(self.role)
+        obj = self.object(self.role)
+        if obj.kind == "content" or self.static(obj):
+            obj = self.movable(self.role, "knocked")  # a liquid's container; a fixed object is refused
+        self._obj = obj
         self._toward = self.object(self.toward) if self.toward is not None else None
 
     def apply(self) -> str:
@@ -76,12 +86,17 @@ class Knock(PhysicalFault):
             unit = (horizontal + np.array([0.0, 0.0, 1.0])) / np.sqrt(2.0)
         else:
             unit = np.array(DIRECTIONS[self.direction])
-        mass = float(self.model.body_subtreemass[obj.body])
+        load = stacks.carried(self.world, obj)
+        mass = sum(float(self.model.body_subtreemass[o.body]) for o in (obj, *load))
         force = mass * speed / self.push * unit
         if unit[2] > 0:
             force[2] -= mass * self.model.opt.gravity[2]  # lift its weight too, while the push lasts
         data.xfrc_applied[obj.body, :3] = force
-        return f"{obj.name} ({self.role.value}), {float(np.linalg.norm(force)):.1f} N for {self.push:g} s"
+        carrying = f", carrying the {stacks.names(self.world, load)}" if load else ""
+        return (
+            f"{stacks.names(self.world, [obj])} ({obj.role.value}){carrying}, "
+            f"{float(np.linalg.norm(force)):.1f} N for {self.push:g} s"
+        )
 
     @property
     def spent(self) -> bool:

@@ -2,7 +2,8 @@
 
 Unlike the faults, these are not meant to break anything: a real scene is never exactly the one written,
 and the runtime's diagnosis is only worth trusting if ordinary deviations raise no alarm. They act at their
-onset (by default the start of the run) and are undone at its end.
+onset (by default the start of the run) and are undone at its end. A mass on a fixed object (the table)
+or a friction on one that touches nothing (a liquid) would change nothing: refused before the run.
 """
 
 from __future__ import annotations
@@ -69,6 +70,12 @@ class Mass(_Scale):
     name = "mass"
     summary = "an object's mass (and inertia) scaled"
 
+    def bind_targets(self) -> None:
+        super().bind_targets()
+        if self.static(self._obj):
+            what = f"the {self._obj.name} ({self.role.value})"
+            raise self.refuse(f"{what} is fixed in the scene: its mass changes nothing")
+
     def apply(self) -> str:
         model, body = self.model, self._obj.body
         bodies = [b for b in range(model.nbody) if b == body or model.body_parentid[b] == body]
@@ -92,6 +99,12 @@ class Friction(_Scale):
 
     name = "friction"
     summary = "an object's sliding friction scaled"
+
+    def bind_targets(self) -> None:
+        super().bind_targets()
+        if not self._obj.geoms:
+            what = f"the {self._obj.name} ({self.role.value})"
+            raise self.refuse(f"{what} touches nothing: its friction changes nothing")
 
     def apply(self) -> str:
         geoms = np.array(self._obj.geoms, dtype=int)

@@ -2,6 +2,11 @@
 
 Moving or removing an object is allowed here because it *is* the fault: a hand that knocks a bucket over,
 a cup that someone takes away. Primitives still never teleport anything; they only set references.
+
+What a fault needs of the scene is checked when it is bound to the built scene, before any physics
+(:meth:`PhysicalFault.bind_targets`): the role bound, the object able to do what the fault does to it (a
+fixed table cannot be knocked, the robot's own hand cannot be taken away). A refusal is a
+:class:`~secrun.exceptions.FaultNotMade` that says why.
 """
 
 from __future__ import annotations
@@ -12,8 +17,9 @@ from typing import TYPE_CHECKING, Any
 import mujoco
 import numpy as np
 
-from secrun.exceptions import FaultError
-from secrun.sim.faults.base import Fault
+from secrun.exceptions import FaultNotMade
+from secrun.sim.faults import stacks
+from secrun.sim.faults.base import CannotApply, Fault
 from secrun.sim.objects import SceneObject
 from secrun.sim.primitives.positions import held_object
 from secrun.spec import Role
@@ -23,16 +29,16 @@ if TYPE_CHECKING:
     from secrun.sim.fixtures import Fixtures
     from secrun.sim.world import MujocoWorld
 
-#: An object rests on another when its bottom is within this of the other's top and they touch [m].
-RESTING_TOLERANCE = 0.01
+#: Two objects' boxes that overlap by more than this are interpenetrating [m] (resting contacts sink ~2 mm).
+OVERLAP_TOLERANCE = 0.003
 
 
 def bound_object(world: MujocoWorld, role: Role, fault: str) -> SceneObject:
-    """The scene object bound to ``role``; a FaultError listing the bound roles otherwise."""
+    """The scene object bound to ``role``; a FaultNotMade listing the bound roles otherwise."""
     obj = world.built.objects.get(role)
     if obj is None or not world.sensing.present[list(Role).index(role)]:
         bound = ", ".join(r.value for r in world.built.objects) or "none"
-        raise FaultError(f"fault {fault!r}: role {role.value} is not bound in this scene (bound: {bound})")
+        raise FaultNotMade(fault, f"role {role.value} is not bound in this scene (bound: {bound})")
     return obj
 
 
@@ -46,15 +52,20 @@ class PhysicalFault(Fault):
     def bind(self, world: World, rng: np.random.Generator) -> None:
         built = getattr(world, "built", None)
         if built is None:
-            raise FaultError(
-                f"fault {self.label!r}: {self.name} acts on the simulation, and this world has none "
-                "(in a ScriptedWorld, script the relations instead, or use a sensor fault)"
+            raise FaultNotMade(
+                self.label,
+                f"{self.name} acts on the simulation, and this world has none "
+                "(in a ScriptedWorld, script the relations instead, or use a sensor fault)",
             )
         self.world, self.rng = world, rng
         self.bind_targets()
 
     def bind_targets(self) -> None:
-        """Resolves and checks the fault's targets against the scene (raise FaultError); a no-op here."""
+        """Resolves and checks the fault's targets against the scene (raise :meth:`refuse`); a no-op here."""
+
+    def refuse(self, reason: str) -> FaultNotMade:
+        """The error for a fault this scene cannot make, known before the run (raise it)."""
+        return FaultNotMade(self.label, reason)
 
     # -- what the faults share ------------------------------------------------------------------------
 
@@ -70,7 +81,7 @@ class PhysicalFault(Fault):
     def fixtures(self) -> Fixtures:
         fixtures = self.world.built.fixtures
         if fixtures is None:
-            raise FaultError(f"fault {self.label!r}: this scene was built without fault fixtures")
+            raise self.refuse("this scene was built without fault fixtures")
         return fixtures
 
     def object(self, role: Role) -> SceneObject:
@@ -82,73 +93,73 @@ class PhysicalFault(Fault):
 
     def free_joint(self, obj: SceneObject) -> tuple[int, int] | None:
         """The qpos and qvel addresses of the object's free joint, or None when it has none."""
-        model = self.model
-        joint = int(model.body_jntadr[obj.body])
-        if joint < 0 or model.jnt_type[joint] != mujoco.mjtJoint.mjJNT_FREE:
-            return None
-        return int(model.jnt_qposadr[joint]), int(model.jnt_dofadr[joint])
+        return stacks.free_joint(self.model, obj)
 
-    def resting_on(self, obj: SceneObject) -> list[SceneObject]:
-        """The movable objects standing on ``obj`` now (touching it, bottom at its top), not held."""
-        held = self.held()
-        contact = self.world.sensing.contacts(self.data)[0]
-        index = {role: i for i, role in enumerate(Role)}
-        out = []
-        for role, other in self.world.built.objects.items():
-            if other is obj or other is held or role in (Role.TOOL, Role.PLACE) or not self.free_joint(other):
-                continue
-            touching = contact[index[role], index[obj.role]] if obj.role in index else False
-            if touching and abs(other.bottom_z(self.data) - obj.top_z(self.data)) < RESTING_TOLERANCE:
-                out.append(other)
-        return out
+    def static(self, obj: SceneObject) -> bool:
+        """Whether ``obj`` is part of the world's fixed body (the table, an object marked ``fixed``)."""
+        return int(self.model.body_weldid[obj.body]) == 0
 
-    def resting_under(self, obj: SceneObject) -> SceneObject | None:
-        """The movable object ``obj`` stands on now (touching it, its bottom at that one's top), if any."""
-        for role, other in self.world.built.objects.items():
-            if role in (Role.TOOL, Role.PLACE) or other is obj or not self.free_joint(other):
-                continue
-            if obj in self.resting_on(other):
-                return other
-        return None
-
-    def covered_by(self, cover: SceneObject) -> list[SceneObject]:
-        """The movable objects under a cover now (inside its rim, below its top)."""
-        if cover.kind != "cover":
-            return []
-        data, inner = self.data, float(cover.inner_radius or cover.half_size[0])
-        out = []
-        for role, other in self.world.built.objects.items():
-            if other is cover or role in (Role.TOOL, Role.PLACE) or not self.free_joint(other):
-                continue
-            apart = float(np.linalg.norm(other.position(data)[:2] - cover.position(data)[:2]))
-            if apart < inner and other.top_z(data) <= cover.top_z(data):
-                out.append(other)
-        return out
+    def movable(self, role: Role, does: str) -> SceneObject:
+        """The object of ``role``, which the fault ``does`` something to (``moved``), as it moves: a liquid is
+        its container; the robot's hand and a fixed object are refused."""
+        obj = self.object(role)
+        if obj.kind == "content":
+            container = stacks.container_of(self.world, obj)
+            if container is None or self.free_joint(container) is None:
+                raise self.refuse(f"the {obj.name} ({role.value}) is in nothing that can be {does}")
+            return container
+        if self.free_joint(obj) is None:
+            what = "is the robot's own hand" if obj.kind == "hand" else "is fixed in the scene"
+            raise self.refuse(f"the {obj.name} ({role.value}) {what}: it cannot be {does}")
+        return obj
 
     def stack(self, obj: SceneObject) -> list[SceneObject]:
-        """``obj`` with what moves along when it is moved on its support: from the lowest movable object it
-        stands on, everything standing on those and everything under a cover among them."""
-        base = obj
-        while (below := self.resting_under(base)) is not None and below is not obj:
-            base = below
-        group = [base]
-        for member in group:
-            for other in (*self.resting_on(member), *self.covered_by(member)):
-                if other not in group:
-                    group.append(other)
-        return group
+        """``obj`` with what moves along when it is shifted on its support (:func:`stacks.stack`)."""
+        return stacks.stack(self.world, obj)
 
     def move_by(self, objects: list[SceneObject], offset: np.ndarray) -> None:
         """Shifts each object's free joint by ``offset`` (world, [m]) and stops it; the physics is brought
-        up to date (a content volume moves with its container)."""
+        up to date (a liquid moves with its container)."""
         for obj in objects:
             addr = self.free_joint(obj)
-            if addr is None:
-                raise FaultError(f"fault {self.label!r}: {obj.name} is fixed and cannot be moved")
+            assert addr is not None, f"{obj.name} has no free joint (checked when the fault was bound)"
             qpos, dof = addr
             self.data.qpos[qpos : qpos + 3] += offset
             self.data.qvel[dof : dof + 6] = 0.0
         mujoco.mj_forward(self.model, self.data)
 
+    def shift(self, moved: list[SceneObject], offset: np.ndarray) -> None:
+        """Moves ``moved`` by ``offset`` (world [m]) as :meth:`move_by` does, and takes it back, raising
+        CannotApply, when they would land off the place's top or inside something else (the physics would
+        fling them apart: not the fault asked for)."""
+        model, data = self.model, self.data
+        place = self.world.built.objects.get(Role.PLACE)
+        if place is not None and place.geoms:
+            boxes = [o.box(model, data) for o in moved]
+            lo, hi = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+            p_lo, p_hi = place.box(model, data)
+            if (lo[:2] + offset[:2] < p_lo[:2]).any() or (hi[:2] + offset[:2] > p_hi[:2]).any():
+                what = stacks.names(self.world, moved)
+                raise CannotApply(f"the {what} would be moved off the {place.name}")
+        self.move_by(moved, offset)
+        ours = {g for o in moved for part in (o, *stacks.contents(self.world, o)) for g in part.geoms}
+        allowed = ours | set(place.geoms if place is not None else ())
+        for contact in data.contact[: data.ncon]:
+            pair = {int(contact.geom1), int(contact.geom2)}
+            if contact.dist >= -OVERLAP_TOLERANCE or not pair & ours or pair <= allowed:
+                continue
+            (other,) = pair - ours
+            self.move_by(moved, -offset)
+            raise CannotApply(
+                f"the {stacks.names(self.world, moved)} would be moved into the {self._owner(other)}"
+            )
 
-__all__ = ("RESTING_TOLERANCE", "PhysicalFault", "bound_object")
+    def _owner(self, geom: int) -> str:
+        """What a geom belongs to, in words: a scene object's name, else the robot."""
+        for obj in self.world.built.objects.values():
+            if geom in obj.geoms:
+                return obj.name
+        return "robot"
+
+
+__all__ = ("OVERLAP_TOLERANCE", "PhysicalFault", "bound_object")

@@ -2,7 +2,9 @@
 
 The pads' friction drops to ``friction`` (the pads' friction governs a grasp: they have contact priority),
 and a downward ``pull`` acts on the held object while the fault lasts (someone tugs at it, or it is
-heavier than it looks). Pad friction and the pull are restored when the fault ends.
+heavier than it looks). Pad friction and the pull are restored when the fault ends. A hand that holds
+nothing at onset (or not the object ``role`` names) has no grip to give way: the fault cannot be made
+then, and the run stops saying so.
 """
 
 from __future__ import annotations
@@ -11,6 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from secrun.exceptions import FaultError
+from secrun.sim.faults.base import CannotApply
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
@@ -32,8 +36,6 @@ class Slip(PhysicalFault):
     pull: float = field(default=5.0, metadata={"doc": "a downward pull on the object [N]"})
 
     def check(self) -> None:
-        from secrun.exceptions import FaultError
-
         if self.friction < 0 or self.pull < 0:
             raise FaultError(f"fault {self.label!r}: friction and pull must be >= 0")
 
@@ -45,10 +47,14 @@ class Slip(PhysicalFault):
         self._obj: SceneObject | None = None
 
     def apply(self) -> str:
-        self._obj = self.object(self.role) if self.role is not None else self.held()
+        held = self.held()
+        if self.role is not None and held is not self.object(self.role):
+            holds = f"it holds the {held.name}" if held is not None else "it holds nothing"
+            raise CannotApply(f"the hand does not hold the {self.object(self.role).name} at onset ({holds})")
+        if held is None:
+            raise CannotApply("the hand holds nothing at onset: there is no grip to give way")
+        self._obj = held
         self.model.geom_friction[self._pads, 0] = self.friction
-        if self._obj is None:
-            return "nothing held: the pads' friction only"
         self.tick()
         return f"{self._obj.name} in the hand: pad friction {self.friction:g}, pulled by {self.pull:g} N"
 

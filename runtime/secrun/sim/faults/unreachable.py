@@ -1,8 +1,13 @@
 """``unreachable``: an object moved out of the arm's reach, so the next move toward it cannot be planned.
 
-The object (with its stack, as ``displace`` moves it) is moved to the far edge of the table, along the line
-from the robot's base through it, where no grasp or approach pose has an IK solution: the move that would
-go there fails at its start, before any motion, naming its target (a ``primitive`` failure).
+The object (with its stack, as ``displace`` moves it: what stands on or in it, what it stands on or in when
+that can move) is moved to the far edge of the table, along the line from the robot's base through it,
+where no grasp or approach pose has an IK solution: the move that would go there fails at its start,
+before any motion, naming its target (a ``primitive`` failure). Moved as a state begins, nothing else
+changes, so the chain sees the same relations; moved off something that stays (a cube out of a fixed
+box), the relations it had there change, and that is seen first (in S1, at the start, as a
+``precondition`` failure). A table that does not reach ``distance`` along that line, or a spot there
+taken by something else, cannot make it (refused before the run, or at onset, saying so).
 """
 
 from __future__ import annotations
@@ -11,6 +16,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from secrun.exceptions import FaultError
+from secrun.sim.faults import stacks
+from secrun.sim.faults.base import CannotApply
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.spec import Role
@@ -35,8 +43,23 @@ class Unreachable(PhysicalFault):
         default=OUT_OF_REACH, metadata={"doc": "its new horizontal distance from the robot base [m]"}
     )
 
+    def check(self) -> None:
+        if self.distance <= 0:
+            raise FaultError(f"fault {self.label!r}: distance {self.distance:g} must be positive")
+
     def bind_targets(self) -> None:
-        self._obj = self.object(self.role)
+        self._obj = self.movable(self.role, "moved out of reach")
+        place = self.world.built.objects.get(Role.PLACE)
+        if place is not None and place.geoms:
+            base = self.data.xpos[self.model.body("base").id][:2]
+            lo, hi = place.box(self.model, self.data)
+            corners = np.array([[x, y] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])])
+            farthest = float(np.max(np.linalg.norm(corners - base, axis=1)))
+            if farthest < self.distance:
+                raise self.refuse(
+                    f"the {place.name} reaches {farthest:.2f} m from the robot base at most: nothing on it "
+                    f"can be {self.distance:g} m away"
+                )
 
     def apply(self) -> str:
         data = self.data
@@ -53,10 +76,14 @@ class Unreachable(PhysicalFault):
             lo = place.position(data)[:2] - place.half_size[:2] + obj.half_size[:2] + EDGE_MARGIN
             hi = place.position(data)[:2] + place.half_size[:2] - obj.half_size[:2] - EDGE_MARGIN
             goal = np.clip(goal, lo, hi)
-        self.move_by(moved, np.append(goal - here[:2], 0.0))
         distance = float(np.linalg.norm(goal - base[:2]))
-        names = " and ".join(o.name for o in moved)
-        return f"{names} moved to {distance:.2f} m from the robot base"
+        if place is not None and distance < self.distance - EDGE_MARGIN:
+            raise CannotApply(
+                f"along the line from the robot base through the {obj.name}, the {place.name} ends "
+                f"{distance:.2f} m from the base: it cannot go {self.distance:g} m away"
+            )
+        self.shift(moved, np.append(goal - here[:2], 0.0))
+        return f"{stacks.names(self.world, moved)} moved to {distance:.2f} m from the robot base"
 
 
 __all__ = ("EDGE_MARGIN", "OUT_OF_REACH", "Unreachable")
