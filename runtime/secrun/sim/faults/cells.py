@@ -11,6 +11,7 @@ from enum import Enum
 from typing import Any
 
 from secrun.fsm import FailureKind, Machine
+from secrun.sim.faults.effects import Diagnosis, diagnosis, moved_rows
 from secrun.sim.faults.profile import Profile
 from secrun.spec import PAIRS, Action, RelationType, RelationValue, Role, Sensor, pair_label
 
@@ -30,15 +31,26 @@ class Status(str, Enum):
 
 @dataclass(frozen=True)
 class Expected:
-    """The diagnosis a case predicts: the failure kind, the state and the row (None for a primitive)."""
+    """The diagnosis a case predicts: the failure kind, the state and the row (None for a primitive).
+
+    Attributes:
+        others: rows the fault changes at the same moment as ``row``; the failure may name any of them
+            first (each sensor registers the change on its own tick).
+    """
 
     kind: FailureKind
     state: str
     row: int | None
+    others: tuple[int, ...] = ()
+
+    @property
+    def rows(self) -> tuple[int, ...]:
+        """Every row the failure may name: ``row``, then ``others``."""
+        return (*(() if self.row is None else (self.row,)), *self.others)
 
     def __str__(self) -> str:
-        row = f" {pair_label(self.row)}" if self.row is not None else ""
-        return f"{self.kind.value} in {self.state}{row}"
+        rows = " or ".join(pair_label(r) for r in self.rows)
+        return f"{self.kind.value} in {self.state}" + (f" {rows}" if rows else "")
 
 
 @dataclass(frozen=True)
@@ -81,7 +93,12 @@ class Case:
             "status": self.status.value,
             "expected": None
             if self.expected is None
-            else {"kind": self.expected.kind.value, "state": self.expected.state, "row": self.expected.row},
+            else {
+                "kind": self.expected.kind.value,
+                "state": self.expected.state,
+                "row": self.expected.row,
+                "others": list(self.expected.others),
+            },
             "reason": self.reason,
             "recovery": self.recovery,
         }
@@ -142,6 +159,20 @@ class ChainView:
     def movable(self, role: str) -> bool:
         return role in self.profile.movable or self.profile.kinds.get(role) == "content"
 
+    def shifted(self, state: int, role: str, at: int | None) -> tuple[Diagnosis, str] | None:
+        """What shifting ``role``'s stack on the table in ``state`` (as its primitive ``at`` starts, or as
+        it is entered: None) breaks in the chain, as the nominal run's scene then says: the failure, and
+        the rows changed in words; None when it breaks nothing the chain watches."""
+        timing = self.profile.states.get(state)
+        facts = timing.scenes.get(at) if timing is not None else None
+        if facts is None:
+            return None
+        changed = moved_rows(facts, role)
+        found = diagnosis(self.machine, state, changed, at_start=at is None)
+        if found is None:
+            return None
+        return found, ", ".join(f"{pair_label(r)} to {v.value}" for r, v in sorted(changed.items()))
+
     def violation(self, row: int) -> FailureKind:
         """What a wrong value on ``row`` is: a constant violation, or an unexpected change."""
         constant = self.machine.types[row] is RelationType.CONSTANT
@@ -161,9 +192,9 @@ class Cell:
     def name(self) -> str:
         return self.chain.state(self.state)
 
-    def expects(self, kind: FailureKind, row: int | None = None) -> Expected:
-        """The diagnosis ``kind`` in this state, on ``row`` (default: the cell's own)."""
-        return Expected(kind, self.name, self.row if row is None else row)
+    def expects(self, kind: FailureKind, row: int | None = None, others: tuple[int, ...] = ()) -> Expected:
+        """The diagnosis ``kind`` in this state, on ``row`` (default: the cell's own) or one of ``others``."""
+        return Expected(kind, self.name, self.row if row is None else row, others)
 
     def case(
         self, kind: str, fault: str, expected: Expected, reason: str, recovery: str | None = None

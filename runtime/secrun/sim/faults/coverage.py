@@ -2,7 +2,8 @@
 
 Each detectable case runs once with ``retry`` 0 (detection is what is measured) and is judged against its
 predicted diagnosis: **correct** when the failure's kind and state are the predicted ones and its relations
-include the predicted row; **wrong** when it failed otherwise; **missed** when the run succeeded. Detection latency is the sim time from the fault's
+include the predicted row (or one of the rows the fault changes at the same moment); **wrong** when it
+failed otherwise; **missed** when the run succeeded. Detection latency is the sim time from the fault's
 onset to the failure. An undetectable case must run **clean** (any failure is a false **alarm**). A case
 whose fault could not be made (no room for an obstacle where the mover is at onset; the run then stops
 there, see :class:`~secrun.exceptions.FaultNotMade`) is **not made**, with the reason. Each transient
@@ -129,8 +130,8 @@ def judge(case: Case, observed: Observed) -> Verdict:
     expected = case.expected
     assert expected is not None
     right = observed.kind == expected.kind.value and observed.state == expected.state
-    if expected.row is not None:
-        right = right and expected.row in observed.rows
+    if expected.rows:
+        right = right and any(row in observed.rows for row in expected.rows)
     return Verdict.CORRECT if right else Verdict.WRONG
 
 

@@ -1,8 +1,10 @@
 """The timing of a nominal run: when each state began and ended, which primitives ran in it, and when the
-tool was highest. The generated suite (:mod:`secrun.sim.faults.suite`) times its faults from it, so each
-lands where it is meant to (in the middle of its state, as the approach that makes a contact begins, while
-a carried object is highest). Runs with one seed are deterministic, so a faulted run follows the nominal
-one exactly up to the fault's onset.
+tool was highest; and the scene at each moment a fault can set in (a state's entry, a primitive's start):
+what touches what, what moves with what. The generated suite (:mod:`secrun.sim.faults.suite`) times its
+faults from it, so each lands where it is meant to (in the middle of its state, as the approach that makes
+a contact begins, while a carried object is highest), and predicts from the scene what a fault that moves
+objects changes (:mod:`secrun.sim.faults.effects`). Runs with one seed are deterministic, so a faulted run
+follows the nominal one exactly up to the fault's onset.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from secrun.fsm import Event, EventKind, Execution, Hook, Outcome
+from secrun.sim.faults.effects import SceneFacts, sense_facts
 from secrun.sim.primitives import held_object
 from secrun.sim.run import run_files
 from secrun.spec import Role
@@ -29,6 +32,8 @@ class StateTiming:
         producer: the index of the primitive running when the machine left it (what made the change).
         peak: when the tool's working point was highest during the state, over open table if it ever was
             (an object dropped there falls free) [s].
+        scenes: the scene as it was entered (key None) and as each of its primitives first started (key:
+            the primitive's index in the state's outputs).
     """
 
     entry: float
@@ -36,6 +41,7 @@ class StateTiming:
     starts: list[tuple[int, str, float]] = field(default_factory=list)
     producer: int | None = None
     peak: float | None = None
+    scenes: dict[int | None, SceneFacts] = field(default_factory=dict)
     _peak_z: float = -1e9
 
     @property
@@ -61,7 +67,13 @@ class _Recorder(Hook):
         for state in self.states.values():
             if state.exit is None:
                 state.exit, state.producer = now, self._running
-        self.states.setdefault(index, StateTiming(now))
+        timing = self.states.setdefault(index, StateTiming(now))
+        timing.scenes.setdefault(None, sense_facts(self._world))
+
+    @property
+    def _world(self) -> Any:
+        assert self._ex is not None
+        return getattr(self._ex.world, "inner", self._ex.world)
 
     def on_event(self, event: Event) -> None:
         if event.kind is EventKind.PRIMITIVE_START:
@@ -69,12 +81,14 @@ class _Recorder(Hook):
             state = self.states.get(self._ex.state) if self._ex is not None else None
             if state is not None:
                 state.starts.append((self._running, event.data.get("primitive", ""), event.time))
+                if self._running is not None:
+                    state.scenes.setdefault(self._running, sense_facts(self._world))
         elif event.kind is EventKind.PRIMITIVE_END:
             self._running = None
 
     def after_tick(self) -> None:
         assert self._ex is not None
-        world = getattr(self._ex.world, "inner", self._ex.world)
+        world = self._world
         state = self.states.get(self._ex.state)
         if state is not None and state.exit is None:
             point = world.sensing.working_point(world.data)

@@ -13,7 +13,9 @@ diagnosis the matrix predicts (kind, state, relation):
     naming r;
   - ``displace`` (an arrival: the tool reaches X, or the carried object arrives on Y; or a cover's
     hiding): what is approached (or what would be hidden) moves out of the way as the approach that makes
-    the change begins → ``postcondition`` in S_i naming r;
+    the change begins → ``postcondition`` in S_i naming r; unless the shift itself breaks a relation the
+    chain watches (the object moved off something that stays, out of a fixed box): then what it breaks,
+    as the nominal run's scene at that moment says (:mod:`.effects`);
   - ``block``: for an arrival, an obstacle between the mover and what it approaches, at the same moment
     → ``postcondition`` in S_i naming r; for a departure of the held object (lifted off its support), the
     object pinned: the hand lifts without it and loses it → ``unexpected_change`` in S_i on the hand's row;
@@ -26,7 +28,9 @@ diagnosis the matrix predicts (kind, state, relation):
   tests show), likewise; ``flicker`` (90 % wrong samples) in every state where the row should hold →
   ``constant_violation`` or ``unexpected_change`` in S_i on it;
 - **each state whose moves go to a role's object** × ``unreachable``: that object moved out of reach as the
-  state begins → ``primitive`` failure in S_i, found before any motion.
+  state begins → ``primitive`` failure in S_i, found before any motion; unless the move breaks a
+  relation the chain watches (as ``displace``): then that, which in S1, moved before the precondition is
+  checked, is a ``precondition`` failure.
 
 A case no sensor of the chain can see is listed as *undetectable* with its reason (a fault on a
 ``dont_care`` row; a constant row stuck at its only value) and run to check it raises no alarm; a case a
@@ -53,6 +57,21 @@ MIN_FLICKER_STATE = 0.3
 FLICKER_P = 0.9
 #: A slip of an object about to leave its support comes this long after the state begins [s].
 SLIP_EARLY = 0.1
+
+
+def _shift_case(
+    cell: Cell, kind: str, fault: str, role: str, at: int | None, default: Expected, reason: str
+) -> None:
+    """A case of a fault that shifts ``role``'s stack (as primitive ``at`` starts, None: as the state is
+    entered): ``default`` predicted unless the shift breaks a relation the chain watches."""
+    broken = cell.chain.shifted(cell.state, role, at)
+    if broken is None:
+        transient = fault if kind == "displace" else None  # moved but not out of reach: a retry finds it
+        cell.case(kind, fault, default, reason, recovery=transient)
+        return
+    found, changes = broken
+    expected = cell.expects(found.kind, found.rows[0], found.rows[1:])
+    cell.case(kind, fault, expected, f"{reason}, and that changes {changes}")
 
 
 def _too_short(chain: ChainView, state: int) -> str:
@@ -170,22 +189,12 @@ def _change_cases(cell: Cell) -> None:
         cell.skip("displace", f"{name} has no motion to displace anything before")
     elif arrival and target not in (None, "place") and chain.movable(target):
         fault = f"displace@{name}:role={target},at={approach}"
-        cell.case(
-            "displace",
-            fault,
-            post,
-            f"the {target} moved out of the way as {outputs[approach].label} begins",
-            recovery=fault,
-        )
+        why = f"the {target} moved out of the way as {outputs[approach].label} begins"
+        _shift_case(cell, "displace", fault, target, approach, post, why)
     elif hiding and held is not None and hidden is not None and chain.movable(hidden):
         fault = f"displace@{name}:role={hidden},at={approach}"
-        cell.case(
-            "displace",
-            fault,
-            post,
-            f"the {hidden} moved from under the {held} as it comes down",
-            recovery=fault,
-        )
+        why = f"the {hidden} moved from under the {held} as it comes down"
+        _shift_case(cell, "displace", fault, hidden, approach, post, why)
     elif hiding:
         cell.skip("displace", f"{change}: nothing here can be moved out of hiding")
     elif arrival and target == "place":
@@ -268,12 +277,9 @@ def _reach_case(cell: Cell) -> None:
             continue
         if chain.col(cell.state, chain.tool_row(role)) is T:
             continue  # held or pushed: moving it away is not making a target unreachable
-        cell.case(
-            "unreachable",
-            f"unreachable@{name}:role={role}",
-            cell.expects(FailureKind.PRIMITIVE),
-            f"the {role} moved out of reach as {name} begins: {primitive.label} cannot be planned",
-        )
+        why = f"the {role} moved out of reach as {name} begins: {primitive.label} cannot be planned"
+        fault = f"unreachable@{name}:role={role}"
+        _shift_case(cell, "unreachable", fault, role, None, cell.expects(FailureKind.PRIMITIVE), why)
         return
 
 
