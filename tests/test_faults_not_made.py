@@ -234,6 +234,11 @@ def test_secrun_testing_raises_rather_than_reporting_a_silent_success(
         assert (last["event"], last["phase"], last["reason"]) == ("fault", "not_made", caught.value.reason)
 
 
+def test_the_secrun_run_fixture_raises_for_a_fault_not_made(secrun_run) -> None:  # noqa: ANN001 (the fixture)
+    with pytest.raises(FaultNotMade, match="no grip to give way"):
+        secrun_run(str(PUT_ON), inject=["slip@S1:after=0.3"])
+
+
 def test_a_case_that_cannot_be_made_counts_as_not_made_in_a_suite() -> None:
     fault = "block@S2:role=obj1,at=0"
     observed = run_case(str(PUT_ON), None, None, fault)

@@ -71,8 +71,7 @@ class Block(PhysicalFault):
         obj = self.object(self.role)
         if obj.kind == "content":
             container = stacks.container_of(self.world, obj)
-            if container is None:
-                raise self.refuse(f"the {obj.name} ({self.role.value}) is in nothing that can be blocked")
+            assert container is not None, "a scene's content is in a bound container (checked when built)"
             obj = container
         if self.how == "pin" and not self.fixtures.can_pin(obj):
             what = "the robot's own hand" if obj.kind == "hand" else "fixed in the scene or built in"

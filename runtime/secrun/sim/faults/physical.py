@@ -29,7 +29,7 @@ if TYPE_CHECKING:
     from secrun.sim.fixtures import Fixtures
     from secrun.sim.world import MujocoWorld
 
-#: Two objects' boxes that overlap by more than this are interpenetrating [m] (resting contacts sink ~2 mm).
+#: Objects a move leaves deeper than this in each other interpenetrate [m] (resting contacts sink ~2 mm).
 OVERLAP_TOLERANCE = 0.003
 
 
@@ -105,9 +105,8 @@ class PhysicalFault(Fault):
         obj = self.object(role)
         if obj.kind == "content":
             container = stacks.container_of(self.world, obj)
-            if container is None or self.free_joint(container) is None:
-                raise self.refuse(f"the {obj.name} ({role.value}) is in nothing that can be {does}")
-            return container
+            assert container is not None, "a scene's content is in a bound container (checked when built)"
+            return self.movable(container.role, does)
         if self.free_joint(obj) is None:
             what = "is the robot's own hand" if obj.kind == "hand" else "is fixed in the scene"
             raise self.refuse(f"the {obj.name} ({role.value}) {what}: it cannot be {does}")

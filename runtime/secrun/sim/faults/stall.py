@@ -31,11 +31,6 @@ class Stall(PhysicalFault):
 
     what: Literal["robot", "arm", "hand"] = field(default="robot", metadata={"doc": "what stops"})
 
-    def bind_targets(self) -> None:
-        missing = [j for j in JOINTS[self.what] if j not in self.fixtures.locks]
-        if missing:
-            raise self.refuse(f"this robot has no lock for {', '.join(missing)}: its {self.what} cannot stop")
-
     def apply(self) -> str:
         self.fixtures.lock(JOINTS[self.what])
         if self.what != "arm":
