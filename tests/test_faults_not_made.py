@@ -28,21 +28,30 @@ TAKE_DOWN = ACTIONS / "take_down.yaml"
 TAKE_OUT = Path(__file__).parent / "data" / "take_out" / "take_out.yaml"
 
 
+def _fixed(folder: Path, action: Path, capabilities: str) -> Path:
+    """``action`` in ``folder`` with its default scene's object of ``capabilities`` fixed to the table (and
+    nothing randomised)."""
+    (folder / "scenes").mkdir()
+    shutil.copy(action, folder / action.name)
+    scene = (action.parent / "scenes" / action.name).read_text()
+    scene = scene.replace(capabilities, f"{capabilities}\n    fixed: true")
+    scene = scene[: scene.index("randomize:")] if "randomize:" in scene else scene
+    (folder / "scenes" / action.name).write_text(scene)
+    return folder / action.name
+
+
 @pytest.fixture(scope="module")
 def fixed_box(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """take_out with its open box fixed to the table (``fixed: true``)."""
-    folder = tmp_path_factory.mktemp("fixed_box")
-    (folder / "scenes").mkdir()
-    shutil.copy(TAKE_OUT, folder / "take_out.yaml")
-    scene = (TAKE_OUT.parent / "scenes" / "take_out.yaml").read_text()
-    scene = scene.replace(
-        "    capabilities: [container, support]", "    capabilities: [container, support]\n    fixed: true"
+    return _fixed(tmp_path_factory.mktemp("fixed_box"), TAKE_OUT, "    capabilities: [container, support]")
+
+
+@pytest.fixture(scope="module")
+def fixed_bowl(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """stir with its bowl of soup fixed to the table."""
+    return _fixed(
+        tmp_path_factory.mktemp("fixed_bowl"), ACTIONS / "stir.yaml", "    capabilities: [container]"
     )
-    scene = scene.replace(
-        "  obj2: {x: [-0.03, 0.03], y: [-0.02, 0.02], yaw: [-20, 20], size: [0.95, 1.05]}\n", ""
-    )
-    (folder / "scenes" / "take_out.yaml").write_text(scene)
-    return folder / "take_out.yaml"
 
 
 # --- known from the scene: refused before any physics ----------------------------------------------------
@@ -95,6 +104,21 @@ def test_a_fixed_object_cannot_be_knocked_moved_or_taken_away(
     fixed_box: Path, fault: str, message: str
 ) -> None:
     _refused_before_the_run(fixed_box, fault, message)
+
+
+@pytest.mark.parametrize(
+    ("fault", "message"),
+    [
+        ("displace@S1:role=obj1", "the bowl (obj2) is fixed in the scene: it cannot be moved"),
+        ("knock:role=obj1", "the bowl (obj2) is fixed in the scene: it cannot be knocked"),
+        ("unreachable:role=obj1", "the bowl (obj2) is fixed in the scene: it cannot be moved out of reach"),
+        ("block:role=obj1,how=pin", "the bowl (obj2) cannot be pinned: it is fixed in the scene"),
+    ],
+)
+def test_a_liquid_in_a_fixed_bowl_is_moved_as_the_bowl_and_refused_as_it(
+    fixed_bowl: Path, fault: str, message: str
+) -> None:
+    _refused_before_the_run(fixed_bowl, fault, message)
 
 
 def test_a_fault_of_the_simulation_in_a_scripted_world_is_not_made() -> None:

@@ -75,7 +75,7 @@ class Block(PhysicalFault):
             obj = container
         if self.how == "pin" and not self.fixtures.can_pin(obj):
             what = "the robot's own hand" if obj.kind == "hand" else "fixed in the scene or built in"
-            raise self.refuse(f"the {obj.name} ({self.role.value}) cannot be pinned: it is {what}")
+            raise self.refuse(f"the {obj.name} ({obj.role.value}) cannot be pinned: it is {what}")
         if self.how == "obstacle" and not self.fixtures.has_obstacle:
             raise self.refuse("this scene was built without the obstacle fixture")
         self._obj = obj
@@ -83,7 +83,7 @@ class Block(PhysicalFault):
     def apply(self) -> str:
         if self.how == "pin":
             self.fixtures.pin(self._obj)
-            return f"{self._obj.name} ({self.role.value}) pinned where it stands"
+            return f"{self._obj.name} ({self._obj.role.value}) pinned where it stands"
         if self.fixtures.obstacle_placed:
             raise CannotApply("the scene's one obstacle is already in the way of another block")
         centre, rotation, half = self._obstacle()
