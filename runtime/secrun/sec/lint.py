@@ -1,13 +1,13 @@
 """The lint of action files with the check that needs chains compared: an action that repeats another of its
 folder (``type-similar``, a warning; actions/README.md §10).
 
-The spec layer lints one file at a time and cannot compare chains (it sits above this layer,
-docs/design.md §2); :func:`lint_files` is its lint plus this check, and is what ``secrun lint`` runs. An
-action file's library is the other action files in its folder. A file is type-similar to one of them when
-their role-aware similarity (:data:`secrun.sec.RowMatch.LABELS`) reaches :data:`REPEATS`; a pair is not
-reported when either file names the other under ``type_similar:`` (a repeat its author knows of: push and
-poke have one chain, told apart by force and trajectory). The warning is located at the file's ``sec:`` key and names the most
-similar action first.
+The spec layer lints one file at a time and cannot compare chains (it sits above this layer, docs/design.md
+§2); :func:`lint_files` is its lint plus this check, and is what ``secrun lint`` runs. An action file's
+library is the other action files in its folder. A file is type-similar to one of them when their role-aware
+similarity (:data:`secrun.sec.RowMatch.LABELS`) reaches :data:`REPEATS`; a pair is not reported when either
+file names the other under ``type_similar:`` (a repeat its author knows of: push and poke have one chain, told
+apart by force and trajectory). The warning is located at the file's ``sec:`` key and names the most similar
+action first.
 
 Why role-aware and 85 %, not τ_E (65 %): role-free, put_on and take_down (rows swapped) and cut and stir
 (constant rows apart) are 100 % alike, so it would flag actions that differ. Role-aware, τ_E would flag
