@@ -21,6 +21,9 @@ diagnosis the matrix predicts (kind, state, relation):
     object pinned: the hand lifts without it and loses it → ``unexpected_change`` in S_i on the hand's row;
   - ``slip`` (an object held through S_i): its grip gives way when it is carried highest (or as it is
     about to be lifted) and the hand loses it → ``unexpected_change`` in S_i on the hand's row;
+  - the hand alone locked where S_i grasps or lets go, and a slip in the pads just after a lift
+    (:mod:`.hand_cases`): the grasp or ungrasp named as the root cause; the object back on what it left,
+    diagnosed from the rows the lift had changed (``misplaced`` where that completes the next column);
 
 - **each watched row** × the sensor faults: ``stuck`` as S_i begins, in every state where the row should
   change → ``postcondition`` in S_i on it; ``delay`` as long as the state's timeout (later than anything
@@ -44,6 +47,7 @@ import math
 
 from secrun.fsm import FailureKind, Machine
 from secrun.sim.faults.cells import Case, Cell, ChainView, Expected, Status
+from secrun.sim.faults.hand_cases import hand_stall_case, slip_in_pads_case
 from secrun.sim.faults.profile import Profile
 from secrun.spec import PAIRS, Action, Move, RelationValue, Role, Sensor, pair_label
 
@@ -182,6 +186,7 @@ def _change_cases(cell: Cell) -> None:
         f"the robot locked as {name} begins: {change} never happens",
         recovery=f"stall@{name}:lasts=retry",
     )
+    hand_stall_case(cell)
 
     # displace: what is approached (or what would be hidden) moves out of the way.
     hidden = next((r for r in (a, b) if r not in (held, "place", "tool")), None) if hiding else None
@@ -354,6 +359,7 @@ def generate(machine: Machine, action: Action, profile: Profile) -> list[Case]:
         if state < machine.last:
             for row in machine.changes(state):
                 _change_cases(Cell(chain, "change", state, row))
+            slip_in_pads_case(chain, state)
             _reach_case(Cell(chain, "reach", state, None))
     for row in range(6):
         _sensor_cases(chain, row)
