@@ -76,8 +76,7 @@ def describe(run: Any) -> str:
     )
     for fault in getattr(run, "faults", ()):
         onset = "never started" if fault.onset is None else f"onset {fault.onset:.2f} s"
-        skipped = f", skipped: {fault.skipped}" if getattr(fault, "skipped", "") else ""
-        lines.append(f"  fault {fault.label}: {onset}{', ' + fault.target if fault.target else ''}{skipped}")
+        lines.append(f"  fault {fault.label}: {onset}{', ' + fault.target if fault.target else ''}")
     trace = getattr(run, "trace", None)
     if trace is not None:
         lines.append(f"  trace: {trace}  (secrun plot {trace} -o failure.png)")
