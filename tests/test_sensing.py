@@ -169,19 +169,32 @@ def test_a_partly_covered_object_is_still_seen() -> None:
     assert sensed[R4] is N and sensed[R6] is T
 
 
-def test_a_glimpse_of_an_object_is_not_seeing_it() -> None:
-    # Most rays to the block meet the cover, a few get past its side: under half seen is not seen.
-    sensing = _cover_and_block((0.56, 0.025))
-    sensed = sensing.sense()
-    rays = sensing.ray_blocked[sensing.ray_owner == 2]
-    assert 0 < (~rays).sum() < len(rays) / 2, f"blocked rays to the block: {rays.astype(int)}"
-    assert sensing.hidden[2] and sensed[R6] is A
-
-
-def test_an_object_right_behind_a_cover_is_hidden() -> None:
+def test_an_object_right_behind_a_cover_is_not_absent() -> None:
+    # The cover stands between the camera and the block: every ray from the camera meets it. But it does
+    # not cover the block, which the views from around see (from above, past the cover's side).
     sensing = _cover_and_block((0.55, 0.0))
-    assert sensing.sense()[R6] is A and sensing.hidden[2]
+    assert sensing.sense()[R6] is T and not sensing.hidden[2]
     assert sensing.ray_blocked[sensing.ray_owner == 2].all()
+    assert sensing.visibility.looked_around == 1
+
+
+@pytest.mark.parametrize(("lift", "expected"), [(0.008, A), (0.040, T)])
+def test_a_glimpse_under_a_lifted_cover_is_not_seeing_the_object(
+    lift: float, expected: RelationValue
+) -> None:
+    """The cover, held, lifted 8 mm: its rim still reaches below the block's top, the camera sees under it
+    only a glimpse (fewer than half the block's points, from anywhere). Lifted 4 cm, its rim has cleared
+    the 3 cm block: seen."""
+    built, ctl = _scene_built("uncover")
+    at = _grasp(built, ctl)
+    ctl.set_gripper(0.0)
+    ctl.run(0.5)
+    _move_tcp(built, ctl, at + [0, 0, lift], duration=0.5)
+    cover, block = built.objects[Role.OBJ1], built.objects[Role.OBJ2]
+    rim = cover.bottom_z(built.data)
+    assert (rim < block.top_z(built.data)) is (expected is A), f"the rim at {rim * 1e3:.0f} mm"
+    assert min(built.robot.touch(built.data)) > 1.0, "the cover is held"
+    assert Sensing(built).sense()[R6] is expected
 
 
 def test_an_object_outside_the_camera_view_is_absent() -> None:

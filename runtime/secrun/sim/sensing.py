@@ -1,4 +1,4 @@
-"""Sensors to relations: the six SEC relations R1..R6 as the robot's sensors see them (DESIGN.md §5).
+"""Sensors to relations: the six SEC relations R1..R6 as the robot's sensors see them.
 
 Each relation is decided by the sensor its action file names:
 
@@ -8,12 +8,12 @@ Each relation is decided by the sensor its action file names:
 - **vision**: the two objects are in contact, or closer than ``contact_margin`` with nothing between them
   (a cube on a container's floor is not touching the table under it, however thin the floor); with
   ``inside`` (``[variable, vision, inside]``) only when the first is inside the second (within its opening
-  and down in it, not on its rim or against its outer wall); **A** when either is hidden
-  from the scene camera (only vision reads A for a hidden object; touch, force and proprioception do
-  not): rays from the camera to nine points inside the object (its centre and eight toward its corners or
-  rim) find fewer than half of them in view and not behind another object's geom. The
-  robot's own geoms and a held tool never block a ray: the robot knows where its arm is, and a grasp must
-  not make the grasped object absent. Content is seen exactly when its container is.
+  and down in it, not on its rim or against its outer wall); **A** when either is covered
+  (:mod:`secrun.sim.visibility`; only vision reads A, touch, force and proprioception do not): rays from
+  the scene camera to nine points inside the object find fewer than half of them in its view (it looks
+  elsewhere), or find them behind other objects and so do the views from around it (something stands
+  over it). The arm, the hand, a held tool and what the hand carries hide nothing, but for a carried
+  cover lowered over the object. Content is seen exactly when its container is.
 - **force**: the wrist force, with the gripper's own weight removed, pushes back along the pair's axis (up
   for the place, from the object toward the tool otherwise) by more than ``force``, while the tool touches
   that object. The gate is needed because the wrist cannot tell *which* object pushes. The push is
@@ -72,7 +72,7 @@ class Sensing:
 
     Attributes:
         built: the scene. thresholds: the action's thresholds. sensors: the sensor of each row R1..R6.
-        hidden: per role, True when the last ray check found it hidden from the camera.
+        hidden: per role, True when the last ray check found it absent (covered, or out of the camera's view).
         ray_owner, ray_blocked: per ray of the last check, the role it looks at and whether it was blocked
             (out of view, or another object's geom first).
         hidden_every: ticks (``sense()`` calls) between ray checks; :meth:`reset_rays` brings the next one

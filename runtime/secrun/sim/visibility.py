@@ -1,20 +1,36 @@
-"""Visibility: whether the scene camera sees obj1 and obj2 or they are hidden (vision's **A**, DESIGN.md §5).
+"""Visibility: whether obj1 and obj2 are *covered* (vision's **A**), judged by ray casts from the camera.
 
-Rays run from the camera to nine points inside each object (its centre and eight toward its corners or
-rim); an object is hidden when fewer than VISIBLE_FRACTION of them are in the camera's view and not behind
-another object's geom. Absent means *covered*, not glimpsed past something in the way:
+A means covered, as the SEC's A does: an object under a cover, not one glimpsed past something in the way
+from one viewpoint. Rays run from the camera to nine points inside each object (its centre and eight toward
+its corners or rim); a point is seen when it is in the camera's field of view and no other object's geom
+comes first. An object is then
 
-- the robot's own geoms and a held tool never block a ray: the robot knows where its arm is, and a grasp
-  must not make the grasped object absent;
-- an object the hand carries blocks a ray only where it covers the object looked at (that object's centre
-  within its footprint, its top no higher): a cover lowered over an object hides it, a cup carried across
-  the camera's line of sight to the bucket does not;
-- content is seen exactly when its container is.
+- **seen** when at least VISIBLE_FRACTION of its points are;
+- **absent** when fewer than that fraction lie in the camera's field of view at all: the camera does not
+  look there (an object knocked or taken out of view);
+- otherwise (in view, but something stands in front of it) looked at again from AROUND, seventeen
+  directions of the upper hemisphere (the zenith, eight azimuths at 45° and eight at 15° elevation), rays
+  from AROUND_DISTANCE away to the same nine points: **absent** only when no one of those views sees the
+  fraction either. An object behind another, under a same-size box stacked on it, or inside a bin whose
+  wall faces the camera, is seen from above or the side; one under a cover put down over it is seen from
+  nowhere.
 
-The hand, a held tool and the place are the robot's own or fixed, so they are never hidden.
+What blocks a ray:
 
-Cost: one ``mj_multiRay`` for all rays, every ``every``-th call of :meth:`Visibility.update` (and at
-once when sensing sees a vision relation change: :meth:`Visibility.recast`).
+- the robot's own geoms and a held tool never do: the robot knows where its arm is, and a grasp must not
+  make the grasped object absent;
+- an object the hand carries does only where it *encloses* the object looked at (that object's footprint
+  within the carried object's, the carried object's top above it and its rim more than ENCLOSE_DEPTH below
+  that object's top: a cover lowered over it), never where it merely passes above or in front of it;
+- every other object does, as it stands.
+
+Content is seen exactly when its container is. The hand, a held tool and the place are the robot's own or
+fixed, so they are never hidden.
+
+Cost: one ``mj_multiRay`` for all rays, every ``every``-th call of :meth:`Visibility.update` (and at once
+when sensing sees a vision relation change: :meth:`Visibility.recast`); a second, past the carried object,
+only for the rays it stopped short of an object it does not enclose; the views from AROUND (one
+``mj_multiRay`` of nine rays each, until one sees the object) only for an object the camera finds hidden.
 """
 
 from __future__ import annotations
@@ -35,16 +51,49 @@ RAY_GROUPS = np.array([int(g in (OBJECT_GROUP, CONTENT_GROUP)) for g in range(6)
 VISIBLE_FRACTION = 0.5
 #: Fraction of the half extents at which an object's sample points sit (inside, so rays meet its surface).
 SAMPLE_SCALE = 0.7
+#: Elevations [deg] and azimuths per elevation of the views an object hidden from the camera is looked at
+#: from: enough low views to see past the side of whatever stands in front, and the zenith, which sees
+#: past what stands beside it.
+AROUND_ELEVATIONS = ((90.0, 1), (45.0, 8), (15.0, 8))
+#: How far from an object's centre the views from AROUND stand [m]: farther than any neighbour it has on
+#: the table, nearer than the robot's reach, so that they look past the scene's objects, not the room.
+AROUND_DISTANCE = 1.0
+#: How far below the top of an object a carried object's rim must reach to enclose it [m] (at most half
+#: the object's height): a cup set down on a bucket of its own width presses a fraction of a millimetre
+#: into it, which does not put the bucket under it.
+ENCLOSE_DEPTH = 0.005
+#: How far [m] (or in quaternion units) bodies may have moved since the last views from AROUND for these
+#: to be kept: resting objects settle by far less.
+STILL = 1e-5
+
+
+def _around() -> np.ndarray:
+    """Unit vectors from an object toward the views from AROUND, world frame, one row per view."""
+    views = []
+    for elevation, count in AROUND_ELEVATIONS:
+        e = np.radians(elevation)
+        for k in range(count):
+            a = 2 * np.pi * k / count
+            views.append((np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)))
+    return np.array(views)
+
+
+#: The views an object the camera finds hidden is looked at from: unit vectors, object to view, world.
+AROUND = _around()
 
 
 class Visibility:
-    """Which roles the scene camera cannot see, by ray casts every ``every`` calls.
+    """Which roles are covered, by ray casts from the scene camera every ``every`` calls.
 
     Attributes:
         every: calls of :meth:`update` between ray checks; :meth:`reset` brings the next one forward.
-        hidden: per role (tool, obj1, obj2, place), True when the last ray check found it hidden.
-        ray_owner, ray_blocked: per ray of the last check, the role it looks at and whether it was blocked
-            (out of view, or another object's geom first).
+        hidden: per role (tool, obj1, obj2, place), True when the last ray check found it absent.
+        ray_owner, ray_blocked: per ray of the last check from the scene camera, the role it looks at and
+            whether it was blocked (out of view, or another object's geom first).
+        looked_past: rays of the last check that the carried object stopped short of an object it does not
+            enclose (cast again, past it).
+        looked_around: roles of the last check the camera found hidden, looked at from AROUND.
+        cast: True when the last :meth:`update` cast the rays.
     """
 
     def __init__(
@@ -98,18 +147,23 @@ class Visibility:
         self._next = 0  # the call that casts the rays next
         self.hidden = np.zeros(4, dtype=bool)
         self._flags = [False] * 4
-        #: True when the last :meth:`update` cast the rays.
         self.cast = False
-        #: Rays of the last check that the carried object stopped short of an object it does not cover
-        #: (cast again, past it).
         self.looked_past = 0
+        self.looked_around = 0
+        # The views from AROUND: their hits, one row per view; the last answer per role, and the bodies
+        # whose moving may change it (every body with a geom the rays see).
+        self._view_geom = np.zeros((len(AROUND), int(self._ray_count.max(initial=0))), dtype=np.int32)
+        self._view_dist = np.zeros(self._view_geom.shape)
+        self._around: dict[int, tuple[np.ndarray, int, bool]] = {}
+        groups = model.geom_group
+        self._ray_bodies = np.unique(model.geom_bodyid[(groups == OBJECT_GROUP) | (groups == CONTENT_GROUP)])
 
     def reset(self) -> None:
         """Makes the next :meth:`update` cast the rays, whatever the period."""
         self._next = self._calls
 
     def update(self, data: mujoco.MjData, carried: int | None = None) -> list[bool]:
-        """Per role, hidden or not: cast afresh when the period is due, else the last check's flags.
+        """Per role, absent or not: cast afresh when the period is due, else the last check's flags.
 
         Args:
             data: the simulation state.
@@ -139,10 +193,11 @@ class Visibility:
         return np.vstack([np.zeros(3), signs * h])
 
     def _hidden(self, data: mujoco.MjData, carried: int | None = None) -> np.ndarray:
-        """Per role: fewer than VISIBLE_FRACTION of its sample points are in view and not behind another
-        object's geom (one multi-ray for all; a second, past the carried object, for the rays it stopped
-        short of an object it does not cover)."""
+        """Per role: absent as the module docstring says (one multi-ray from the camera for all rays; a
+        second, past the carried object, for the rays it stopped short of an object it does not enclose;
+        the views from AROUND for a role the camera finds hidden while in its view)."""
         hidden = np.zeros(4, dtype=bool)
+        self.looked_past = self.looked_around = 0
         if not len(self.ray_owner):
             return hidden
         # Few numpy calls on arrays this small (each costs about a microsecond, whatever it computes).
@@ -176,38 +231,91 @@ class Visibility:
         )
         hit = self._ray_geom
         owner = self._visual_role[hit]  # -1 where no geom was hit (hit = -1 reads the guard at the end)
-        self.looked_past = 0
-        if carried is not None and self._ray_exclude < 0:
-            past = (owner == carried) & (self.ray_owner != carried) & ~self._covers(data, carried)
-            self.looked_past = int(past.sum())
-            if past.any():
-                self._cast_past(data, cam_pos, rays, length, past, int(self._body[carried]))
-                hit = self._ray_geom
-                owner = self._visual_role[hit]
+        # What the carried object encloses, worked out only when a ray or a view needs it.
+        # (A held tool takes the hand: nothing else is carried, and the tool is cast past anyway.)
+        carrier = carried if self._ray_exclude < 0 else None
+        encloses: np.ndarray | None = None
+        if carrier is not None:
+            stopped = (owner == carrier) & (self.ray_owner != carrier)
+            if stopped.any():
+                encloses = self._encloses(data, carrier)
+                past = stopped & ~encloses[self.ray_owner]
+                self.looked_past = int(past.sum())
+                if past.any():
+                    self._cast_past(data, cam_pos, rays, length, past, int(self._body[carrier]))
+                    hit = self._ray_geom
+                    owner = self._visual_role[hit]
         blocked = (hit >= 0) & (owner != self.ray_owner) & (self._ray_dist < length - 1e-6)
         self.ray_blocked = ~in_view | blocked
-        # Per role, the fraction of its rays that reach it (obj1 and obj2 are the only owners).
+        # Per role, how many of its rays reach it, and how many lie in the camera's view at all.
         seen = np.bincount(self.ray_owner, weights=~self.ray_blocked, minlength=4)
-        hidden[self._ray_roles] = seen[self._ray_roles] < VISIBLE_FRACTION * self._ray_count[self._ray_roles]
+        viewed = np.bincount(self.ray_owner, weights=in_view, minlength=4)
+        enough = VISIBLE_FRACTION * self._ray_count
+        for role in self._ray_roles:
+            if seen[role] >= enough[role]:
+                continue
+            if viewed[role] < enough[role]:
+                hidden[role] = True  # out of the camera's view: nothing says it is still there
+                continue
+            self.looked_around += 1
+            exclude = self._ray_exclude
+            if carrier is not None and carrier != role:
+                if encloses is None:
+                    encloses = self._encloses(data, carrier)
+                if not encloses[role]:
+                    exclude = int(self._body[carrier])
+            hidden[role] = not self._seen_around(data, role, points[self.ray_owner == role], exclude)
         for content, container in self._content_in.items():
             hidden[content] = hidden[container]
         return hidden
 
-    def _covers(self, data: mujoco.MjData, carried: int) -> np.ndarray:
-        """Per ray: the carried object covers the object the ray looks at (its centre inside the carried
-        object's footprint, its top no higher)."""
+    def _encloses(self, data: mujoco.MjData, carried: int) -> np.ndarray:
+        """Per role: the carried object encloses that role's object (its footprint within the carried
+        object's, the carried object's top above its top, and the carried object's rim more than
+        ENCLOSE_DEPTH, or half its height, below its top): a cover lowered over it."""
         obj = self._objects[carried]
         assert obj is not None
         lo, hi = obj.box(self.model, data)
-        covered = np.zeros(5, dtype=bool)
+        encloses = np.zeros(4, dtype=bool)
         for role in (1, 2):
             other = self._objects[role]
-            if other is None or role == carried:
+            if other is None or role == carried or not other.geoms:
                 continue
-            centre = data.xpos[other.body]
-            inside = bool((lo[:2] <= centre[:2]).all() and (centre[:2] <= hi[:2]).all())
-            covered[role] = inside and other.top_z(data) <= float(hi[2])
-        return covered[self.ray_owner]
+            olo, ohi = other.box(self.model, data)
+            within = bool((lo[:2] <= olo[:2]).all() and (ohi[:2] <= hi[:2]).all())
+            depth = min(ENCLOSE_DEPTH, float(ohi[2] - olo[2]) / 2)
+            encloses[role] = within and hi[2] > ohi[2] and lo[2] < ohi[2] - depth
+        return encloses
+
+    def _seen_around(self, data: mujoco.MjData, role: int, points: np.ndarray, exclude: int) -> bool:
+        """Whether one of the views from AROUND sees the fraction of the role's sample points (world,
+        ``points``), rays cast past the body ``exclude`` (-1: none). The answer of the last check is kept
+        while nothing the rays can meet has moved (a covered object at rest costs no rays)."""
+        key = np.concatenate((data.xpos[self._ray_bodies].ravel(), data.xquat[self._ray_bodies].ravel()))
+        last = self._around.get(role)
+        if last is not None and last[1] == exclude and np.abs(last[0] - key).max() < STILL:
+            return last[2]
+        views = data.xpos[self._body[role]] + AROUND_DISTANCE * AROUND
+        rays = points[None, :, :] - views[:, None, :]
+        length = np.sqrt((rays * rays).sum(2))
+        unit = rays / length[:, :, None]
+        geom, dist, n = self._view_geom, self._view_dist, len(points)
+        cutoff = float(length.max() + 1.0)
+        seen = False
+        # The zenith first, alone: it sees past whatever merely stands beside the object, the usual case.
+        for first, last_view in ((0, 1), (1, len(views))):
+            for v in range(first, last_view):
+                mujoco.mj_multiRay(
+                    self.model, data, views[v], unit[v].ravel(), RAY_GROUPS, 1, exclude, geom[v], dist[v],
+                    None, n, cutoff,
+                )  # fmt: skip
+            g, d = geom[first:last_view, :n], dist[first:last_view, :n]
+            blocked = (g >= 0) & (self._visual_role[g] != role) & (d < length[first:last_view] - 1e-6)
+            if (n - blocked.sum(1) >= VISIBLE_FRACTION * n).any():
+                seen = True
+                break
+        self._around[role] = (key, exclude, seen)
+        return seen
 
     def _cast_past(
         self,
@@ -239,4 +347,14 @@ class Visibility:
         self._ray_geom[idx], self._ray_dist[idx] = geom, dist
 
 
-__all__ = ("RAY_GROUPS", "SAMPLE_SCALE", "VISIBLE_FRACTION", "Visibility")
+__all__ = (
+    "AROUND",
+    "AROUND_DISTANCE",
+    "AROUND_ELEVATIONS",
+    "ENCLOSE_DEPTH",
+    "RAY_GROUPS",
+    "SAMPLE_SCALE",
+    "STILL",
+    "VISIBLE_FRACTION",
+    "Visibility",
+)
