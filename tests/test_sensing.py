@@ -204,7 +204,9 @@ def test_an_object_outside_the_camera_view_is_absent() -> None:
         "fovy": 40,
     }  # looks sideways, above the table
     built, _ = _free_scene({"obj1": _box("block", 0.5, 0.0)}, camera=camera)
-    assert Sensing(built).sense()[R5] is A
+    sensing = Sensing(built)
+    assert sensing.sense()[R5] is A, "what the camera does not look at is not known to be there"
+    assert sensing.visibility.looked_around == 0, "nor looked at from around"
     built, _ = _free_scene({"obj1": _box("block", 0.5, 0.0)})
     assert Sensing(built).sense()[R5] is T
 
