@@ -107,7 +107,8 @@ def scenes() -> list[tuple[Path, Path]]:
 
 
 def scene_label(action: Path, scene: Path) -> str:
-    return action.stem if scene.parent.name == "scenes" else f"{action.stem}:{scene.stem}"
+    """The action's name for its default scene; an extra scene's file stem (it begins with the action's)."""
+    return action.stem if scene.parent.name == "scenes" else scene.stem
 
 
 def middle(scene: Scene) -> np.ndarray:

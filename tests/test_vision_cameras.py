@@ -236,7 +236,9 @@ def test_every_task_reads_absent_only_what_a_cover_hides(
 def test_the_extra_scenes_serve_shipped_actions() -> None:
     assert camera_sphere.EXTRA_SCENES, "tests/data/vision/ holds scenes"
     for scene in camera_sphere.EXTRA_SCENES:
-        assert (SCENES.parent / f"{load_scene_file(scene).action}.yaml").is_file()
+        action = load_scene_file(scene).action
+        assert (SCENES.parent / f"{action}.yaml").is_file()
+        assert scene.stem.startswith(f"{action}_"), "named after its action, as the sweep's table labels it"
 
 
 def test_the_guide_says_what_the_code_does() -> None:

@@ -6,9 +6,10 @@ action's trace judges them (:meth:`secrun.sim.sensing.Sensing.vision_touching`, 
 a task's trace and its steps agree where both speak. Every other pair is judged the same way from the task
 world's contact sensors (one per pair of objects, :mod:`secrun.sim.task_scene`): in contact, or closer than
 the step's ``contact_margin`` with no third object filling the gap; content touches its container and the
-hand while the TCP is inside it. An object no step binds now is hidden when the camera's rays find fewer
-than half of its sample points (:class:`secrun.sim.visibility.Visibility`, checked every
-:data:`RAY_PERIOD` reads and at once when a pair changes); the hand and the table are never hidden.
+hand while the TCP is inside it. An object no step binds now is absent as for a step's own
+(:class:`secrun.sim.visibility.Visibility`: covered, or out of the camera's view; what the hand carries
+hides it only by enclosing it), checked every :data:`RAY_PERIOD` reads and at once when a pair changes;
+the hand and the table are never absent.
 """
 
 from __future__ import annotations
@@ -90,7 +91,7 @@ class TaskSceneReader:
         self._role_pairs = np.array([k for k, p in enumerate(self.pairs) if p in rows], dtype=np.int64)
         self._role_rows = np.array([rows[p] for p in self.pairs if p in rows], dtype=np.int64)
         # The others the camera may miss, two per ray check, with what the hand carries in the tool slot so
-        # that it blocks a ray only where it covers the object looked at.
+        # that it blocks a ray only where it encloses the object looked at.
         # A held tool takes the slot: the robot's own, it hides nothing (a knife over the carrot).
         carried = step.built.held_tool() or step.built.objects.get(Role.OBJ1)
         free = [

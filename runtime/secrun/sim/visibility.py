@@ -55,8 +55,8 @@ SAMPLE_SCALE = 0.7
 #: from: enough low views to see past the side of whatever stands in front, and the zenith, which sees
 #: past what stands beside it.
 AROUND_ELEVATIONS = ((90.0, 1), (45.0, 8), (15.0, 8))
-#: How far from an object's centre the views from AROUND stand [m]: farther than any neighbour it has on
-#: the table, nearer than the robot's reach, so that they look past the scene's objects, not the room.
+#: How far from an object's centre the views from AROUND stand [m]: outside whatever stands on the table
+#: around it, and far enough that their rays to the nine points run nearly parallel, as a camera's do.
 AROUND_DISTANCE = 1.0
 #: How far below the top of an object a carried object's rim must reach to enclose it [m] (at most half
 #: the object's height): a cup set down on a bucket of its own width presses a fraction of a millimetre
