@@ -21,6 +21,7 @@ import pinocchio as pin
 
 from secrun.exceptions import RobotModelError
 from secrun.paths import ROBOTS
+from secrun.spec.layout import TABLE_TOP_Z as TABLE_TOP_Z  # the plane objects stand on, re-exported
 
 #: The robot's model folder.
 ROBOT_DIR: Path = ROBOTS / "kuka_lwr4"
@@ -28,8 +29,6 @@ ROBOT_DIR: Path = ROBOTS / "kuka_lwr4"
 MODEL_XML: Path = ROBOT_DIR / "lwr4.xml"
 #: The robot on its table, with floor, light and ``scene_camera``.
 SCENE_XML: Path = ROBOT_DIR / "scene.xml"
-#: Height of the table top in the world frame [m]; the robot's base plate stands on it.
-TABLE_TOP_Z: float = 0.0
 #: Where objects may stand on the table, relative to the base [m]: x range, y range, maximum height.
 #: x starts at 0.40 because a top grasp nearer the base folds the elbow (joint_a3, 120 deg) past its limit:
 #: the wrist must stay 0.395 m from the shoulder. Above the far corners the stretched arm (0.79 m) ends the

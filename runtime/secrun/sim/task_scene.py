@@ -36,13 +36,13 @@ from secrun.sim.contact_sensors import PADS, add_contact_sensors, contact_pairs,
 from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
-from secrun.sim.layout import Placement, cover_misfit, rest_height, scaled
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import HOME_KEY, TABLE_TOP_Z, Robot, scene_spec
 from secrun.sim.scene import BuiltScene, grasp_held_tool, squeeze_held_tool
 from secrun.sim.scene_checks import check_held_fits, check_reach
 from secrun.spec import Action, Role
-from secrun.spec.scene import ObjectShape, ObjectSpec, Variation
+from secrun.spec.layout import Placement, draw_task, scaled, task_rest_heights
+from secrun.spec.scene import ObjectShape, ObjectSpec
 from secrun.spec.task import HAND, Task
 from secrun.spec.task_scenes import step_scene, world_scene
 
@@ -87,7 +87,7 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
     """
     names = task.names()
     specs = {name: task.object_spec(name) for name in names}
-    placements = _draw(task, specs, rng)
+    placements = draw_task(task, specs, rng)
     sizes = {name: scaled(s, placements.get(name)) for name, s in specs.items()}
     spec = scene_spec()
     _check_names(task, spec)
@@ -97,7 +97,7 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
         check_held_fits(scene, {Role.TOOL: specs[held]}, {Role.TOOL: sizes[held]})
     place_robot(spec, scene)
     table = prepare_table(spec)
-    rests = _rest_heights(task, specs, sizes, placements)
+    rests = task_rest_heights(task, specs, sizes, placements)
     try:
         for name, obj in specs.items():
             if name in placements:
@@ -256,58 +256,6 @@ def _key(world: TaskWorld, a: str, b: str) -> tuple[str, str] | None:
         if key in world.contact_sensors:
             return key
     return None
-
-
-def _draw(task: Task, specs: dict[str, ObjectSpec], rng: np.random.Generator | None) -> dict[str, Placement]:
-    """Each placed object's pose and scale, in file order (nominal without ``rng``)."""
-    out: dict[str, Placement] = {}
-    for name, entry in task.scene.objects.items():
-        if entry.pose is None:
-            continue
-        variation = task.scene.randomize.get(name) or Variation()
-        offsets = [
-            float(rng.uniform(*bounds)) if rng is not None and bounds is not None else default
-            for bounds, default in (
-                (variation.x, 0.0),
-                (variation.y, 0.0),
-                (variation.yaw, 0.0),
-                (variation.size, 1.0),
-            )
-        ]
-        dx, dy, dyaw, scale = offsets
-        out[name] = Placement(
-            entry.pose.pos[0] + dx, entry.pose.pos[1] + dy, np.radians(entry.pose.yaw + dyaw), scale
-        )
-    for name, entry in task.scene.objects.items():
-        below = entry.pose.rests_on if entry.pose is not None else None
-        if below is not None:  # offsets from the object below
-            under, own = out[below], out[name]
-            out[name] = Placement(under.x + own.x, under.y + own.y, own.yaw, own.scale)
-    return out
-
-
-def _rest_heights(
-    task: Task,
-    specs: dict[str, ObjectSpec],
-    sizes: dict[str, tuple[float, ...]],
-    placements: dict[str, Placement],
-) -> dict[str, float]:
-    """World z of each placed object's bottom (:func:`secrun.sim.layout.rest_height`), by name.
-
-    Raises:
-        SpecError: ``cover-too-small``, located at the cover's size in the task file.
-    """
-    out: dict[str, float] = {}
-    for name in placements:
-        below = task.scene.objects[name].pose.rests_on
-        under = (specs[below], sizes[below], placements[below]) if below is not None else None
-        misfit = cover_misfit(specs[name], sizes[name], under)
-        if misfit:
-            raise task.error(
-                ("scene", "objects", name, "size"), "cover-too-small", f"objects.{name}: {misfit}"
-            )
-        out[name] = rest_height(specs[name], sizes[name], placements[name], under)
-    return out
 
 
 def _check_names(task: Task, spec: mujoco.MjSpec) -> None:
