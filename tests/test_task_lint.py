@@ -48,6 +48,7 @@ TASK_CODES = {
     "tool-not-held",
     "second-held-tool",
     "too-wide",
+    "inside-solid",
 }
 
 

@@ -67,7 +67,7 @@ def test_one_world_persists_through_the_steps() -> None:
 
 
 def test_a_failing_step_names_itself_and_ends_the_task() -> None:
-    # The chain follows on (lint knows no geometry), but the goal is where the bucket stands.
+    # The chain follows on and no position lies in a solid, but the goal is not on the step's place.
     result = run_task(load_task_file(ONTO_THE_BUCKET))
     assert lint_file(ONTO_THE_BUCKET) == []
     assert not result.success and len(result.steps) == 1  # put_on never ran

@@ -4,7 +4,8 @@ Every needed role is bound, with the capabilities the action asks for, and the s
 action's moves need (:func:`secrun.spec.binding.check_binding`, which ``secrun lint`` runs too); no object
 takes a name the robot scene, the builder or another object uses; a held tool fits between the open pads;
 MuJoCo's own refusals are blamed on the object at fault; every object and the goal lie within the arm's
-reach. Each is a located error naming the scene file's key.
+reach; no position of the action puts the hand, a held tool's tip or what the hand carries inside a solid
+where this variant's objects stand. Each is a located error naming the scene file's key.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from secrun.sim.layout import half_extents
 from secrun.sim.robot import BASE_BODY, GRIPPER_MAX_OPENING, WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
 from secrun.spec import Action, Role
 from secrun.spec.binding import check_binding
+from secrun.spec.inside_solid import findings, locate, owner_role, scene_stage
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
 from secrun.spec.source import KeyPath, dotted
 
@@ -222,4 +224,42 @@ def check_reach(built: BuiltScene, randomised: bool, roles: Collection[Role] | N
             raise scene.error(where, "out-of-reach", f"{what}: the hand cannot reach above it: {why}")
 
 
-__all__ = ("check_held_fits", "check_names", "check_reach", "check_roles", "mujoco_rejects")
+def check_solid_positions(built: BuiltScene, randomised: bool) -> None:
+    """No position of the scene's action lies inside a solid where the built variant's objects stand.
+
+    The scene file's own layout is checked before anything is built, located at the position in the action
+    file (:func:`secrun.spec.load_scene_for`); this is the check of what only the build knows: a randomised
+    variant (blamed on the ``randomize`` range of the object it would be inside, or of the position's
+    anchor), or a scene whose file was not checked against the action (at the object).
+
+    Raises:
+        SpecError: ``inside-solid``, located in the scene file.
+    """
+    scene, action = built.scene, built.action
+    if action is None:
+        return
+    stage = scene_stage(scene, built.placements, built.goal)
+    found = findings(action, stage)
+    if not found:
+        return
+    finding = found[0]
+    blame: tuple | None = None
+    if randomised:
+        roles = [
+            owner_role(finding, stage),
+            *(r for r, n in stage.bound.items() if n == finding.reach.anchor),
+        ]
+        varied = [r for r in roles if scene.randomize.of(r.value) is not None]
+        blame = ("randomize", varied[0].value) if varied else ("randomize",)
+    where = "in this randomised variant of the scene" if randomised else "in this scene"
+    raise locate(finding, scene, stage, where, None, blame)
+
+
+__all__ = (
+    "check_held_fits",
+    "check_names",
+    "check_reach",
+    "check_roles",
+    "check_solid_positions",
+    "mujoco_rejects",
+)

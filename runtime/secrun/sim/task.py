@@ -21,6 +21,7 @@ from secrun.sim.controller import Controller
 from secrun.sim.task_scene import TaskWorld, build_task_world, settle_task_world, step_view
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Action, load_action
+from secrun.spec.inside_solid import task_problems
 from secrun.spec.task import Task, load_task_file
 from secrun.spec.task_lint import action_path
 
@@ -106,12 +107,17 @@ def prepare_task_world(
     nominal one) and settled, and what the file fixes checked: every step's goal in reach, and every object
     where the scene puts it, at the first step that binds it. Where an object an earlier step bound is now
     is the run's doing: a move toward one taken out of reach fails that step (a primitive failure naming the
-    target), exit 1.
+    target), exit 1. No step's position lies inside a solid where this variant's objects stand, or where
+    the steps before it leave them, as far as that is known without physics (``inside-solid``).
 
     Raises:
-        SpecError: located in the task file (the world cannot be built or come to rest; out of reach).
+        SpecError: located in the task file (the world cannot be built or come to rest; out of reach; a
+            position inside a solid).
     """
     world = build_task_world(task, rng)
+    inside = task_problems(task, actions, world.placements)
+    if inside:
+        raise inside[0]
     controller = settle_task_world(world)
     bound_before: set[str] = set()
     for index, (step, action) in enumerate(zip(task.steps, actions, strict=True)):

@@ -3,8 +3,11 @@
 The action is the one the scene names, found beside the scene's folder (``scenes/../<action>.yaml``, the
 layout of an action library), else in the project's own library (``actions/``, where a run looks for a
 scene's action by default): when it is found, :func:`secrun.spec.binding.check_binding` says whether the
-scene binds what the action needs. What only the built scene shows (reach, names MuJoCo already uses, the
-first column once it has settled) is checked when it is built (:mod:`secrun.sim.scene_checks`).
+scene binds what the action needs, and once it does, :mod:`secrun.spec.inside_solid` whether a position of
+the action would put the hand, a held tool's tip or what the hand carries inside a solid of this scene
+(located at the position in the action file). What only the built scene shows (reach, names MuJoCo
+already uses, the first column once it has settled) is checked when it is built
+(:mod:`secrun.sim.scene_checks`).
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ from secrun.exceptions import SecrunError, SpecError, raise_all
 from secrun.paths import ACTIONS
 from secrun.spec.action import Action
 from secrun.spec.binding import check_binding
+from secrun.spec.inside_solid import scene_problems
 from secrun.spec.internal import internal_errors_located
 from secrun.spec.scene import Scene
 from secrun.spec.scene_checks import check_scene
@@ -29,13 +33,15 @@ def lint_scene(doc: Document) -> list[SpecError]:
     if isinstance(result, list):
         return result
     scene = _from_file(result, doc)
-    problems = check_scene(scene) + _binding_to_its_action(scene, doc)
+    problems = check_scene(scene)
+    problems += _against_its_action(scene, doc, solids=not problems)
     located = [p for p in problems if isinstance(p, SpecError)]
     return sorted(located, key=lambda e: (e.line, e.col, e.code))
 
 
 def load_scene_for(path: str | Path, action: Action, action_doc: Document | None = None) -> Scene:
-    """Load a scene file that must serve ``action``, checking all that needs no physics.
+    """Load a scene file that must serve ``action``, checking all that needs no physics (positions inside
+    a solid included, located in ``action_doc`` when it is given).
 
     Args:
         path: the scene file.
@@ -49,7 +55,8 @@ def load_scene_for(path: str | Path, action: Action, action_doc: Document | None
     with internal_errors_located(path):
         doc = load_file(path)
         scene = _from_file(validate(doc, Scene), doc)
-        raise_all(check_scene(scene) + check_binding(scene, action, action_doc))
+        problems = check_scene(scene) + check_binding(scene, action, action_doc)
+        raise_all(problems or scene_problems(scene, action, action_doc))
     return scene
 
 
@@ -58,9 +65,10 @@ def _from_file(scene: Scene, doc: Document) -> Scene:
     return scene
 
 
-def _binding_to_its_action(scene: Scene, doc: Document) -> list[SecrunError]:
-    """The binding checks against the scene's action; ``unknown-action`` when the scene lies in an action
-    library that does not have it (nor does the project's); nothing to check against otherwise.
+def _against_its_action(scene: Scene, doc: Document, solids: bool) -> list[SecrunError]:
+    """The binding checks against the scene's action, then (when it binds, and ``solids``: the scene's own
+    checks passed) the positions that would lie inside a solid; ``unknown-action`` when the scene lies in an
+    action library that does not have it (nor does the project's); nothing to check against otherwise.
 
     An action file that does not load is left to its own lint: its problems are not the scene's.
     """
@@ -85,7 +93,8 @@ def _binding_to_its_action(scene: Scene, doc: Document) -> list[SecrunError]:
     action = problems_or_model(action_doc, Action)
     if isinstance(action, list):
         return []
-    return check_binding(scene, action, action_doc)
+    binding = check_binding(scene, action, action_doc)
+    return binding if binding or not solids else scene_problems(scene, action, action_doc)
 
 
 __all__ = ("lint_scene", "load_scene_for")

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from secrun.spec.action import Action, state_index
 from secrun.spec.positions import BUILTIN_POSITIONS, Anchor, Position
-from secrun.spec.primitives import Move, primitive_of
+from secrun.spec.primitives import Move, Primitive, primitive_of
 from secrun.spec.source import KeyPath, dotted
 from secrun.spec.vocabulary import Role
 
@@ -53,21 +53,31 @@ class MoveTarget:
         return dotted(self.path)
 
 
-def move_targets(action: Action) -> Iterator[MoveTarget]:
-    """Every move of every state, in state order, with its position."""
+def outputs(action: Action) -> Iterator[tuple[int, KeyPath, Primitive, MoveTarget | None]]:
+    """Every primitive of every state, in the order they run: its state, key path, and for a move where
+    it goes."""
     for key in sorted(action.states, key=lambda k: (state_index(k) or 0, k)):
         index = state_index(key)
         if index is None:
             continue
         for i, item in enumerate(action.states[key]):
             primitive = primitive_of(item)
+            path: KeyPath = ("states", key, i)
             if not isinstance(primitive, Move):
+                yield index, path, primitive, None
                 continue
             to = primitive.to
             if isinstance(to, Position):
-                yield MoveTarget(index, ("states", key, i), primitive, None, to)
+                yield index, path, primitive, MoveTarget(index, path, primitive, None, to)
             else:
-                yield MoveTarget(index, ("states", key, i), primitive, to, action.positions.get(to))
+                yield index, path, primitive, MoveTarget(index, path, primitive, to, action.positions.get(to))
+
+
+def move_targets(action: Action) -> Iterator[MoveTarget]:
+    """Every move of every state, in state order, with its position."""
+    for _, _, _, target in outputs(action):
+        if target is not None:
+            yield target
 
 
 def anchors(position: Position) -> tuple[Anchor, ...]:
@@ -80,4 +90,4 @@ def anchor_role(anchor: Anchor) -> Role | None:
     return None if anchor is Anchor.GOAL else Role(anchor.value)
 
 
-__all__ = ("MoveTarget", "anchor_role", "anchors", "move_targets")
+__all__ = ("MoveTarget", "anchor_role", "anchors", "move_targets", "outputs")

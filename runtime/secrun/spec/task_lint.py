@@ -28,6 +28,7 @@ from secrun.exceptions import SecrunError, SpecError, raise_all
 from secrun.paths import ACTIONS
 from secrun.spec.action import Action
 from secrun.spec.binding import check_binding
+from secrun.spec.inside_solid import task_problems
 from secrun.spec.internal import internal_errors_located
 from secrun.spec.library import file_kind
 from secrun.spec.loading import check_action_file
@@ -143,7 +144,8 @@ def step_actions(task: Task, task_path: str | Path) -> tuple[list[Action], list[
 
 
 def check_steps(task: Task, actions: list[Action]) -> list[SecrunError]:
-    """Each step's binding, then whether its first column holds where the previous steps leave the scene."""
+    """Each step's binding, then whether its first column holds where the previous steps leave the scene,
+    and whether a position of it would lie inside a solid where they leave the objects."""
     problems: list[SecrunError] = []
     for i, action in enumerate(actions):
         bind = _check_bind(task, i, action)
@@ -155,7 +157,7 @@ def check_steps(task: Task, actions: list[Action]) -> list[SecrunError]:
     for i, (step, action) in enumerate(zip(task.steps, actions, strict=True)):
         problems += _check_first_column(task, i, action, known)
         leave(known, step.roles(), action, f"steps[{i}] ({action.name})")
-    return problems
+    return problems + task_problems(task, actions)
 
 
 def _check_bind(task: Task, i: int, action: Action) -> list[SecrunError]:
