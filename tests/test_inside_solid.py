@@ -12,6 +12,7 @@ primitives send them.
 from __future__ import annotations
 
 import re
+import shutil
 from pathlib import Path
 
 import mujoco
@@ -43,8 +44,8 @@ DATA = Path(__file__).parent / "data" / "inside_solid"
 CASES = sorted(DATA.glob("*/scenes/*.yaml"))
 SCENE_FILES = sorted(SCENES.glob("*.yaml"))
 TASK_FILES = sorted(TASKS.glob("*.yaml"))
-#: Variants checked (geometry only: no physics) per shipped scene and task.
-SEEDS = range(100)
+#: Variants checked (geometry only: no physics) per shipped scene and task: every seed a test runs.
+SEEDS = range(120)
 _EXPECT = re.compile(r"^# expect: inside-solid (?P<file>\S+):(?P<line>\d+):(?P<col>\d+) (?P<fragment>.+)$")
 
 
@@ -154,7 +155,7 @@ def test_cut_and_chop_press_the_cuttable_by_force_not_by_a_position() -> None:
     cut = validate(load_text(text, "cut.yaml"), Action)
     stage = scene_stage(scene, draw(scene, None), draw_goal(scene, None))
     (found,) = findings(cut, stage)
-    assert (found.body, found.depth.piece.owner) == ("the knife's tip", "cucumber")
+    assert (found.body.label, found.depth.piece.owner) == ("the knife's tip", "cucumber")
 
 
 # --- the geometry ---------------------------------------------------------------------------------------
@@ -250,16 +251,7 @@ def _runtime_targets(path: Path, monkeypatch: pytest.MonkeyPatch) -> list[tuple[
     return seen
 
 
-#: The actions whose runs compare the walk with the primitives in the default suite (a held tool in
-#: content; a carry, a put-down and a position relative to where it was put); the rest are slow.
-COMPARED = ("stir", "pick_place")
-
-
-@pytest.mark.parametrize(
-    "path",
-    [p if p.stem in COMPARED else pytest.param(p, marks=pytest.mark.slow) for p in SCENE_FILES],
-    ids=[p.stem for p in SCENE_FILES],
-)
+@pytest.mark.parametrize("path", SCENE_FILES, ids=[p.stem for p in SCENE_FILES])
 def test_the_walk_foresees_where_each_move_sends_the_working_point(
     path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -270,10 +262,33 @@ def test_the_walk_foresees_where_each_move_sends_the_working_point(
     for reach in foreseen:
         what = reach.target.name or (reach.target.position.describe() if reach.target.position else "")
         at = next(i for i in range(at, len(ran)) if ran[i][0] == what)
-        # Within a centimetre: the run's objects have settled, and a grasp holds where the pads closed.
-        assert np.linalg.norm(ran[at][1] - reach.working) < 0.01, (
-            reach.target.where,
-            ran[at][1],
-            reach.working,
-        )
+        # Within a centimetre: the run's objects have settled, and a grasp holds where the pads closed;
+        # where a pushed object stands only its height is foreseen.
+        miss = ran[at][1] - reach.working
+        assert np.linalg.norm(miss if reach.known else miss[2:]) < 0.01, (reach.target.where, ran[at][1])
         at += 1
+
+
+def test_the_guides_example_is_what_lint_says() -> None:
+    guide = (ACTIONS / "README.md").read_text()
+    section = guide.split("**Positions inside a solid are refused.**", 1)[1]
+    example = " ".join(section.split("```\n", 2)[1].split())
+    (finding,) = lint_file(DATA / "shallow_soup" / "scenes" / "stir.yaml")
+    head, said = str(finding).split(" in the scene ", 1)
+    assert example.startswith(head.replace(str(ACTIONS) + "/", "") + " in the scene scenes/shallow.yaml, ")
+    assert example.endswith(said.split(", ", 1)[1]), (example, said)
+
+
+def test_a_push_of_a_low_box_presses_the_pads_on_the_table_and_is_allowed(tmp_path: Path) -> None:
+    """The pads may be pressed down on what is under them (the guide's 2 cm box): lint lets it run, and the
+    run succeeds, its pads' ends 1 cm below the table top."""
+    (tmp_path / "scenes").mkdir()
+    shutil.copy(ACTIONS / "push.yaml", tmp_path)
+    text = (SCENES / "push.yaml").read_text().replace("size: [0.05, 0.05, 0.05]", "size: [0.02, 0.02, 0.02]")
+    (tmp_path / "scenes" / "push.yaml").write_text(text)
+    assert lint_file(tmp_path / "scenes" / "push.yaml") == []
+    scene = load_scene_file(tmp_path / "scenes" / "push.yaml")
+    stage = scene_stage(scene, draw(scene, None), draw_goal(scene, None))
+    pads = [b for r in walk(scene_action(scene), stage) for b in r.bodies if b.label == "the pads"]
+    assert min(b.points[:, 2].min() for b in pads) == pytest.approx(-0.01)
+    assert run_in_scene(scene_action(scene), scene).outcome.success

@@ -34,12 +34,12 @@ from secrun.spec.layout import (
     task_rest_heights,
 )
 from secrun.spec.scene import ObjectShape, ObjectSpec, Scene
-from secrun.spec.solids import Depth, Piece, depth_in
+from secrun.spec.solids import Depth, Piece, deepest
 from secrun.spec.source import Document, KeyPath, load_file
 from secrun.spec.targets import MoveTarget
 from secrun.spec.task import Task
 from secrun.spec.vocabulary import Role
-from secrun.spec.working_points import PADS, Reach, Stage, Standing, walk
+from secrun.spec.working_points import PADS, Body, Reach, Stage, Standing, walk
 
 CODE = "inside-solid"
 
@@ -49,12 +49,12 @@ class Finding:
     """A move whose target puts something inside a solid.
 
     Attributes:
-        reach: the move, its position and what the hand brings there. body: what would be inside (its
-        label). depth: how deep, and in what. point: the deepest point, world [m].
+        reach: the move, its position and what the hand brings there. body: what would be inside.
+        depth: how deep, and in what. point: the deepest point, world [m].
     """
 
     reach: Reach
-    body: str
+    body: Body
     depth: Depth
     point: np.ndarray
 
@@ -73,12 +73,11 @@ def findings(action: Action, stage: Stage) -> list[Finding]:
             continue
         for body in reach.bodies:  # the working point first: what the position itself names
             worst: Finding | None = None
-            for point in body.points:
-                depth = depth_in(point, list(body.pieces))
-                if depth is None or body.sideways and depth.up <= depth.side:
+            for point, depth in deepest(body.points, list(body.pieces)):
+                if body.sideways and depth.up <= depth.side:
                     continue  # pressed down on what is under it, which the pads may be
                 if worst is None or depth.depth > worst.depth.depth:
-                    worst = Finding(reach, body.label, depth, point)
+                    worst = Finding(reach, body, depth, point)
             if worst is not None:
                 out[key] = worst
                 break
@@ -242,8 +241,10 @@ def explain(finding: Finding, stage: Stage, where: str, in_task: bool = False) -
     fix = f"raise the position by {_length(depth.up)} or more ({raised})"
     if depth.side < depth.up:
         fix = f"move it {_length(depth.side)} sideways out of {inside}, or {fix}"
-        if finding.body == PADS:
+        if finding.body.label == PADS:
             fix = f"open the hand to a width that keeps the pads off it, {fix}"
+        fit = _misfit(finding, stage)
+        fix = fit if fit is not None else fix
     liquid = _liquid(finding, stage, in_task)
     if liquid:
         fix += f", or {liquid[1]}"
@@ -253,7 +254,27 @@ def explain(finding: Finding, stage: Stage, where: str, in_task: bool = False) -
         head = f"{target.name} ({target.where}, {position.describe()}{offset})"
     else:
         head = f"the position {target.label} of {target.where}" + (f" ({offset[2:]})" if offset else "")
-    return f"{head}: {where}, {finding.body} would be {where_in} (at z {finding.point[2]:.3f} m){note}; {fix}"
+    body = finding.body.label
+    return f"{head}: {where}, {body} would be {where_in} (at z {finding.point[2]:.3f} m){note}; {fix}"
+
+
+def _misfit(finding: Finding, stage: Stage) -> str | None:
+    """What an object carried ``inside`` a container whose wall it would stand in should know: it is wider
+    than the opening (None for any other finding)."""
+    carried, anchor = finding.body.carried, finding.reach.anchor
+    position = finding.target.position
+    piece = finding.depth.piece
+    if carried is None or anchor is None or position is None or position.relation != "inside":
+        return None
+    if (piece.owner, piece.name) != (anchor, "wall"):
+        return None
+    held, box = stage.objects[carried], stage.objects[anchor]
+    wide = " by ".join(_length(2 * float(h)) for h in held.half[:2])
+    opening = " by ".join(_length(2 * (float(h) - box.spec.wall)) for h in box.half[:2])
+    return (
+        f"{_named(carried, stage)} ({wide}) does not fit the opening of {_named(anchor, stage)} ({opening}): "
+        "put in a narrower object, or use a wider box"
+    )
 
 
 def _liquid(finding: Finding, stage: Stage, in_task: bool) -> tuple[str, str] | None:

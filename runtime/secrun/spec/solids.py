@@ -96,6 +96,23 @@ class Piece:
         r2 = x * x + y * y
         return r2 <= self.size[0] ** 2 and (self.form == "cylinder" or r2 >= self.size[1] ** 2)
 
+    def contains_any(self, points: np.ndarray, below_top: float = 0.0) -> np.ndarray:
+        """Which of ``points`` (rows) lie in this piece or on its surface, at least ``below_top`` [m] under
+        its top: :meth:`contains` of many."""
+        d = points - np.asarray(self.centre)
+        if self.form == "below":
+            return d[:, 2] <= -below_top
+        if self.form == "ball":
+            return (d**2).sum(axis=1) <= self.size[0] ** 2
+        within = (d[:, 2] >= -self.size[2]) & (d[:, 2] <= self.size[2] - below_top)
+        if self.form == "box":
+            cos, sin = math.cos(self.yaw), math.sin(self.yaw)
+            u, v = cos * d[:, 0] + sin * d[:, 1], -sin * d[:, 0] + cos * d[:, 1]
+            return within & (np.abs(u) <= self.size[0]) & (np.abs(v) <= self.size[1])
+        r2 = d[:, 0] ** 2 + d[:, 1] ** 2
+        within &= r2 <= self.size[0] ** 2
+        return within if self.form == "cylinder" else within & (r2 >= self.size[1] ** 2)
+
     def covers(self, xy: np.ndarray, margin: float) -> bool:
         """The vertical line through ``xy`` runs through this piece at least ``margin`` [m] inside its
         sides."""
@@ -177,6 +194,22 @@ def depth_in(point: np.ndarray, pieces: list[Piece]) -> Depth | None:
     return Depth(table, top or table, up, np.inf)
 
 
+def deepest(points: np.ndarray, pieces: list[Piece]) -> list[tuple[np.ndarray, Depth]]:
+    """:func:`depth_in` of each of ``points`` (rows) that lies in a piece deeper than :data:`TOLERANCE`,
+    with the point; the others are sorted out at once (a point deeper than that in a piece is lower than
+    its top by more, since the way out straight up would do)."""
+    # A point on a top (set down on a floor, a tool on a top) is in no piece deeper than TOLERANCE.
+    low = np.zeros(len(points), dtype=bool)
+    for piece in pieces:
+        low |= piece.contains_any(points, below_top=TOLERANCE)
+    out = []
+    for point in points[low]:
+        found = depth_in(point, pieces)
+        if found is not None:
+            out.append((point, found))
+    return out
+
+
 def table_piece() -> Piece:
     """The table top: solid everywhere below its surface."""
     return Piece("table", "", "below", (0.0, 0.0, TABLE_TOP_Z))
@@ -226,6 +259,68 @@ def pieces_of(
         (radius - obj.wall, radius - obj.wall, cap / 2),
     )
     return [disc, ring]
+
+
+#: Spacing of the points sampled round a lower face's outline, and over its inside [m]: a 4 mm wall the
+#: outline crosses is met by a point at least 1 mm inside it; an object under the face's inside, by the grid.
+OUTLINE_STEP, INSIDE_STEP = 0.002, 0.002
+
+
+def hull_of(obj: ObjectSpec, size: tuple[float, ...], x: float, y: float, yaw: float, bottom: float) -> Piece:
+    """The solid an object would be if it were not hollow: its bounding box or upright cylinder."""
+    if obj.shape in (ObjectShape.BOX, ObjectShape.OPEN_BOX):
+        hx, hy, hz = (v / 2 for v in size)
+        return Piece(obj.name, "", "box", (x, y, bottom + hz), (hx, hy, hz), yaw)
+    radius = size[0] / 2
+    height = size[0] if obj.shape is ObjectShape.SPHERE else size[1]
+    return Piece(obj.name, "", "cylinder", (x, y, bottom + height / 2), (radius, radius, height / 2))
+
+
+def underside_points(
+    obj: ObjectSpec, size: tuple[float, ...], x: float, y: float, yaw: float, bottom: float
+) -> np.ndarray:
+    """World points on the faces of an object that look down [m], one row each, the object standing with
+    its underside's centre at ``(x, y, bottom)``: its lower face (outline and inside; a ball touches at one
+    point, a cover stands on its rim) and a cover's ceiling, the underside of its top."""
+    if obj.shape is ObjectShape.SPHERE:
+        return np.array([[x, y, bottom]])
+    if obj.shape in (ObjectShape.BOX, ObjectShape.OPEN_BOX):
+        hx, hy = size[0] / 2, size[1] / 2
+        nx, ny = (max(2, math.ceil(2 * h / OUTLINE_STEP) + 1) for h in (hx, hy))
+        xs, ys = np.linspace(-hx, hx, nx), np.linspace(-hy, hy, ny)
+        outline = np.vstack(
+            [np.column_stack((xs, np.full(nx, s * hy))) for s in (-1, 1)]
+            + [np.column_stack((np.full(ny, s * hx), ys)) for s in (-1, 1)]
+        )
+        gx = np.linspace(-hx, hx, max(2, math.ceil(2 * hx / INSIDE_STEP) + 1))
+        gy = np.linspace(-hy, hy, max(2, math.ceil(2 * hy / INSIDE_STEP) + 1))
+        local = np.vstack((outline, np.array(np.meshgrid(gx, gy)).reshape(2, -1).T))
+        cos, sin = math.cos(yaw), math.sin(yaw)
+        xy = local @ np.array([[cos, sin], [-sin, cos]]) + [x, y]
+        return np.column_stack((xy, np.full(len(xy), bottom)))
+    radius = size[0] / 2
+    if obj.shape is ObjectShape.COVER:
+        rim = _disc(x, y, bottom, radius, radius - obj.wall)
+        return np.vstack((rim, _disc(x, y, bottom + size[1] - obj.wall, radius - obj.wall, 0.0)))
+    return _disc(x, y, bottom, radius, 0.0)
+
+
+def _disc(x: float, y: float, z: float, outer: float, inner: float) -> np.ndarray:
+    """Points on a horizontal ring from ``inner`` to ``outer`` radius [m] (a disc for ``inner`` 0): its
+    outer circle closely, its inside on rings :data:`INSIDE_STEP` apart, the centre of a disc."""
+    rings = [(outer, OUTLINE_STEP)]
+    steps = max(1, math.ceil((outer - inner) / INSIDE_STEP))
+    rings += [(outer - (outer - inner) * k / steps, INSIDE_STEP) for k in range(1, steps + 1)]
+    points = [[x, y, z]] if inner == 0.0 else []
+    for radius, step in rings:
+        if radius <= 0.0:
+            continue
+        n = max(8, math.ceil(2 * math.pi * radius / step))
+        angle = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
+        points += np.column_stack(
+            (x + radius * np.cos(angle), y + radius * np.sin(angle), np.full(n, z))
+        ).tolist()
+    return np.array(points)
 
 
 _UP = np.array([0.0, 0.0, 1.0])
@@ -285,4 +380,17 @@ def _subtract(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> lis
     return out
 
 
-__all__ = ("TOLERANCE", "WALL_SEGMENTS", "Depth", "Piece", "depth_in", "pieces_of", "table_piece")
+__all__ = (
+    "INSIDE_STEP",
+    "OUTLINE_STEP",
+    "TOLERANCE",
+    "WALL_SEGMENTS",
+    "Depth",
+    "Piece",
+    "deepest",
+    "depth_in",
+    "hull_of",
+    "pieces_of",
+    "table_piece",
+    "underside_points",
+)

@@ -32,11 +32,10 @@ from secrun.spec.hand import (
     pad_points,
     stroke,
 )
-from secrun.spec.layout import Placement, footprint
 from secrun.spec.positions import Anchor, Position
 from secrun.spec.primitives import Close, Exert, Grasp, Move, Open, Ungrasp
-from secrun.spec.scene import OPEN_SHAPES, ObjectShape
-from secrun.spec.solids import Piece, pieces_of, table_piece
+from secrun.spec.scene import OPEN_SHAPES
+from secrun.spec.solids import Piece, hull_of, pieces_of, table_piece, underside_points
 from secrun.spec.stage import (
     BOXES,
     Stage,
@@ -66,6 +65,7 @@ class Body:
         label: in words (``the spoon's tip``, ``the TCP``, ``the pads``, ``the cup it carries``).
         points: world points on its lower faces [m], one row each.
         pieces: the solids it can meet there (not itself, not what the hand holds).
+        carried: the name of the object it is the underside of, when the hand carries it.
         sideways: only going in sideways is judged (into a wall, an object's side): the pads, which may
             be pressed down on what is under them (the arm's joint impedance yields, and the hand rests and
             slides on it: a push of a 2 cm box presses the pads 1 cm into the table and succeeds), while
@@ -75,6 +75,7 @@ class Body:
     label: str
     points: np.ndarray
     pieces: tuple[Piece, ...]
+    carried: str | None = None
     sideways: bool = False
 
 
@@ -84,13 +85,14 @@ class Reach:
 
     Attributes:
         target: the move and its position. anchor: the object the position is relative to (its name;
-        None for the goal). working: where the working point goes, world [m] (its x, y arbitrary when only
-        its height is known). bodies: what must lie in no solid there.
+        None for the goal). working: where the working point goes, world [m]. known: its x, y are known
+        (else only its height, and its x, y are arbitrary). bodies: what must lie in no solid there.
     """
 
     target: MoveTarget
     anchor: str | None
     working: np.ndarray
+    known: bool
     bodies: tuple[Body, ...]
 
 
@@ -142,7 +144,8 @@ def _move(target: MoveTarget, stage: Stage) -> Reach | None:
         # Aimed as if it could stand where `toward` is: a push toward an object ends on touching it.
         toward = position.toward
         destination = stage.bound.get(Role(toward.value)) if toward not in (None, Anchor.GOAL) else None
-    return Reach(target, anchor, working, tuple(_bodies(stage, working, known, grasped, destination)))
+    bodies = tuple(_bodies(stage, working, known, grasped, destination))
+    return Reach(target, anchor, working, known, bodies)
 
 
 def _resolve(
@@ -236,37 +239,55 @@ def _behind(
     return np.append(start - reach * u, z), float(np.arctan2(u[1], u[0])), True
 
 
-def _bodies(stage: Stage, working: np.ndarray, known: bool, *besides: str | None) -> Iterator[Body]:
+def _bodies(
+    stage: Stage, working: np.ndarray, known: bool, grasped: str | None, aim: str | None
+) -> Iterator[Body]:
     """What the hand brings to the working point ``working``; with ``known`` False only the table is
-    judged (where the objects around stand is not known); ``besides`` are objects the move goes into on
-    purpose (the one a grasp closes around; a push's destination), not judged."""
+    judged (where the objects around stand is not known). ``grasped`` is the object a grasp's pads close
+    around, ``aim`` an object the move aims into on purpose (a push's destination): neither is judged."""
     hand = stage.hand
     if hand.tool is not None:
         tool = stage.objects[hand.tool]
         yaw = hand.yaw
         points = _underside(tool, working, yaw) if known and yaw is not None else working[None, :]
-        yield Body(f"the {tool.spec.name}'s tip", points, _pieces(stage, known, hand.tool, *besides))
+        yield Body(f"the {tool.spec.name}'s tip", points, _pieces(stage, known, hand.tool, aim))
         return
-    yield Body("the TCP between the pads", working[None, :], _pieces(stage, known, hand.holding, *besides))
-    if hand.holding is not None:
-        held = stage.objects[hand.holding]
-        bottom = working - np.array([0.0, 0.0, hand.grip])
-        yaw = turned(hand)
+    held = stage.objects[hand.holding] if hand.holding is not None else None
+    bottom = working - np.array([0.0, 0.0, hand.grip])
+    yaw = turned(hand)
+    # Within the outline of what the pads close around or hold, the TCP is between them by design (and
+    # what that object covers or contains is its business): the pads and what it carries are judged.
+    around = _hull(held, bottom, yaw) if held is not None else _standing_hull(stage, grasped)
+    if around is None or not around.contains(working):
+        yield Body(
+            "the TCP between the pads", working[None, :], _pieces(stage, known, hand.holding, grasped, aim)
+        )
+    if held is not None:
         points = _underside(held, bottom, yaw) if known and yaw is not None else bottom[None, :]
-        yield Body(f"the {held.spec.name} it carries", points, _pieces(stage, known, hand.holding, *besides))
+        pieces = _pieces(stage, known, hand.holding, aim)
+        yield Body(f"the {held.spec.name} it carries", points, pieces, carried=hand.holding)
     if hand.half_opening is not None and hand.yaw is not None and known:
         pads = pad_points(working, hand.yaw, hand.half_opening)
-        yield Body(PADS, pads, _pieces(stage, True, hand.holding, *besides[1:]), sideways=True)
+        yield Body(PADS, pads, _pieces(stage, True, hand.holding, aim), sideways=True)
 
 
 def _underside(obj: Standing, centre: np.ndarray, yaw: float) -> np.ndarray:
-    """Points on the lower face of ``obj`` with its bottom centre at ``centre`` [m]: its outline and, unless
-    it is open below (a cover) or a ball (which touches at one point), its centre."""
-    if obj.spec.shape is ObjectShape.SPHERE:
-        return centre[None, :]
-    outline = footprint(obj.spec, obj.size, Placement(float(centre[0]), float(centre[1]), yaw, 1.0))
-    points = np.column_stack((outline, np.full(len(outline), centre[2])))
-    return points if obj.spec.shape is ObjectShape.COVER else np.vstack((points, centre))
+    """Points on the faces of ``obj`` that look down, its underside's centre at ``centre`` [m]."""
+    return underside_points(obj.spec, obj.size, float(centre[0]), float(centre[1]), yaw, float(centre[2]))
+
+
+def _hull(obj: Standing, bottom: np.ndarray, yaw: float | None) -> Piece:
+    """The hull of an object whose underside's centre is at ``bottom`` (a round one's yaw does not matter)."""
+    turn = yaw if yaw is not None else 0.0
+    return hull_of(obj.spec, obj.size, float(bottom[0]), float(bottom[1]), turn, float(bottom[2]))
+
+
+def _standing_hull(stage: Stage, name: str | None) -> Piece | None:
+    """The hull of an object where it stands (None: no object, or where it stands is not known)."""
+    obj = stage.objects.get(name) if name is not None else None
+    if obj is None or obj.x is None or obj.y is None or obj.bottom is None:
+        return None
+    return hull_of(obj.spec, obj.size, obj.x, obj.y, obj.yaw or 0.0, obj.bottom)
 
 
 def _pieces(stage: Stage, known: bool, *besides: str | None) -> tuple[Piece, ...]:
