@@ -25,7 +25,7 @@ from secrun.paths import ACTIONS, SCENES, TASKS
 from secrun.sim import bodies
 from secrun.sim.primitives import gripper, move, positions
 from secrun.sim.robot import GRIPPER_MAX_OPENING, Robot, load_scene
-from secrun.sim.run import run_in_scene
+from secrun.sim.run import prepare, run_in_scene
 from secrun.sim.scene import build_scene, scene_action
 from secrun.spec import Role, lint_file, load_action, load_scene_file
 from secrun.spec import hand as spec_hand
@@ -83,13 +83,13 @@ def test_a_run_of_the_scene_is_refused_before_it_starts(
 
 
 @pytest.mark.parametrize("path", CASES, ids=[p.parent.parent.name for p in CASES])
-def test_a_scene_built_without_its_action_file_is_refused_at_the_object(path: Path) -> None:
-    """As ``run_in_scene(action, load_scene_file(...))`` builds it: the action's file is not at hand, so the
-    finding is located at the scene's object (the one the position would be inside, or its anchor)."""
+def test_a_run_without_its_action_file_is_refused_at_the_object(path: Path) -> None:
+    """As ``run_in_scene(action, load_scene_file(...))`` prepares it: the action's file is not at hand, so
+    the finding is located at the scene's object (the one the position would be inside, or its anchor)."""
     action, _, _, fragment = _case(path)
     scene = load_scene_file(path)
     with pytest.raises(SpecError) as caught:
-        build_scene(scene, load_action(action))
+        prepare(load_action(action), scene)
     err = caught.value
     assert err.code == CODE and err.path == str(path) and fragment in err.message, str(err)
     assert scene.source is not None
@@ -114,7 +114,7 @@ def test_a_randomised_variant_inside_a_solid_is_blamed_on_its_range(tmp_path: Pa
     ]
     assert failing and len(failing) < 30, "some variants are too shallow, not all"
     with pytest.raises(SpecError) as caught:
-        build_scene(scene, action, np.random.default_rng(failing[0]))
+        prepare(action, scene, seed=failing[0])
     err = caught.value
     assert scene.source is not None
     assert (err.code, err.line) == (CODE, scene.source.locate(("randomize", "obj2")).line), str(err)
@@ -292,3 +292,14 @@ def test_a_push_of_a_low_box_presses_the_pads_on_the_table_and_is_allowed(tmp_pa
     pads = [b for r in walk(scene_action(scene), stage) for b in r.bodies if b.label == "the pads"]
     assert min(b.points[:, 2].min() for b in pads) == pytest.approx(-0.01)
     assert run_in_scene(scene_action(scene), scene).outcome.success
+
+
+def test_the_liquid_surface_is_where_the_builder_fills_it(tmp_path: Path) -> None:
+    """The walk's content surface is the built content's top, whatever the container's floor is."""
+    text = (SCENES / "stir.yaml").read_text().replace("wall: 0.004", "wall: 0.004\n    floor: 0.008")
+    (tmp_path / "stir_scene.yaml").write_text(text)
+    scene = load_scene_file(tmp_path / "stir_scene.yaml")
+    built = build_scene(scene, scene_action(scene))
+    stage = scene_stage(scene, built.placements, built.goal)
+    soup = built.objects[Role.OBJ1]
+    assert top_of(stage, soup.name) == pytest.approx(soup.top_z(built.data), abs=1e-9)

@@ -16,7 +16,8 @@ from typing import Any
 import numpy as np
 import pytest
 
-from secrun.fsm import FailureKind, Hook
+from secrun.exceptions import SpecError
+from secrun.fsm import Hook
 from secrun.paths import ACTIONS
 from secrun.sim.controller import Controller
 from secrun.sim.run import run_files
@@ -200,9 +201,9 @@ def test_put_in_succeeds_and_a_cube_too_wide_for_the_opening_fails_with_the_righ
     (tmp_path / "scenes").mkdir()
     (tmp_path / "scenes" / "put_in.yaml").write_text(scene)
     shutil.copy(ACTIONS / "put_in.yaml", tmp_path / "put_in.yaml")
-    failure = run_files(tmp_path / "put_in.yaml", retry=0).outcome.failure
-    assert failure is not None and failure.kind is FailureKind.POSTCONDITION and failure.state == "S3"
-    assert [m.row for m in failure.mismatches] == [R4], failure.sentence
+    # Set on the floor it would stand in the walls: refused before the run, naming why.
+    with pytest.raises(SpecError, match=r"inside-solid: .*does not fit the opening of bin \(obj2\)"):
+        run_files(tmp_path / "put_in.yaml", retry=0)
 
 
 # --- moves do not sweep through what stands in the way ------------------------------------------------

@@ -17,6 +17,7 @@ from secrun.fsm import Hook, Listener, ListenerHook, Machine, Outcome, compile_a
 from secrun.paths import default_scene_path
 from secrun.sim.faults import Fault, FaultSpec, build_faults, inject
 from secrun.sim.scene import BuiltScene, build_scene
+from secrun.sim.scene_checks import check_solid_positions
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Action, load_action
 from secrun.spec.scene import Scene, load_scene_file
@@ -59,7 +60,8 @@ class RunResult:
 
 
 def prepare(action: Action, scene: Scene, seed: int | None = None) -> MujocoWorld:
-    """Build the scene for ``action`` (the variant ``seed`` draws, or the nominal one) and settle it.
+    """Build the scene for ``action`` (the variant ``seed`` draws, or the nominal one), check that no
+    position of the action lies inside a solid of it, and settle it.
 
     Raises:
         SpecError: the scene cannot serve the action (located in the scene file).
@@ -67,6 +69,7 @@ def prepare(action: Action, scene: Scene, seed: int | None = None) -> MujocoWorl
     """
     rng = np.random.default_rng(seed) if seed is not None else None
     built: BuiltScene = build_scene(scene, action, rng)
+    check_solid_positions(built, randomised=rng is not None)
     return MujocoWorld(built, seed=0 if seed is None else seed)
 
 

@@ -46,14 +46,7 @@ from secrun.sim.ik import IK
 from secrun.sim.layout import Placement, draw, draw_goal, rest_heights, scaled
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import FINGER_JOINTS, GRIPPER_MAX_OPENING, HOME_KEY, Robot, scene_spec
-from secrun.sim.scene_checks import (
-    check_held_fits,
-    check_names,
-    check_reach,
-    check_roles,
-    check_solid_positions,
-    mujoco_rejects,
-)
+from secrun.sim.scene_checks import check_held_fits, check_names, check_reach, check_roles, mujoco_rejects
 from secrun.spec import Action, Role, load_action
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
 
@@ -114,7 +107,7 @@ def build_scene(
 
     Raises:
         SpecError: a located problem (unbound role, missing capability, an object named like a part of the
-            robot scene, out of reach, too small a cover, a position of the action inside a solid).
+            robot scene, out of reach, too small a cover).
         SceneError: MuJoCo rejects the scene (the message says why).
     """
     if action is not None:
@@ -185,7 +178,6 @@ def build_scene(
     squeeze_held_tool(built)
     mujoco.mj_forward(model, data)
     check_reach(built, randomised=rng is not None)
-    check_solid_positions(built, randomised=rng is not None)
     return built
 
 

@@ -225,12 +225,14 @@ def check_reach(built: BuiltScene, randomised: bool, roles: Collection[Role] | N
 
 
 def check_solid_positions(built: BuiltScene, randomised: bool) -> None:
-    """No position of the scene's action lies inside a solid where the built variant's objects stand.
+    """No position of the scene's action lies inside a solid where the built variant's objects stand: what
+    a run checks before it settles the scene (:func:`secrun.sim.run.prepare`).
 
     The scene file's own layout is checked before anything is built, located at the position in the action
     file (:func:`secrun.spec.load_scene_for`); this is the check of what only the build knows: a randomised
     variant (blamed on the ``randomize`` range of the object it would be inside, or of the position's
-    anchor), or a scene whose file was not checked against the action (at the object).
+    anchor), or a scene whose file was not checked against the action (at the object). A scene built for
+    an action's sensors alone (a test of what they read) is not run, and not held to it.
 
     Raises:
         SpecError: ``inside-solid``, located in the scene file.

@@ -108,6 +108,7 @@ def forget(stage: Stage, name: str | None, slid: bool = False) -> None:
 
 
 def xy_of(stage: Stage, name: str) -> tuple[float, float] | None:
+    """World x, y of the object's centre [m] (content: its container's), None when not known."""
     obj = stage.objects[name]
     if obj.inside is not None:
         return xy_of(stage, obj.inside)
@@ -156,6 +157,7 @@ def goal_height(stage: Stage) -> float:
 
 
 def place_top(stage: Stage) -> float | None:
+    """World z of the place's top [m] (the table's when the place is unbound), None when not known."""
     place = stage.bound.get(Role.PLACE)
     return top_of(stage, place) if place is not None and place in stage.objects else TABLE_TOP_Z
 

@@ -4,9 +4,9 @@ The walk follows an action's outputs state by state, as a run does when every mo
 each move's position as the running primitive will (runtime/secrun/sim/primitives/positions.py) from where
 the objects stand by then: the scene's layout at first, then where the action has put them (a cup carried
 ``onto: goal`` and let go stands on the table at the goal). At each target it names what must not be
-inside a solid there (:class:`Body`): the tip of a held tool (its lower face), or the lower faces of the
-hand's pads and the underside of the object the pads hold. The TCP itself is no body: in a grasp it is
-meant to lie inside the object, between the pads.
+inside a solid there (:class:`Body`): the tip of a held tool (its lower face), or the bare hand's TCP, the
+lower faces of its pads and the underside of the object the pads hold. Within the outline of the object
+the pads close around or hold, the TCP is not judged: it lies there, between the pads, by design.
 
 What only the run can tell is left unjudged, never guessed: where a pushed object ends up (its height is
 still known), a position relative to the hand itself (``at: obj1`` while holding obj1: from wherever a
@@ -107,6 +107,8 @@ def walk(action: Action, stage: Stage) -> Iterator[Reach]:
             reach = _move(target, stage)
             if reach is not None:
                 yield reach
+        elif isinstance(primitive, Open | Ungrasp) and hand.tool is not None:
+            hand.lost = True  # the held tool is let go: where it and its tip go is the run's to say
         elif isinstance(primitive, Open):
             _release(stage)
             width = MAX_OPENING if primitive.width is None else min(primitive.width, MAX_OPENING)
@@ -115,7 +117,7 @@ def walk(action: Action, stage: Stage) -> Iterator[Reach]:
             hand.half_opening = 0.0
         elif isinstance(primitive, Grasp) and hand.tool is None:
             _grasp(stage)
-        elif isinstance(primitive, Ungrasp) and hand.tool is None:
+        elif isinstance(primitive, Ungrasp):
             _release(stage)
         elif isinstance(primitive, Exert) and primitive.direction.value not in ("down", "up"):
             forget(stage, hand.last[1], slid=True)  # pressed sideways: it may have slid
