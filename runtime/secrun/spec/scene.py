@@ -44,8 +44,10 @@ _NAME = r"^[a-z][a-z0-9_]*$"
 MIN_LENGTH = 0.005
 #: The largest extent [m]: more than the workspace the reach check allows (0.3 m by 0.7 m) holds.
 MAX_LENGTH = 1.0
-#: The thinnest wall or floor [m]: about what a hard landing's contact sinks (2.3 mm for a 10 cm drop).
-MIN_WALL = 0.002
+#: The thinnest wall or floor [m]: an object dropped 10 cm into a box so thin may overlap the floor for a few
+#: milliseconds, and comes to rest on it; vision never reads it touching the table through it
+#: (tests/test_floors.py).
+MIN_WALL = 0.001
 #: The lightest object [kg]: a 0.5 g box slips from under a 4 N poke, 1 g holds; 5 g leaves a margin.
 MIN_MASS = 0.005
 #: The heaviest [kg]: the LWR IV's payload is 7 kg; an object it only pushes or leaves may weigh more.

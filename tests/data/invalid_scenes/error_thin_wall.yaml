@@ -1,4 +1,4 @@
-# expect: out-of-range 20:11 is out of range: allowed 0.002 to 0.05
+# expect: out-of-range 20:11 is out of range: allowed 0.001 to 0.05
 # fault: 4 micrometre walls
 action: put_in
 description: A 4 cm cube of 100 g and a 12 x 12 x 6 cm open box (4 mm walls, 6 mm floor), both within reach.
