@@ -8,6 +8,8 @@ Contact parameters, and why:
 - Object geoms have ``priority 0``, the pads ``1`` (robot model) and the table top ``-1``: a grasp uses the
   pad's friction, stiffness and torsional friction (condim 4), and an object sliding on the table uses the
   object's friction, as written in the scene file (MuJoCo otherwise takes the element-wise maximum).
+- The walls, floors and tops of covers, containers and open boxes are stiffer than solids
+  (:data:`SHELL_SOLREF`, :data:`SHELL_SOLIMP`): what lands on a 1 mm floor comes to rest on it.
 - Every object body's origin is the centre of its bounding box, so ``SceneObject.position`` / ``top_z``
   mean what the primitives take them to mean, also for covers, containers and the table top.
 """
@@ -23,6 +25,9 @@ from secrun.sim.robot import BASE_BODY, CAMERA, HOME_KEY
 from secrun.spec import Role
 from secrun.spec.scene import OPEN_SHAPES, ObjectShape, ObjectSpec, Scene
 
+#: Shapes made of thin walls (and a top or floor).
+SHELL_SHAPES = (ObjectShape.COVER, *OPEN_SHAPES)
+
 GEOM = mujoco.mjtGeom
 #: The table's body and top geom in the robot scene.
 TABLE_BODY, TABLE_TOP = "table", "table_top"
@@ -30,6 +35,10 @@ TABLE_BODY, TABLE_TOP = "table", "table_top"
 SCENE_FILE_CAMERA = "scene_file_camera"
 #: Wall segments of a cover or container (a 12-gon is round enough for a pad or a spoon).
 WALL_SEGMENTS = 12
+#: Strips the top (or floor) of a cover or container is made of: one from each wall segment to the one
+#: opposite, which together fill the inside of the twelve walls exactly (a disc would leave the twelve
+#: inner corners open).
+CAP_STRIPS = WALL_SEGMENTS // 2
 #: Geom group of objects (what the camera's ray casts see; the robot's geoms are in groups 2 and 3).
 OBJECT_GROUP = 0
 #: Content volumes are drawn but never collide.
@@ -41,6 +50,13 @@ HELD_SOLIMP = (0.95, 0.99, 0.001, 0.5, 2.0)
 #: dropped 10 cm sink 1.6 cm into what it lands on: through a container's floor, onto the table beneath it.
 #: 5 ms (five physics steps; MuJoCo advises at least two) keeps it to 2.3 mm (tests/test_relations.py).
 OBJECT_SOLREF = (0.005, 1.0)
+#: Contact time constant and impedance of the thin parts of covers, containers and open boxes: 2 ms (two
+#: physics steps, the least MuJoCo advises) and an impedance near 1. An object's contact with them mixes
+#: the two (3.5 ms). A 100 g cube dropped 10 cm onto a 1 mm floor passes 0.6 mm past its underside for 6
+#: steps (1.3 mm for 13 steps with the solids' contact), and a 20 kg cube rests 0.09 mm into a light box's
+#: floor (0.31 mm), less than vision's GAP_INSIDE (secrun.sim.nearness; tests/test_floors.py).
+SHELL_SOLREF = (0.002, 1.0)
+SHELL_SOLIMP = (0.99, 0.99, 0.001, 0.5, 2.0)
 
 
 def _yaw_quat(yaw: float) -> list[float]:
@@ -83,6 +99,8 @@ def _geom_kwargs(obj: ObjectSpec) -> dict:
         "rgba": list(obj.rgba),
         "solref": list(OBJECT_SOLREF),
     }
+    if obj.shape in SHELL_SHAPES:
+        kwargs.update(solref=list(SHELL_SOLREF), solimp=list(SHELL_SOLIMP))
     if obj.held:
         # A held tool ties with the pads (priority 1) and shares their stiff contact, so the grip keeps the
         # pad's friction and stiffness, while against objects its own (low) friction wins: a knife slides.
@@ -96,8 +114,11 @@ def free_joint(name: str) -> str:
 
 
 def shell_names(name: str, closed_top: bool) -> list[str]:
-    """The geom names of a cover's or container's shell: its top (or floor), then its wall segments."""
-    return [f"{name}_{'top' if closed_top else 'floor'}"] + [f"{name}_wall_{i}" for i in range(WALL_SEGMENTS)]
+    """The geom names of a cover's or container's shell: the :data:`CAP_STRIPS` strips of its top (or
+    floor), ``<name>_top`` (``_floor``) then ``<name>_top_1`` ..., then its wall segments."""
+    cap = f"{name}_{'top' if closed_top else 'floor'}"
+    strips = [cap] + [f"{cap}_{k}" for k in range(1, CAP_STRIPS)]
+    return strips + [f"{name}_wall_{i}" for i in range(WALL_SEGMENTS)]
 
 
 def _shell(
@@ -105,23 +126,30 @@ def _shell(
 ) -> list[mujoco.MjsGeom]:
     """A thin-walled cylinder (cover: closed top, container: closed bottom) centred on the body origin.
 
-    The walls run the full height; the top (or floor) is a disc inside them, flush with their ends. A disc
-    as wide as the walls would stand out past their flat faces at the polygon's corners, and a pad gripping
-    the wall would then hang the object on that lip instead of holding it by friction.
+    The walls run the full height; the top (or floor) fills the inside of the walls, flush with their ends:
+    :data:`CAP_STRIPS` boxes, each from one wall segment's inner face to the opposite one's and as wide as
+    the segment's inner face (the union is the twelve-sided inside exactly). It never stands out past the
+    walls' flat faces, where a pad gripping the wall would hang the object on that lip instead of holding it
+    by friction; and it has no holes at the inner corners, where an object on the floor would stand over
+    the table with nothing between.
     """
     radius, half_h, wall = size[0] / 2, size[1] / 2, obj.wall
     cap = wall if closed_top else obj.floor_thickness
     kwargs = _geom_kwargs(obj)
     cap_z = half_h - cap / 2 if closed_top else -half_h + cap / 2
-    cap_name, *wall_names = shell_names(obj.name, closed_top)
+    names = shell_names(obj.name, closed_top)
+    strip_names, wall_names = names[:CAP_STRIPS], names[CAP_STRIPS:]
+    inner = radius - wall  # the inner faces' distance from the axis
     geoms = [
         body.add_geom(
-            name=cap_name,
-            type=GEOM.mjGEOM_CYLINDER,
-            size=[radius - wall, cap / 2, 0],
+            name=strip_name,
+            type=GEOM.mjGEOM_BOX,
+            size=[inner, inner * np.tan(np.pi / WALL_SEGMENTS), cap / 2],
             pos=[0, 0, cap_z],
+            quat=_yaw_quat(2 * np.pi * k / WALL_SEGMENTS),
             **kwargs,
         )
+        for k, strip_name in enumerate(strip_names)
     ]
     half_width = radius * np.tan(np.pi / WALL_SEGMENTS)
     for i, wall_name in enumerate(wall_names):
@@ -192,7 +220,8 @@ def _solid(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> li
 
 def _fill(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> None:
     geoms = _solid(body, obj, size)
-    # The scene file gives the mass; spread it over the geoms by volume (exact for non-overlapping walls).
+    # The scene file gives the mass; spread it over the geoms by volume (a shell's overlapping strips and
+    # walls count their shared volume more than once: a little more of its mass low in a floor).
     density = obj.mass / sum(_volume(g) for g in geoms)
     for geom in geoms:
         geom.density = density
@@ -228,9 +257,9 @@ def add_held_tool(
 def add_content(spec: mujoco.MjSpec, obj: ObjectSpec, container: ObjectSpec, size: tuple[float, ...]) -> None:
     """A non-colliding cylinder filling the container's inside to ``fill`` of its depth, moving with it."""
     radius = size[0] / 2 - container.wall - 0.001
-    depth = size[1] - container.wall
+    depth = size[1] - container.floor_thickness
     height = obj.fill * depth
-    floor_z = -size[1] / 2 + container.wall
+    floor_z = -size[1] / 2 + container.floor_thickness
     body = spec.body(container.name).add_body(name=obj.name, pos=[0, 0, floor_z + height / 2])
     geom = body.add_geom(
         name=obj.name,
@@ -347,6 +376,7 @@ def _descends(model: mujoco.MjModel, body: int, root: int) -> bool:
 
 
 __all__ = (
+    "CAP_STRIPS",
     "CONTENT_GROUP",
     "HELD_SOLIMP",
     "HELD_SOLREF",

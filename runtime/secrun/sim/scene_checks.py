@@ -18,7 +18,7 @@ import mujoco
 import numpy as np
 
 from secrun.exceptions import SecrunError, raise_all
-from secrun.sim.bodies import SCENE_FILE_CAMERA, free_joint, open_box_names, shell_names
+from secrun.sim.bodies import CAP_STRIPS, SCENE_FILE_CAMERA, free_joint, open_box_names, shell_names
 from secrun.sim.ik import tcp_down
 from secrun.sim.layout import half_extents
 from secrun.sim.robot import BASE_BODY, GRIPPER_MAX_OPENING, WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
@@ -108,9 +108,10 @@ def _created_names(obj: ObjectSpec) -> dict[str, str]:
     if obj.held or not obj.fixed:
         out["free joint"] = free_joint(name)
     if obj.shape in (ObjectShape.COVER, ObjectShape.CONTAINER):
-        cap, *walls = shell_names(name, closed_top=obj.shape is ObjectShape.COVER)
-        out["top geom" if obj.shape is ObjectShape.COVER else "floor geom"] = cap
-        out |= {f"wall geom {i}": wall for i, wall in enumerate(walls)}
+        names = shell_names(name, closed_top=obj.shape is ObjectShape.COVER)
+        cap = "top geom" if obj.shape is ObjectShape.COVER else "floor geom"
+        out |= {f"{cap} {k}" if k else cap: strip for k, strip in enumerate(names[:CAP_STRIPS])}
+        out |= {f"wall geom {i}": wall for i, wall in enumerate(names[CAP_STRIPS:])}
     elif obj.shape is ObjectShape.OPEN_BOX:
         floor, *walls = open_box_names(name)
         out["floor geom"] = floor
