@@ -5,8 +5,9 @@ Each relation is decided by the sensor its action file names:
 - **tactile**: a pad's touch sensor reads more than ``touch_force`` *and* that pad is in contact with the
   role's object. A held tool has no touch sensor of its own (the pads always touch it), so for a held tool
   tactile means its own geoms are in contact.
-- **vision**: the two objects are in contact, or closer than ``contact_margin`` with nothing between them
-  (a cube on a container's floor is not touching the table under it, however thin the floor); with
+- **vision**: the two objects are in contact, not through a third object, or closer than ``contact_margin``
+  with nothing between them (:mod:`secrun.sim.nearness`: a cube on a container's floor is not touching the
+  table under it, however thin the floor, nor what stands outside a wall it leans on); with
   ``inside`` (``[variable, vision, inside]``) only when the first is inside the second (within its opening
   and down in it, not on its rim or against its outer wall); **A** when either is hidden
   from the scene camera (only vision reads A for a hidden object; touch, force and proprioception do
@@ -40,8 +41,9 @@ from enum import Enum
 import mujoco
 import numpy as np
 
-from secrun.sim.nearness import PairBounds, near_with_nothing_between
-from secrun.sim.objects import SceneObject, geom_boxes
+from secrun.sim.bodies import TABLE_TOP
+from secrun.sim.nearness import Between, PairBounds
+from secrun.sim.objects import SceneObject
 from secrun.sim.push_latch import FORCE_MEMORY, FORCE_RELEASE, FORCE_TIME_CONSTANT, PushLatch
 from secrun.sim.robot import GRIPPER_MAX_OPENING, LEFT_TOUCH, RIGHT_TOUCH
 from secrun.sim.scene import BuiltScene
@@ -145,17 +147,12 @@ class Sensing:
         self._bounds = PairBounds(
             model, built.data, self.objects, self._members, opening, self.thresholds.contact_margin
         )
-        self._all_members = (
-            np.concatenate(list(self._members.values())) if self._members else np.zeros(0, int)
-        )
-        starts = np.cumsum([0] + [len(g) for g in self._members.values()])[:-1]
-        self._member_rows = {
-            i: np.arange(start, start + len(g))
-            for (i, g), start in zip(self._members.items(), starts, strict=True)
-        }
-        self._boxes_at: tuple[int, float] = (-1, -1.0)  # the sense() call and sim time of the boxes
-        self._fromto = np.zeros(6)
-        self._lo = self._hi = np.zeros((0, 3))
+        # Touching beyond MuJoCo's contacts: gaps within the margin, contacts through a third role (or the
+        # table, a role or not: under two boxes either side of a wall, it closes the gap below the wall).
+        table = np.array([model.geom(TABLE_TOP).id])
+        unbound = not any(np.isin(table, g).any() for g in self._members.values())
+        margin = self.thresholds.contact_margin
+        self._between = Between(model, self._members, margin, table if unbound else None)
         self._pair_a, self._pair_b = PAIR_INDEX[:, 0].copy(), PAIR_INDEX[:, 1].copy()
         # What the camera sees, checked every hidden_every ticks.
         self.visibility = Visibility(model, built.camera, self.objects, hidden_every)
@@ -262,12 +259,14 @@ class Sensing:
         out = contact[a, b] & self.present[a] & self.present[b]
         for row in self._content_rows:
             out[row] = self._content_relation(data, int(a[row]), int(b[row]))
-        open_rows = self._solid_rows[~out[self._solid_rows]]
+        touched = out[self._solid_rows]
+        for row in self._solid_rows[touched]:
+            out[row] = not self._between.through(data, contact, int(a[row]), int(b[row]), self._ticks)
+        open_rows = self._solid_rows[~touched]
         if open_rows.size:
             far = self._far(data)
             for row in open_rows[~far[open_rows]]:
-                first, second = int(a[row]), int(b[row])
-                out[row] = self._near(data, first, second, self._touching_both(contact, first, second))
+                out[row] = self._between.near(data, int(a[row]), int(b[row]), self._ticks)
         return out
 
     def _carried(self, pad_contact: np.ndarray) -> int | None:
@@ -287,10 +286,13 @@ class Sensing:
         for row, how, a, b in self._decided:
             if how is _How.VISION or how is _How.FORCE:  # vision, or force gated by vision
                 value = bool(contact[a, b])
-                if not value and a in members and b in members:
-                    if far is None:
-                        far = self._far(data)
-                    value = not far[row] and self._near(data, a, b, self._touching_both(contact, a, b))
+                if a in members and b in members:
+                    if value:  # not through a third object (a floor it passed into for a moment)
+                        value = not self._between.through(data, contact, a, b, self._ticks)
+                    else:
+                        if far is None:
+                            far = self._far(data)
+                        value = not far[row] and self._between.near(data, a, b, self._ticks)
                 if how is _How.FORCE:
                     value = value and self._pushes(data, b)
                 if value and inside[row]:
@@ -309,12 +311,6 @@ class Sensing:
             out[row] = value
         return out
 
-    def _touching_both(self, contact: np.ndarray, a: int, b: int) -> list[int]:
-        """The other roles in contact with both ``a`` and ``b``: what could lie between them."""
-        return [
-            c for c in range(4) if c not in (a, b) and c in self._members and contact[a, c] and contact[b, c]
-        ]
-
     def contacts(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """Role × role contact matrix (tool, obj1, obj2, place), and pad (left, right) × role contact, from
         the contact sensors."""
@@ -328,31 +324,6 @@ class Sensing:
     def _far(self, data: mujoco.MjData) -> np.ndarray:
         """Per pair row: surely farther apart than the margin (:class:`secrun.sim.nearness.PairBounds`)."""
         return self._bounds.far(data)
-
-    def _near(self, data: mujoco.MjData, a: int, b: int, between: list[int]) -> bool:
-        """Roles ``a`` and ``b`` (not in contact, not ruled out by :meth:`_far`) are closer than the margin,
-        with nothing in the gap: a gap filled by another object (``between``: those touching both; a cube on
-        a container's floor is near the table only through the floor) is not touching, however thin.
-
-        The geoms' world AABBs first, ``mj_geomDistance`` only for geom pairs whose boxes come that close.
-        """
-        margin = self.thresholds.contact_margin
-        # Every member geom's box, once per tick, in one pass; afresh when the world stepped without a
-        # sense() call (vision_touching as a run ends).
-        if self._boxes_at != (self._ticks, float(data.time)):
-            self._lo, self._hi = geom_boxes(self.model, data, self._all_members)
-            self._boxes_at = (self._ticks, float(data.time))
-        ia, ib = self._member_rows[a], self._member_rows[b]
-        rows = np.concatenate([self._member_rows[c] for c in between]) if between else np.zeros(0, int)
-        return near_with_nothing_between(
-            self.model,
-            data,
-            (self._members[a], self._members[b]),
-            ((self._lo[ia], self._hi[ia]), (self._lo[ib], self._hi[ib])),
-            (self._lo[rows], self._hi[rows]),
-            margin,
-            self._fromto,
-        )
 
     def _pushes(self, data: mujoco.MjData, role: int) -> bool:
         """The wrist feels the object (or place) pushing back along the pair axis by more than ``force``."""

@@ -4,10 +4,11 @@ the task's objects touch and which objects the camera cannot see — the ground 
 The pairs the current step binds to roles are judged by that step's own sensing, exactly as a single
 action's trace judges them (:meth:`secrun.sim.sensing.Sensing.vision_touching`, :attr:`Sensing.hidden`), so
 a task's trace and its steps agree where both speak. Every other pair is judged the same way from the task
-world's contact sensors (one per pair of objects, :mod:`secrun.sim.task_scene`): in contact, or closer than
-the step's ``contact_margin`` with no third object filling the gap; content touches its container and the
-hand while the TCP is inside it. An object no step binds now is hidden when the camera's rays find fewer
-than half of its sample points (:class:`secrun.sim.visibility.Visibility`, checked every
+world's contact sensors (one per pair of objects, :mod:`secrun.sim.task_scene`): in contact but not through
+a third object, or closer than the step's ``contact_margin`` with no third object across the gap
+(:mod:`secrun.sim.nearness`, any other task object counting as third); content touches its container and
+the hand while the TCP is inside it. An object no step binds now is hidden when the camera's rays find
+fewer than half of its sample points (:class:`secrun.sim.visibility.Visibility`, checked every
 :data:`RAY_PERIOD` reads and at once when a pair changes); the hand and the table are never hidden.
 """
 
@@ -18,8 +19,8 @@ from itertools import combinations
 import mujoco
 import numpy as np
 
-from secrun.sim.nearness import near_with_nothing_between
-from secrun.sim.objects import SceneObject, geom_boxes
+from secrun.sim.nearness import Between
+from secrun.sim.objects import SceneObject
 from secrun.sim.scene_state import SceneState, scene_state
 from secrun.sim.sensing import PAIR_INDEX, ROLES
 from secrun.sim.task_scene import PADS, TaskWorld
@@ -62,10 +63,8 @@ class TaskSceneReader:
             for pad in PADS
         ]
         self._pads = np.stack(pads)
-        # Every object's colliding geoms in one array, so that one pass finds all their world boxes a tick.
-        self._geoms = np.concatenate([np.array(o.geoms, dtype=np.int64) for o in objects])
-        self._rows = np.split(np.arange(len(self._geoms)), np.cumsum([len(o.geoms) for o in objects])[:-1])
-        self._solid = [i for i, o in enumerate(objects) if o.geoms]
+        self._members = {i: np.array(o.geoms, dtype=np.int64) for i, o in enumerate(objects) if o.geoms}
+        self._between: Between | None = None
         self._step: MujocoWorld | None = None
         self._role_pairs = np.zeros(0, dtype=np.int64)
         self._role_rows = np.zeros(0, dtype=np.int64)
@@ -74,11 +73,12 @@ class TaskSceneReader:
         self._absent = np.zeros(len(self.names), dtype=bool)
         self._last: np.ndarray | None = None
         self._reads = 0
-        self._fromto = np.zeros(6)
 
     def begin(self, step: MujocoWorld) -> None:
         """The step whose sensing judges its role pairs from now on; the others are judged here."""
         self._step = step
+        # Gaps and contacts between every two objects, with any other object between them.
+        self._between = Between(self.world.model, self._members, step.sensing.thresholds.contact_margin)
         index = {name: i for i, name in enumerate(self.names)}
         role_object = {r: index[obj.name] for r, obj in step.built.objects.items()}
         self._role_objects = {index[obj.name]: ROLES.index(r) for r, obj in step.built.objects.items()}
@@ -119,16 +119,20 @@ class TaskSceneReader:
         touching = np.zeros(len(self.pairs), dtype=bool)
         sensed = self._adr >= 0
         touching[sensed] = data.sensordata[self._adr[sensed]] > 0
-        margin = step.sensing.thresholds.contact_margin
-        lo, hi = geom_boxes(self.world.model, data, self._geoms)
-        low = np.array([lo[r].min(0) if len(r) else np.full(3, np.inf) for r in self._rows])
-        high = np.array([hi[r].max(0) if len(r) else np.full(3, -np.inf) for r in self._rows])
-        contact = touching.copy()  # what fills a gap is what touches both, in contact
+        between = self._between
+        assert between is not None
+        contact = np.zeros((len(self.names),) * 2, dtype=bool)  # a contact's third touches either
+        first, second = np.array(self.pairs, dtype=np.int64).T
+        contact[first, second] = contact[second, first] = touching
+        lo, hi = between.boxes(data, self._reads)
+        low, high = self._object_boxes(lo, hi)
         for k, (a, b) in enumerate(self.pairs):
-            if touching[k] or self._adr[k] < 0:
+            if self._adr[k] < 0:
                 continue
-            if (np.maximum(low[b] - high[a], low[a] - high[b]) < margin).all():
-                touching[k] = self._near(data, a, b, contact, margin, lo, hi)
+            if touching[k]:
+                touching[k] = not between.through(data, contact, a, b, self._reads)
+            elif (np.maximum(low[b] - high[a], low[a] - high[b]) < between.margin).all():
+                touching[k] = between.near(data, a, b, self._reads)
         for i in self._content:
             touching[self._pair(i, self._container[i])] = True
             touching[self._pair(i, self._hand)] = self._objects[i].contains(
@@ -181,35 +185,15 @@ class TaskSceneReader:
         adr = self._pads[:, i]
         return bool((adr >= 0).all() and (data.sensordata[adr] > 0).all())
 
-    def _near(
-        self,
-        data: mujoco.MjData,
-        a: int,
-        b: int,
-        contact: np.ndarray,
-        margin: float,
-        lo: np.ndarray,
-        hi: np.ndarray,
-    ) -> bool:
-        """Objects ``a`` and ``b`` (not in contact, their boxes within ``margin``) are closer than it with no
-        third object, one in contact with both, filling the gap (as vision judges a pair). ``lo``, ``hi``:
-        every geom's world box this tick."""
-        ra, rb = self._rows[a], self._rows[b]
-        between = [
-            self._rows[c]
-            for c in self._solid
-            if c not in (a, b) and contact[self._pair(a, c)] and contact[self._pair(b, c)]
-        ]
-        rows = np.concatenate(between) if between else np.zeros(0, dtype=np.int64)
-        return near_with_nothing_between(
-            self.world.model,
-            data,
-            (self._geoms[ra], self._geoms[rb]),
-            ((lo[ra], hi[ra]), (lo[rb], hi[rb])),
-            (lo[rows], hi[rows]),
-            margin,
-            self._fromto,
-        )
+    def _object_boxes(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Per object, the world box around its geoms' boxes ``lo``, ``hi`` (empty for content)."""
+        assert self._between is not None
+        low = np.full((len(self.names), 3), np.inf)
+        high = np.full((len(self.names), 3), -np.inf)
+        for i in self._members:
+            rows = self._between.rows(i)
+            low[i], high[i] = lo[rows].min(0), hi[rows].max(0)
+        return low, high
 
 
 __all__ = ("RAY_PERIOD", "TaskSceneReader")
