@@ -12,6 +12,7 @@ whole sweep, three randomised seeds each; ``python tests/test_floor_actions.py``
 from __future__ import annotations
 
 import copy
+import math
 import sys
 from pathlib import Path
 
@@ -20,10 +21,10 @@ from pydantic import ValidationError
 
 from secrun.exceptions import SecrunError
 from secrun.paths import ACTIONS, default_scene_path
-from secrun.sim.bodies import SHELL_SHAPES
 from secrun.sim.run import run_in_scene
 from secrun.sim.scene import build_scene, settle
 from secrun.sim.sensing import ROLES, Sensing
+from secrun.sim.shells import SHELL_SHAPES
 from secrun.spec import Role, load_action
 from secrun.spec.scene import BUILTIN_SHAPES, MIN_WALL, OPEN_SHAPES, ObjectShape, Scene, load_scene_file
 
@@ -63,24 +64,31 @@ def varied(path: Path, role: str, part: str, thickness: float) -> Scene:
 
 
 def unservable(scene: Scene, role: str) -> str | None:
-    """Why the scene's action cannot end as it should with ``role``'s object as it is, or None: an object it
-    must cover does not fit under it, or one put into it cannot be seen there from the scene's camera."""
+    """Why the scene's action cannot end as it should with ``role``'s object as it is, or None: an object
+    the cover must go over does not fit inside it, or one put into it cannot be seen there from the scene's
+    camera (vision would read it absent)."""
     shell = scene.objects.bound()[Role(role)]
     data = scene.model_dump(mode="json", by_alias=True, exclude_none=True)
     data.pop("randomize", None)
     for other, obj in scene.objects.bound().items():
         if other.value == role or obj.held or obj.shape in (*BUILTIN_SHAPES, ObjectShape.CONTENT):
             continue
-        probe = copy.deepcopy(data)
-        if shell.shape is ObjectShape.COVER:  # the cover over the other, as the action will put it
-            probe["objects"][role]["pose"] = {"pos": [0.0, 0.0], "rests_on": other.value}
-        else:  # the other in it, as the action will put it
-            probe["objects"][other.value]["pose"] = {"pos": [0.0, 0.0], "rests_on": role}
+        assert shell.size is not None and obj.size is not None
+        if shell.shape is ObjectShape.COVER:
+            reach = math.hypot(*obj.size[:2]) / 2 if obj.shape is ObjectShape.BOX else obj.size[0] / 2
+            inner, height = shell.size[0] / 2 - shell.wall, shell.size[1] - shell.wall
+            if inner < reach or height < obj.size[-1]:
+                return (
+                    f"{obj.name} ({2 * reach:.3f} m across) does not fit in {shell.name} ({2 * inner:.3f} m)"
+                )
+            continue
+        probe = copy.deepcopy(data)  # the other in it, as the action will put it
+        probe["objects"][other.value]["pose"] = {"pos": [0.0, 0.0], "rests_on": role}
         built = build_scene(Scene.model_validate(probe))
         settle(built)
         sensing = Sensing(built)
         sensing.sense()
-        if shell.shape is not ObjectShape.COVER and sensing.hidden[ROLES.index(other)]:
+        if sensing.hidden[ROLES.index(other)]:
             return f"the scene camera cannot see {obj.name} inside {shell.name}"
     return None
 

@@ -22,23 +22,15 @@ import numpy as np
 from secrun.sim.layout import Placement, half_extents
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import BASE_BODY, CAMERA, HOME_KEY
+from secrun.sim.shells import SHELL_SHAPES, open_box, shell, yaw_quat
 from secrun.spec import Role
 from secrun.spec.scene import OPEN_SHAPES, ObjectShape, ObjectSpec, Scene
-
-#: Shapes made of thin walls (and a top or floor).
-SHELL_SHAPES = (ObjectShape.COVER, *OPEN_SHAPES)
 
 GEOM = mujoco.mjtGeom
 #: The table's body and top geom in the robot scene.
 TABLE_BODY, TABLE_TOP = "table", "table_top"
 #: Name of the camera a scene file defines (the robot scene's own is ``scene_camera``).
 SCENE_FILE_CAMERA = "scene_file_camera"
-#: Wall segments of a cover or container (a 12-gon is round enough for a pad or a spoon).
-WALL_SEGMENTS = 12
-#: Strips the top (or floor) of a cover or container is made of: one from each wall segment to the one
-#: opposite, which together fill the inside of the twelve walls exactly (a disc would leave the twelve
-#: inner corners open).
-CAP_STRIPS = WALL_SEGMENTS // 2
 #: Geom group of objects (what the camera's ray casts see; the robot's geoms are in groups 2 and 3).
 OBJECT_GROUP = 0
 #: Content volumes are drawn but never collide.
@@ -54,19 +46,15 @@ OBJECT_SOLREF = (0.005, 1.0)
 #: physics steps, the least MuJoCo advises) and an impedance near 1. An object's contact with them mixes
 #: the two (3.5 ms). A 100 g cube dropped 10 cm onto a 1 mm floor passes 0.6 mm past its underside for 6
 #: steps (1.3 mm for 13 steps with the solids' contact), and a 20 kg cube rests 0.09 mm into a light box's
-#: floor (0.31 mm), less than vision's GAP_INSIDE (secrun.sim.nearness; tests/test_floors.py).
+#: floor (0.31 mm), less than vision's GAP_INSIDE (secrun.sim.solids; tests/test_floors.py).
 SHELL_SOLREF = (0.002, 1.0)
 SHELL_SOLIMP = (0.99, 0.99, 0.001, 0.5, 2.0)
-
-
-def _yaw_quat(yaw: float) -> list[float]:
-    return [float(np.cos(yaw / 2)), 0.0, 0.0, float(np.sin(yaw / 2))]
 
 
 def place_robot(spec: mujoco.MjSpec, scene: Scene) -> None:
     base = spec.body(BASE_BODY)
     base.pos = list(scene.robot.pos)
-    base.quat = _yaw_quat(np.radians(scene.robot.yaw))
+    base.quat = yaw_quat(np.radians(scene.robot.yaw))
 
 
 def prepare_table(spec: mujoco.MjSpec) -> np.ndarray:
@@ -113,85 +101,6 @@ def free_joint(name: str) -> str:
     return f"{name}_free"
 
 
-def shell_names(name: str, closed_top: bool) -> list[str]:
-    """The geom names of a cover's or container's shell: the :data:`CAP_STRIPS` strips of its top (or
-    floor), ``<name>_top`` (``_floor``) then ``<name>_top_1`` ..., then its wall segments."""
-    cap = f"{name}_{'top' if closed_top else 'floor'}"
-    strips = [cap] + [f"{cap}_{k}" for k in range(1, CAP_STRIPS)]
-    return strips + [f"{name}_wall_{i}" for i in range(WALL_SEGMENTS)]
-
-
-def _shell(
-    body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...], closed_top: bool
-) -> list[mujoco.MjsGeom]:
-    """A thin-walled cylinder (cover: closed top, container: closed bottom) centred on the body origin.
-
-    The walls run the full height; the top (or floor) fills the inside of the walls, flush with their ends:
-    :data:`CAP_STRIPS` boxes, each from one wall segment's inner face to the opposite one's and as wide as
-    the segment's inner face (the union is the twelve-sided inside exactly). It never stands out past the
-    walls' flat faces, where a pad gripping the wall would hang the object on that lip instead of holding it
-    by friction; and it has no holes at the inner corners, where an object on the floor would stand over
-    the table with nothing between.
-    """
-    radius, half_h, wall = size[0] / 2, size[1] / 2, obj.wall
-    cap = wall if closed_top else obj.floor_thickness
-    kwargs = _geom_kwargs(obj)
-    cap_z = half_h - cap / 2 if closed_top else -half_h + cap / 2
-    names = shell_names(obj.name, closed_top)
-    strip_names, wall_names = names[:CAP_STRIPS], names[CAP_STRIPS:]
-    inner = radius - wall  # the inner faces' distance from the axis
-    geoms = [
-        body.add_geom(
-            name=strip_name,
-            type=GEOM.mjGEOM_BOX,
-            size=[inner, inner * np.tan(np.pi / WALL_SEGMENTS), cap / 2],
-            pos=[0, 0, cap_z],
-            quat=_yaw_quat(2 * np.pi * k / WALL_SEGMENTS),
-            **kwargs,
-        )
-        for k, strip_name in enumerate(strip_names)
-    ]
-    half_width = radius * np.tan(np.pi / WALL_SEGMENTS)
-    for i, wall_name in enumerate(wall_names):
-        angle = 2 * np.pi * i / WALL_SEGMENTS
-        r = radius - wall / 2
-        geoms.append(
-            body.add_geom(
-                name=wall_name,
-                type=GEOM.mjGEOM_BOX,
-                size=[wall / 2, half_width, half_h],
-                pos=[r * np.cos(angle), r * np.sin(angle), 0.0],
-                quat=_yaw_quat(angle),
-                **kwargs,
-            )
-        )
-    return geoms
-
-
-def open_box_names(name: str) -> list[str]:
-    """The geom names of an open box: its floor, then its walls at -x, +x, -y, +y."""
-    return [f"{name}_floor"] + [f"{name}_wall_{side}" for side in ("nx", "px", "ny", "py")]
-
-
-def _open_box(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> list[mujoco.MjsGeom]:
-    """A box open at the top, centred on the body origin: a floor inside four full-height walls."""
-    hx, hy, hz = (v / 2 for v in size)
-    wall, floor = obj.wall, obj.floor_thickness
-    kwargs = _geom_kwargs(obj)
-    floor_name, *walls = open_box_names(obj.name)
-    boxes = [
-        (floor_name, [hx - wall, hy - wall, floor / 2], [0, 0, -hz + floor / 2]),
-        (walls[0], [wall / 2, hy, hz], [-hx + wall / 2, 0, 0]),
-        (walls[1], [wall / 2, hy, hz], [hx - wall / 2, 0, 0]),
-        (walls[2], [hx - wall, wall / 2, hz], [0, -hy + wall / 2, 0]),
-        (walls[3], [hx - wall, wall / 2, hz], [0, hy - wall / 2, 0]),
-    ]
-    return [
-        body.add_geom(name=name, type=GEOM.mjGEOM_BOX, size=half, pos=pos, **kwargs)
-        for name, half, pos in boxes
-    ]
-
-
 def _volume(geom: mujoco.MjsGeom) -> float:
     s = geom.size
     if geom.type == GEOM.mjGEOM_BOX:
@@ -214,8 +123,8 @@ def _solid(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> li
     if obj.shape is ObjectShape.SPHERE:
         return [body.add_geom(name=obj.name, type=GEOM.mjGEOM_SPHERE, size=[size[0] / 2, 0, 0], **kwargs)]
     if obj.shape is ObjectShape.OPEN_BOX:
-        return _open_box(body, obj, size)
-    return _shell(body, obj, size, closed_top=obj.shape is ObjectShape.COVER)
+        return open_box(body, obj, size, _geom_kwargs(obj))
+    return shell(body, obj, size, _geom_kwargs(obj), closed_top=obj.shape is ObjectShape.COVER)
 
 
 def _fill(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> None:
@@ -231,7 +140,7 @@ def add_object(
     spec: mujoco.MjSpec, obj: ObjectSpec, size: tuple[float, ...], at: Placement, rest_z: float
 ) -> None:
     half = half_extents(obj, size)
-    body = spec.worldbody.add_body(name=obj.name, pos=[at.x, at.y, rest_z + half[2]], quat=_yaw_quat(at.yaw))
+    body = spec.worldbody.add_body(name=obj.name, pos=[at.x, at.y, rest_z + half[2]], quat=yaw_quat(at.yaw))
     if not obj.fixed:
         body.add_freejoint(name=free_joint(obj.name))
     _fill(body, obj, size)
@@ -376,7 +285,6 @@ def _descends(model: mujoco.MjModel, body: int, root: int) -> bool:
 
 
 __all__ = (
-    "CAP_STRIPS",
     "CONTENT_GROUP",
     "HELD_SOLIMP",
     "HELD_SOLREF",
@@ -384,17 +292,14 @@ __all__ = (
     "SCENE_FILE_CAMERA",
     "TABLE_BODY",
     "TABLE_TOP",
-    "WALL_SEGMENTS",
     "add_camera",
     "add_content",
     "add_held_tool",
     "add_object",
     "free_joint",
     "home_tcp",
-    "open_box_names",
     "place_robot",
     "prepare_table",
     "scene_object",
-    "shell_names",
     "subtree_geoms",
 )

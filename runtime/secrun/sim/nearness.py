@@ -7,62 +7,46 @@ so that both judge a pair alike.
 **A gap a third object lies across is not touching**, however thin the third: a cube on a container's 1 mm
 floor is near the table only through the floor, a cube against a box's inner wall is near what stands
 outside only through the wall. *Across* means that the straight gap between the two objects' closest
-points is blocked: at some point of it (checked every :data:`GAP_INSIDE` along it) the other objects' solid
-holds the point and the four points :data:`GAP_INSIDE` from it across the gap, and nothing but solid lies
-that far along the gap (that solid, or one of the two objects). A floor or wall 1 mm thick does that at
-its middle, wherever the gap crosses it (a tilted cube's edge 2 mm above the floor, a cube against the wall
-over the floor's edge, a cube sunk into the floor to a hair above the table); the table a hair under the
-bottom edges of two boxes side by side does not: just above the gap there is air, or one of the boxes.
+points is blocked (:func:`secrun.sim.solids.blocked`): at some point of it, checked every 0.25 mm, the
+other objects' solid holds the point and the four points 0.25 mm from it across the gap, and nothing but
+solid lies that far along the gap (that solid, or one of the two objects). A floor or wall 1 mm thick does
+that at its middle, wherever the gap crosses it (a tilted cube's edge 2 mm above the floor, a cube against
+the wall over the floor's edge, a cube sunk into the floor to a hair above the table); the table a hair
+under the bottom edges of two boxes side by side does not: just above the gap there is air, or a box.
 
 **A contact through a third object is not touching either**, nor a gap opened past one. At 1 ms steps an
 object landing at 1.4 m/s (a 10 cm drop) moves 1.4 mm between two collision checks: for a few milliseconds
 it can overlap a 1 mm floor completely and poke into the table under it (or hang below a cover's top, over
 what the cover stands over), until the floor pushes it back up. Such a contact lies *through* the floor:
 from the table's surface into the object, along the contact normal and within the contact margin, a
-blocked point of the floor (as above) lies :data:`GAP_INSIDE` deep in the object. A real contact never has
-one: past its surface lies the object itself, overlapped that deep by nothing else (a floor resting on the
-table sinks into it 0.01 mm). A gap is looked at the same way past its two ends, into each object.
+blocked point of the floor lies 0.25 mm deep in the object. A real contact has none: past its surface lies
+the object itself, overlapped that deep by nothing else (a floor on the table sinks into it 0.01 mm). A gap
+is looked at the same way past its two ends, into each object.
 
 What can lie between: every other object (a run's other roles and the table, a task's other objects);
-across a gap, touching the two or not; through a contact, one touching either of them (as a floor touches
-what passed into it). Solids are judged by their geoms' exact shapes for boxes, cylinders and spheres, by
-the geom's own box for other shapes (the hand's capsules). Limits: only the closest points of each pair of
-geoms are looked at, so a gap elsewhere between the same two geoms that nothing fills goes unseen; a solid
-thinner than twice :data:`GAP_INSIDE`, or sunk into by more than it, is not told from one grazed (resting
-contacts sink about 0.01 mm; a 20 kg sphere on a light container's 1 mm floor 0.5 mm). Cost: world boxes
-rule out most geom pairs and fillers; ``mj_geomDistance`` runs only for geom pairs whose boxes come within
-the margin, the contact loop only for a pair in contact while a third object touches one of them and
-reaches that deep into the box of a geom in contact.
+across a gap, touching the two or not; through a contact, one touching either (as a floor touches what
+passed into it). Limits: only the closest points of each pair of geoms are looked at, so a gap elsewhere
+between the same two geoms goes unseen; a solid thinner than 0.5 mm is not seen between, and one that two
+objects side by side sink into by more than 0.25 mm is taken to lie between them (resting contacts sink
+0.01 mm; a 20 kg ball on a light box's 1 mm floor 0.3 mm). Cost: world boxes rule out most geom pairs and
+fillers; ``mj_geomDistance`` runs only for geom pairs whose boxes come within the margin, the contact loop
+only for a pair in contact while a third object touches one of them and overlaps it by more than 0.25 mm.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 
 import mujoco
 import numpy as np
 
 from secrun.sim.objects import SceneObject, geom_boxes
+from secrun.sim.solids import GAP_INSIDE, Boxes, Fillers, blocked, into
 from secrun.spec import PAIRS, Role
 
 _INDEX = {role: i for i, role in enumerate((Role.TOOL, Role.OBJ1, Role.OBJ2, Role.PLACE))}
 #: Role indices (tool, obj1, obj2, place) of the six pairs, row order R1..R6.
 _PAIRS = np.array([(_INDEX[a], _INDEX[b]) for a, b in PAIRS])
-
-#: How deep inside the other objects' solid a point of a gap must lie for them to lie across it, and the step
-#: at which a gap is checked [m]: a quarter of the thinnest wall or floor a scene may have (1 mm), many times
-#: what a resting contact sinks (about 0.01 mm).
-GAP_INSIDE = 0.00025
-
-
-Boxes = tuple[np.ndarray, np.ndarray]  # low and high corners, one row per geom [m]
-#: What may lie between: geom ids, and their world boxes (low, high corners) this tick.
-Fillers = tuple[np.ndarray, np.ndarray, np.ndarray]
-
-_BOX, _CYLINDER, _SPHERE = (
-    int(t) for t in (mujoco.mjtGeom.mjGEOM_BOX, mujoco.mjtGeom.mjGEOM_CYLINDER, mujoco.mjtGeom.mjGEOM_SPHERE)
-)
 
 
 def near_with_nothing_between(
@@ -75,8 +59,8 @@ def near_with_nothing_between(
     fromto: np.ndarray,
 ) -> bool:
     """Some geom of the first object comes closer than ``margin`` to one of the second, and the
-    ``fillers`` (the other objects' geoms) do not lie across that gap (no point of it lies
-    :data:`GAP_INSIDE` deep in their solid).
+    ``fillers`` (the other objects' geoms) do not lie across that gap (:func:`secrun.sim.solids.blocked`),
+    nor past its ends, inside either object.
 
     Args:
         model, data: the simulation.
@@ -93,14 +77,14 @@ def near_with_nothing_between(
             continue
         pair = (np.concatenate((ga, gb)), np.concatenate((lo_a, lo_b)), np.concatenate((hi_a, hi_b)))
         near, far = fromto[:3].copy(), fromto[3:].copy()
-        if _crosses(model, data, fillers, pair, near, far):
+        if blocked(model, data, fillers, pair, near, far):
             continue
         # Or the gap opened past a third object an object went through (a cube through a cover's top).
         across = far - near
         length = float(np.linalg.norm(across))
         if length > 1e-9 and any(
-            _crosses(
-                model, data, fillers, pair, *_into(data, int(geom), surface, way * across / length, margin)
+            blocked(
+                model, data, fillers, pair, *into(data, int(geom), surface, way * across / length, margin)
             )
             for geom, surface, way in ((ga[i], near, -1.0), (gb[j], far, 1.0))
         ):
@@ -113,19 +97,20 @@ def touching_through(
     model: mujoco.MjModel,
     data: mujoco.MjData,
     contacts: np.ndarray,
-    into: Boxes,
+    into_boxes: Boxes,
     pair: Fillers,
     fillers: Fillers,
     margin: float,
 ) -> bool:
     """Every one of ``contacts`` (indices into ``data.contact``, between two objects) lies through the
     ``fillers``: from one object's surface into the other, along the contact normal and within ``margin``,
-    a blocked point of their solid lies :data:`GAP_INSIDE` deep in that object. False without contacts.
+    a blocked point of their solid lies :data:`~secrun.sim.solids.GAP_INSIDE` deep in that object.
+    False without contacts.
 
     Args:
         model, data: the simulation (its contacts as the last ``mj_step`` found them).
         contacts: the contacts between the two objects.
-        into: the world boxes of each contact's geom2 then geom1 (two rows per contact), this tick.
+        into_boxes: the world boxes of each contact's geom2 then geom1 (two rows per contact), this tick.
         pair: the two objects' geoms, with their world boxes this tick.
         fillers: the geoms that could lie between, with their world boxes this tick.
         margin: the contact margin [m]: how far into the object to look.
@@ -136,7 +121,7 @@ def touching_through(
     # Cheap first: a filler can lie through a contact only where its box reaches GAP_INSIDE deep into the
     # box of the geom gone into (geom2, then geom1, of each contact); each contact needs one.
     into_geoms = np.stack((contact.geom2[contacts], contact.geom1[contacts]), axis=1)
-    lo_in, hi_in = into
+    lo_in, hi_in = into_boxes
     _, lo, hi = fillers
     deep = (lo[None] <= hi_in[:, None] - GAP_INSIDE) & (lo_in[:, None] + GAP_INSIDE <= hi[None])
     ways = deep.all(2).any(1).reshape(into_geoms.shape)
@@ -147,99 +132,18 @@ def touching_through(
         # reaching |dist|/2 past it along the normal, geom2's as far back.
         normal, pos, half = contact.frame[k, :3], contact.pos[k], abs(float(contact.dist[k])) / 2
         if not any(
-            _crosses(
+            blocked(
                 model,
                 data,
                 fillers,
                 pair,
-                *_into(data, int(geom), pos + side * half * normal, side * normal, margin),
+                *into(data, int(geom), pos + side * half * normal, side * normal, margin),
             )
             for geom, side, open_ in zip(geoms, (1.0, -1.0), way, strict=True)
             if open_
         ):
             return False
     return True
-
-
-def _into(
-    data: mujoco.MjData, geom: int, surface: np.ndarray, direction: np.ndarray, length: float
-) -> tuple[np.ndarray, np.ndarray, int]:
-    """The segment from the other geom's ``surface`` point into ``geom``, along ``direction``, ``length``
-    long, moved twice :data:`GAP_INSIDE` across toward the geom's centre (a box's contacts lie on its
-    corners, whence the points around would stick out); and the geom, that the segment counts only where it
-    lies :data:`GAP_INSIDE` deep in it."""
-    across = data.geom_xpos[geom] - surface
-    across -= (across @ direction) * direction
-    size = float(np.linalg.norm(across))
-    shift = min(2 * GAP_INSIDE, size)
-    start = surface + (shift / size) * across if size > 0.0 else surface
-    return start, start + length * direction, geom
-
-
-def _crosses(
-    model: mujoco.MjModel,
-    data: mujoco.MjData,
-    fillers: Fillers,
-    pair: Fillers,
-    start: np.ndarray,
-    end: np.ndarray,
-    within: int | None = None,
-) -> bool:
-    """The segment ``start`` → ``end`` (world [m]) is blocked: at some point of it (checked every
-    :data:`GAP_INSIDE`) the ``fillers`` hold that point and the four points :data:`GAP_INSIDE` from it across
-    the segment, and the two that far along it lie in them or the ``pair`` (the two objects themselves);
-    with ``within`` (a geom), only points with all six inside that geom count (a filler that deep in it)."""
-    along = end - start
-    length = float(np.linalg.norm(along))
-    steps = np.linspace(0.0, 1.0, max(2, math.ceil(length / GAP_INSIDE) + 1))
-    # One pass over all the points: per sample its centre, four across the segment, then two along it.
-    points = (start + steps[:, None] * along)[:, None] + GAP_INSIDE * _probes(along, length)[None]
-    flat = points.reshape(-1, 3)
-    geoms, lo, hi = (np.concatenate((f, p)) for f, p in zip(fillers, pair, strict=True))
-    boxed = ((lo[:, None] <= flat[None]) & (flat[None] <= hi[:, None])).all(2)
-    candidates = np.flatnonzero(boxed.any(1))
-    filler = candidates < len(fillers[0])
-    if not filler.any():
-        return False
-    inside = (_solid(model, data, geoms[candidates], flat) & boxed[candidates]).reshape(
-        len(candidates), *points.shape[:2]
-    )
-    blocked = inside[filler, :, :5].any(0).all(1) & inside[:, :, 5:].any(0).all(1)
-    if within is not None and blocked.any():
-        blocked &= _solid(model, data, np.array([within]), flat)[0].reshape(points.shape[:2]).all(1)
-    return bool(blocked.any())
-
-
-def _probes(along: np.ndarray, length: float) -> np.ndarray:
-    """Unit offsets of the points looked at around a point of a segment: none (the point itself), two
-    perpendicular axes both ways, then the segment's own direction both ways (with no direction: the
-    vertical and the world's x and y)."""
-    axis = np.array([0.0, 0.0, 1.0]) if length < 1e-9 else along / length
-    u = np.cross(axis, np.eye(3)[int(np.argmin(np.abs(axis)))])
-    u /= np.linalg.norm(u)
-    w = np.cross(axis, u)
-    return np.array([np.zeros(3), u, -u, w, -w, axis, -axis])
-
-
-def _solid(model: mujoco.MjModel, data: mujoco.MjData, geoms: np.ndarray, points: np.ndarray) -> np.ndarray:
-    """Per geom and point (world [m]): the point lies inside the geom (exact for boxes, cylinders and
-    spheres; other shapes by the geom's own box)."""
-    rot = data.geom_xmat[geoms].reshape(-1, 3, 3)
-    local = (points[None] - data.geom_xpos[geoms][:, None]) @ rot  # each geom's frame: R^T (p - centre)
-    size, kind = model.geom_size[geoms][:, None], model.geom_type[geoms]
-    inside = (np.abs(local) <= size).all(2)  # boxes, the most of the walls and floors
-    for shape in np.unique(kind[kind != _BOX]):
-        rows = kind == shape
-        near, half = local[rows], size[rows]
-        if shape == _CYLINDER:
-            radial = np.hypot(near[..., 0], near[..., 1])
-            inside[rows] = (radial <= half[..., 0]) & (np.abs(near[..., 2]) <= half[..., 1])
-        elif shape == _SPHERE:
-            inside[rows] = np.linalg.norm(near, axis=2) <= half[..., 0]
-        else:
-            aabb = model.geom_aabb[geoms[rows]][:, None]
-            inside[rows] = (np.abs(near - aabb[..., :3]) <= aabb[..., 3:]).all(2)
-    return inside
 
 
 class Between:
@@ -421,4 +325,4 @@ class PairBounds:
         return distance2 >= (self._reach + self.margin) ** 2
 
 
-__all__ = ("GAP_INSIDE", "Between", "Fillers", "PairBounds", "near_with_nothing_between", "touching_through")
+__all__ = ("Between", "PairBounds", "near_with_nothing_between", "touching_through")
