@@ -7,9 +7,9 @@ resting on the floor, inside, not on the table under it). Every physics step of 
 the rest is read (stricter than a run, which reads every 20 ms tick), by the vision relation a run uses
 (:meth:`secrun.sim.sensing.Sensing.vision_touching`, whatever the camera sees).
 
-The grid: container kind × thickness × drop height × object shape × mass (the lightest and the heaviest
-object a scene allows) × where it lands (the middle of the floor, against a wall). The default suite runs
-its corners; ``-m slow`` runs all of it. ``python tests/test_floors.py`` prints the tables.
+The grid: container kind × thickness × drop height × object shape × mass (the lightest object a scene
+allows, 100 g, the heaviest) × where it lands (the middle of the floor, against a wall). The default
+suite runs its corners; ``-m slow`` runs all of it. ``python tests/test_floors.py`` prints the tables.
 """
 
 from __future__ import annotations
