@@ -24,13 +24,14 @@ the object itself, overlapped that deep by nothing else (a floor on the table si
 is looked at the same way past its two ends, into each object.
 
 What can lie between: every other object (a run's other roles and the table, a task's other objects);
-across a gap, touching the two or not; through a contact, one touching either (as a floor touches what
-passed into it). Limits: only the closest points of each pair of geoms are looked at, so a gap elsewhere
-between the same two geoms goes unseen; a solid thinner than 0.5 mm is not seen between, and one that two
-objects side by side sink into by more than 0.25 mm is taken to lie between them (resting contacts sink
-0.01 mm; a 20 kg ball on a light box's 1 mm floor 0.3 mm). Cost: world boxes rule out most geom pairs and
-fillers; ``mj_geomDistance`` runs only for geom pairs whose boxes come within the margin, the contact loop
-only for a pair in contact while a third object touches one of them and overlaps it by more than 0.25 mm.
+across a gap, touching the two or not; through a contact or past a gap's end, one overlapping either by
+more than 0.25 mm (as a floor overlaps what passed into it). Limits: only the closest points of each pair
+of geoms are looked at, so a gap elsewhere between the same two geoms goes unseen; a solid thinner than
+0.5 mm is not seen between, and one that two objects side by side sink into by more than 0.25 mm is taken
+to lie between them (resting contacts sink 0.01 mm; a 20 kg ball on a light box's 1 mm floor 0.3 mm).
+Cost: world boxes rule out most geom pairs and fillers; ``mj_geomDistance`` runs only for geom pairs whose
+boxes come within the margin; contacts are looked through (and a gap's ends past) only while a third
+object overlaps one of the two by more than 0.25 mm.
 """
 
 from __future__ import annotations
@@ -57,10 +58,11 @@ def near_with_nothing_between(
     fillers: Fillers,
     margin: float,
     fromto: np.ndarray,
+    past_ends: bool = True,
 ) -> bool:
     """Some geom of the first object comes closer than ``margin`` to one of the second, and the
     ``fillers`` (the other objects' geoms) do not lie across that gap (:func:`secrun.sim.solids.blocked`),
-    nor past its ends, inside either object.
+    nor, with ``past_ends``, past its ends inside either object.
 
     Args:
         model, data: the simulation.
@@ -69,6 +71,7 @@ def near_with_nothing_between(
         fillers: the geoms that could lie between, with their world boxes this tick.
         margin: the contact margin [m].
         fromto: six floats ``mj_geomDistance`` writes the closest points into (kept to spare allocations).
+        past_ends: look past the gap's ends too (False when no filler overlaps either object deeply).
     """
     (ga, gb), ((lo_a, hi_a), (lo_b, hi_b)) = geoms, boxes
     gap = np.maximum(lo_b[None] - hi_a[:, None], lo_a[:, None] - hi_b[None]).max(2)
@@ -82,11 +85,15 @@ def near_with_nothing_between(
         # Or the gap opened past a third object an object went through (a cube through a cover's top).
         across = far - near
         length = float(np.linalg.norm(across))
-        if length > 1e-9 and any(
-            blocked(
-                model, data, fillers, pair, *into(data, int(geom), surface, way * across / length, margin)
+        if (
+            past_ends
+            and length > 1e-9
+            and any(
+                blocked(
+                    model, data, fillers, pair, *into(data, int(geom), surface, way * across / length, margin)
+                )
+                for geom, surface, way in ((ga[i], near, -1.0), (gb[j], far, 1.0))
             )
-            for geom, surface, way in ((ga[i], near, -1.0), (gb[j], far, 1.0))
         ):
             continue
         return True
@@ -209,18 +216,19 @@ class Between:
             (self._all[rows], lo[rows], hi[rows]),
             self.margin,
             self._fromto,
+            past_ends=self._overlapped(a, b),
         )
 
-    def through(self, data: mujoco.MjData, contact: np.ndarray, a: int, b: int, read: int) -> bool:
-        """Objects ``a`` and ``b``, in contact, touch only through another object of the set
-        (:func:`touching_through`); looked for only while another object touches one of them.
+    def _overlapped(self, a: int, b: int) -> bool:
+        """Another object overlaps ``a`` or ``b`` by more than GAP_INSIDE somewhere now (this read's)."""
+        return any((a, c) in self._deep or (b, c) in self._deep for c in self._others[a, b])
 
-        Args:
-            contact: object × object, in contact now (indexed like ``members``).
-        """
+    def through(self, data: mujoco.MjData, a: int, b: int, read: int) -> bool:
+        """Objects ``a`` and ``b``, in contact, touch only through another object of the set
+        (:func:`touching_through`); looked for only while another object overlaps one of them deeply."""
         # Cheap first: a third object lies through a contact only where it overlaps one of the two deeply.
         lo, hi = self.boxes(data, read)
-        if not any((a, c) in self._deep or (b, c) in self._deep for c in self._others[a, b]):
+        if not self._overlapped(a, b):
             return False
         owner, found = self._owner, slice(0, data.ncon)
         first, second = owner[data.contact.geom1[found]], owner[data.contact.geom2[found]]

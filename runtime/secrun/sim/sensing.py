@@ -261,7 +261,7 @@ class Sensing:
             out[row] = self._content_relation(data, int(a[row]), int(b[row]))
         touched = out[self._solid_rows]
         for row in self._solid_rows[touched]:
-            out[row] = not self._between.through(data, contact, int(a[row]), int(b[row]), self._ticks)
+            out[row] = not self._between.through(data, int(a[row]), int(b[row]), self._ticks)
         open_rows = self._solid_rows[~touched]
         if open_rows.size:
             far = self._far(data)
@@ -288,7 +288,7 @@ class Sensing:
                 value = bool(contact[a, b])
                 if a in members and b in members:
                     if value:  # not through a third object (a floor it passed into for a moment)
-                        value = not self._between.through(data, contact, a, b, self._ticks)
+                        value = not self._between.through(data, a, b, self._ticks)
                     else:
                         if far is None:
                             far = self._far(data)

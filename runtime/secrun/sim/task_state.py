@@ -121,16 +121,13 @@ class TaskSceneReader:
         touching[sensed] = data.sensordata[self._adr[sensed]] > 0
         between = self._between
         assert between is not None
-        contact = np.zeros((len(self.names),) * 2, dtype=bool)  # a contact's third touches either
-        first, second = np.array(self.pairs, dtype=np.int64).T
-        contact[first, second] = contact[second, first] = touching
         lo, hi = between.boxes(data, self._reads)
         low, high = self._object_boxes(lo, hi)
         for k, (a, b) in enumerate(self.pairs):
             if self._adr[k] < 0:
                 continue
             if touching[k]:
-                touching[k] = not between.through(data, contact, a, b, self._reads)
+                touching[k] = not between.through(data, a, b, self._reads)
             elif (np.maximum(low[b] - high[a], low[a] - high[b]) < between.margin).all():
                 touching[k] = between.near(data, a, b, self._reads)
         for i in self._content:
