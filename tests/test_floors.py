@@ -107,7 +107,8 @@ def _solid(name: str, shape: str, mass: float, **pose: Any) -> dict[str, Any]:
 
 
 def _shell(kind: str, thickness: float, **pose: Any) -> dict[str, Any]:
-    size = [WIDTH, WIDTH, HEIGHT] if kind == "open_box" else [WIDTH, HEIGHT]
+    # A cover's inside is HEIGHT high, whatever its top's thickness.
+    size = [WIDTH, WIDTH, HEIGHT] if kind == "open_box" else [WIDTH, HEIGHT + (kind == "cover") * thickness]
     shell = {"name": "bin", "shape": kind, "size": size, "wall": thickness, "mass": 0.4, "pose": pose}
     if kind != "cover":
         shell["floor"] = thickness
@@ -239,7 +240,7 @@ def through_wall(kind: str, thickness: float, height: float, shape: str, mass: f
 def through_top(thickness: float, height: float, shape: str, mass: float) -> int:
     """Physics steps in which an object dropped ``height`` [m] onto a cover's top (``thickness`` [m]) reads
     touching the block under the cover, as close below the top's underside as a cover may stand over it."""
-    block = HEIGHT - thickness - COVER_CLEARANCE
+    block = HEIGHT - COVER_CLEARANCE
     objects = {
         "obj1": _solid("thing", shape, mass, pos=[0.55, -0.12]),
         "obj2": {**_solid("block", "box", 0.1, pos=[0.55, 0.12]), "size": [OBJECT, OBJECT, block]},
@@ -311,10 +312,10 @@ def test_an_object_dropped_on_a_1mm_cover_top_does_not_touch_what_is_under_it(he
     assert through_top(MIN_WALL, height, "box", MAX_MASS) == 0
 
 
-def _main() -> None:
-    """Prints the whole grid as tables (the drops, then the walls and the cover top)."""
+def _main(parts: list[str]) -> None:
+    """Prints the grid as tables: the drops, the walls, the cover top (``parts``: which; all by default)."""
     masses = ", ".join(f"{m:g}" for m in MASSES)
-    for kind in KINDS:
+    for kind in KINDS if "drops" in parts else ():
         print(f"\n{kind}, per shape: physics steps reading the table through the floor, where the object")
         print(
             f"ended, deepest / resting sink under the floor's top [mm] (worst of {masses} kg, middle, wall)"
@@ -333,7 +334,7 @@ def _main() -> None:
                 sys.stdout.flush()
     print("\nwalls: physics steps reading a neighbour through the wall (worst of shapes and masses)")
     print(f"{'kind':<9} {'wall':>6} | " + " ".join(f"{h * 100:>5g}cm" for h in DROPS))
-    for kind in (*KINDS, "cover"):
+    for kind in (*KINDS, "cover") if "walls" in parts else ():
         for thickness in THICKNESSES:
             worst = [
                 max(through_wall(kind, thickness, h, s, m) for s in SHAPES for m in MASSES) for h in DROPS
@@ -344,10 +345,10 @@ def _main() -> None:
         "\ncover top: physics steps reading the block under a cover through its top (worst of shapes, masses)"
     )
     print(f"{'top':>6} | " + " ".join(f"{h * 100:>5g}cm" for h in DROPS))
-    for thickness in THICKNESSES:
+    for thickness in THICKNESSES if "top" in parts else ():
         worst = [max(through_top(thickness, h, s, m) for s in SHAPES for m in MASSES) for h in DROPS]
         print(f"{thickness * 1e3:4g}mm | " + " ".join(f"{w:>7}" for w in worst))
 
 
 if __name__ == "__main__":
-    _main()
+    _main(sys.argv[1:] or ["drops", "walls", "top"])
