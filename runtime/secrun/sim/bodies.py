@@ -8,6 +8,8 @@ Contact parameters, and why:
 - Object geoms have ``priority 0``, the pads ``1`` (robot model) and the table top ``-1``: a grasp uses the
   pad's friction, stiffness and torsional friction (condim 4), and an object sliding on the table uses the
   object's friction, as written in the scene file (MuJoCo otherwise takes the element-wise maximum).
+- The walls, floors and tops of covers, containers and open boxes are stiffer than solids
+  (:data:`SHELL_SOLREF`, :data:`SHELL_SOLIMP`): what lands on a 1 mm floor comes to rest on it.
 - Every object body's origin is the centre of its bounding box, so ``SceneObject.position`` / ``top_z``
   mean what the primitives take them to mean, also for covers, containers and the table top.
 """
@@ -20,6 +22,7 @@ import numpy as np
 from secrun.sim.layout import Placement, half_extents
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import BASE_BODY, CAMERA, HOME_KEY
+from secrun.sim.shells import SHELL_SHAPES, open_box, shell, yaw_quat
 from secrun.spec import Role
 from secrun.spec.scene import OPEN_SHAPES, ObjectShape, ObjectSpec, Scene
 
@@ -28,8 +31,6 @@ GEOM = mujoco.mjtGeom
 TABLE_BODY, TABLE_TOP = "table", "table_top"
 #: Name of the camera a scene file defines (the robot scene's own is ``scene_camera``).
 SCENE_FILE_CAMERA = "scene_file_camera"
-#: Wall segments of a cover or container (a 12-gon is round enough for a pad or a spoon).
-WALL_SEGMENTS = 12
 #: Geom group of objects (what the camera's ray casts see; the robot's geoms are in groups 2 and 3).
 OBJECT_GROUP = 0
 #: Content volumes are drawn but never collide.
@@ -41,16 +42,19 @@ HELD_SOLIMP = (0.95, 0.99, 0.001, 0.5, 2.0)
 #: dropped 10 cm sink 1.6 cm into what it lands on: through a container's floor, onto the table beneath it.
 #: 5 ms (five physics steps; MuJoCo advises at least two) keeps it to 2.3 mm (tests/test_relations.py).
 OBJECT_SOLREF = (0.005, 1.0)
-
-
-def _yaw_quat(yaw: float) -> list[float]:
-    return [float(np.cos(yaw / 2)), 0.0, 0.0, float(np.sin(yaw / 2))]
+#: Contact time constant and impedance of the thin parts of covers, containers and open boxes: 2 ms (two
+#: physics steps, the least MuJoCo advises) and an impedance near 1. An object's contact with them mixes
+#: the two (3.5 ms). A 100 g cube dropped 10 cm onto a 1 mm floor passes 0.6 mm past its underside for 6
+#: steps (1.3 mm for 13 steps with the solids' contact), and a 20 kg cube rests 0.09 mm into a light box's
+#: floor (0.31 mm), less than vision's GAP_INSIDE (secrun.sim.solids; tests/test_floors.py).
+SHELL_SOLREF = (0.002, 1.0)
+SHELL_SOLIMP = (0.99, 0.99, 0.001, 0.5, 2.0)
 
 
 def place_robot(spec: mujoco.MjSpec, scene: Scene) -> None:
     base = spec.body(BASE_BODY)
     base.pos = list(scene.robot.pos)
-    base.quat = _yaw_quat(np.radians(scene.robot.yaw))
+    base.quat = yaw_quat(np.radians(scene.robot.yaw))
 
 
 def prepare_table(spec: mujoco.MjSpec) -> np.ndarray:
@@ -83,6 +87,8 @@ def _geom_kwargs(obj: ObjectSpec) -> dict:
         "rgba": list(obj.rgba),
         "solref": list(OBJECT_SOLREF),
     }
+    if obj.shape in SHELL_SHAPES:
+        kwargs.update(solref=list(SHELL_SOLREF), solimp=list(SHELL_SOLIMP))
     if obj.held:
         # A held tool ties with the pads (priority 1) and shares their stiff contact, so the grip keeps the
         # pad's friction and stiffness, while against objects its own (low) friction wins: a knife slides.
@@ -93,75 +99,6 @@ def _geom_kwargs(obj: ObjectSpec) -> dict:
 def free_joint(name: str) -> str:
     """The name of a movable object's free joint."""
     return f"{name}_free"
-
-
-def shell_names(name: str, closed_top: bool) -> list[str]:
-    """The geom names of a cover's or container's shell: its top (or floor), then its wall segments."""
-    return [f"{name}_{'top' if closed_top else 'floor'}"] + [f"{name}_wall_{i}" for i in range(WALL_SEGMENTS)]
-
-
-def _shell(
-    body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...], closed_top: bool
-) -> list[mujoco.MjsGeom]:
-    """A thin-walled cylinder (cover: closed top, container: closed bottom) centred on the body origin.
-
-    The walls run the full height; the top (or floor) is a disc inside them, flush with their ends. A disc
-    as wide as the walls would stand out past their flat faces at the polygon's corners, and a pad gripping
-    the wall would then hang the object on that lip instead of holding it by friction.
-    """
-    radius, half_h, wall = size[0] / 2, size[1] / 2, obj.wall
-    cap = wall if closed_top else obj.floor_thickness
-    kwargs = _geom_kwargs(obj)
-    cap_z = half_h - cap / 2 if closed_top else -half_h + cap / 2
-    cap_name, *wall_names = shell_names(obj.name, closed_top)
-    geoms = [
-        body.add_geom(
-            name=cap_name,
-            type=GEOM.mjGEOM_CYLINDER,
-            size=[radius - wall, cap / 2, 0],
-            pos=[0, 0, cap_z],
-            **kwargs,
-        )
-    ]
-    half_width = radius * np.tan(np.pi / WALL_SEGMENTS)
-    for i, wall_name in enumerate(wall_names):
-        angle = 2 * np.pi * i / WALL_SEGMENTS
-        r = radius - wall / 2
-        geoms.append(
-            body.add_geom(
-                name=wall_name,
-                type=GEOM.mjGEOM_BOX,
-                size=[wall / 2, half_width, half_h],
-                pos=[r * np.cos(angle), r * np.sin(angle), 0.0],
-                quat=_yaw_quat(angle),
-                **kwargs,
-            )
-        )
-    return geoms
-
-
-def open_box_names(name: str) -> list[str]:
-    """The geom names of an open box: its floor, then its walls at -x, +x, -y, +y."""
-    return [f"{name}_floor"] + [f"{name}_wall_{side}" for side in ("nx", "px", "ny", "py")]
-
-
-def _open_box(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> list[mujoco.MjsGeom]:
-    """A box open at the top, centred on the body origin: a floor inside four full-height walls."""
-    hx, hy, hz = (v / 2 for v in size)
-    wall, floor = obj.wall, obj.floor_thickness
-    kwargs = _geom_kwargs(obj)
-    floor_name, *walls = open_box_names(obj.name)
-    boxes = [
-        (floor_name, [hx - wall, hy - wall, floor / 2], [0, 0, -hz + floor / 2]),
-        (walls[0], [wall / 2, hy, hz], [-hx + wall / 2, 0, 0]),
-        (walls[1], [wall / 2, hy, hz], [hx - wall / 2, 0, 0]),
-        (walls[2], [hx - wall, wall / 2, hz], [0, -hy + wall / 2, 0]),
-        (walls[3], [hx - wall, wall / 2, hz], [0, hy - wall / 2, 0]),
-    ]
-    return [
-        body.add_geom(name=name, type=GEOM.mjGEOM_BOX, size=half, pos=pos, **kwargs)
-        for name, half, pos in boxes
-    ]
 
 
 def _volume(geom: mujoco.MjsGeom) -> float:
@@ -186,13 +123,14 @@ def _solid(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> li
     if obj.shape is ObjectShape.SPHERE:
         return [body.add_geom(name=obj.name, type=GEOM.mjGEOM_SPHERE, size=[size[0] / 2, 0, 0], **kwargs)]
     if obj.shape is ObjectShape.OPEN_BOX:
-        return _open_box(body, obj, size)
-    return _shell(body, obj, size, closed_top=obj.shape is ObjectShape.COVER)
+        return open_box(body, obj, size, _geom_kwargs(obj))
+    return shell(body, obj, size, _geom_kwargs(obj), closed_top=obj.shape is ObjectShape.COVER)
 
 
 def _fill(body: mujoco.MjsBody, obj: ObjectSpec, size: tuple[float, ...]) -> None:
     geoms = _solid(body, obj, size)
-    # The scene file gives the mass; spread it over the geoms by volume (exact for non-overlapping walls).
+    # The scene file gives the mass; spread it over the geoms by volume (a shell's overlapping strips and
+    # walls count their shared volume more than once: a little more of its mass low in a floor).
     density = obj.mass / sum(_volume(g) for g in geoms)
     for geom in geoms:
         geom.density = density
@@ -202,7 +140,7 @@ def add_object(
     spec: mujoco.MjSpec, obj: ObjectSpec, size: tuple[float, ...], at: Placement, rest_z: float
 ) -> None:
     half = half_extents(obj, size)
-    body = spec.worldbody.add_body(name=obj.name, pos=[at.x, at.y, rest_z + half[2]], quat=_yaw_quat(at.yaw))
+    body = spec.worldbody.add_body(name=obj.name, pos=[at.x, at.y, rest_z + half[2]], quat=yaw_quat(at.yaw))
     if not obj.fixed:
         body.add_freejoint(name=free_joint(obj.name))
     _fill(body, obj, size)
@@ -228,9 +166,9 @@ def add_held_tool(
 def add_content(spec: mujoco.MjSpec, obj: ObjectSpec, container: ObjectSpec, size: tuple[float, ...]) -> None:
     """A non-colliding cylinder filling the container's inside to ``fill`` of its depth, moving with it."""
     radius = size[0] / 2 - container.wall - 0.001
-    depth = size[1] - container.wall
+    depth = size[1] - container.floor_thickness
     height = obj.fill * depth
-    floor_z = -size[1] / 2 + container.wall
+    floor_z = -size[1] / 2 + container.floor_thickness
     body = spec.body(container.name).add_body(name=obj.name, pos=[0, 0, floor_z + height / 2])
     geom = body.add_geom(
         name=obj.name,
@@ -354,17 +292,14 @@ __all__ = (
     "SCENE_FILE_CAMERA",
     "TABLE_BODY",
     "TABLE_TOP",
-    "WALL_SEGMENTS",
     "add_camera",
     "add_content",
     "add_held_tool",
     "add_object",
     "free_joint",
     "home_tcp",
-    "open_box_names",
     "place_robot",
     "prepare_table",
     "scene_object",
-    "shell_names",
     "subtree_geoms",
 )
