@@ -24,11 +24,11 @@ import numpy as np
 import pytest
 
 from secrun.sim.controller import Controller
-from secrun.sim.layout import COVER_CLEARANCE
 from secrun.sim.objects import SceneObject
 from secrun.sim.scene import BuiltScene, build_scene, settle
 from secrun.sim.sensing import Sensing
 from secrun.spec import Role, Sensor
+from secrun.spec.layout import COVER_CLEARANCE
 from secrun.spec.scene import MAX_MASS, MIN_MASS, MIN_WALL, Scene
 
 R4, R5, R6 = 3, 4, 5

@@ -174,8 +174,7 @@ def _r4(built) -> RelationValue:  # noqa: ANN001
 def test_inside_reads_T_only_down_in_the_box() -> None:
     inside = _scene({"obj1": _cube(pos=[0.0, 0.0], rests_on="obj2"), "obj2": _bin()}, action="put_in")
     assert _r4(inside) is T
-    # Too wide for the 11.2 cm opening: it rests on the rim. (A camera low at the side sees the bin's wall
-    # under it; from above, the cube would hide the bin.)
+    # Too wide for the 11.2 cm opening: it rests on the rim, seen from a camera low at the side.
     side = {"pos": [0.55, -0.5, 0.03], "lookat": [0.55, 0.12, 0.03], "fovy": 40}
     rim = {"obj1": _cube(size=0.125, pos=[0.0, 0.0], rests_on="obj2"), "obj2": _bin()}
     plain = _scene(rim, camera=side)

@@ -19,11 +19,11 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from secrun.sim.layout import Placement, half_extents
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import BASE_BODY, CAMERA, HOME_KEY
 from secrun.sim.shells import SHELL_SHAPES, open_box, shell, yaw_quat
 from secrun.spec import Role
+from secrun.spec.layout import Placement, half_extents
 from secrun.spec.scene import OPEN_SHAPES, ObjectShape, ObjectSpec, Scene
 
 GEOM = mujoco.mjtGeom

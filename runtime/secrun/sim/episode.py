@@ -17,9 +17,9 @@ import numpy as np
 
 from secrun.exceptions import SecrunError
 from secrun.fsm import Machine, compile_action
-from secrun.sim.layout import draw
 from secrun.sim.run import run_in_scene
 from secrun.spec import Action, check_action_file, load_scene_for
+from secrun.spec.layout import draw
 from secrun.spec.scene import Scene
 
 __all__ = (

@@ -7,7 +7,7 @@ with the capabilities the action asks for, every object within the arm's reach) 
 starts, each a located error naming the scene file's key.
 
 This module is the entry point and the order of the steps; the steps live by concept in
-:mod:`secrun.sim.layout` (where objects go), :mod:`secrun.sim.scene_checks` (what is checked before a run)
+:mod:`secrun.spec.layout` (where objects go), :mod:`secrun.sim.scene_checks` (what is checked before a run)
 and :mod:`secrun.sim.bodies` (how objects enter the MjSpec, and why their contact parameters are so).
 """
 
@@ -43,11 +43,11 @@ from secrun.sim.contact_sensors import (
 from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
-from secrun.sim.layout import Placement, draw, draw_goal, rest_heights, scaled
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import FINGER_JOINTS, GRIPPER_MAX_OPENING, HOME_KEY, Robot, scene_spec
 from secrun.sim.scene_checks import check_held_fits, check_names, check_reach, check_roles, mujoco_rejects
 from secrun.spec import Action, Role, load_action
+from secrun.spec.layout import Placement, draw, draw_goal, rest_heights, scaled
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
 
 

@@ -21,12 +21,12 @@ import numpy as np
 from secrun.exceptions import SecrunError, raise_all
 from secrun.sim.bodies import SCENE_FILE_CAMERA, free_joint
 from secrun.sim.ik import tcp_down
-from secrun.sim.layout import half_extents
 from secrun.sim.robot import BASE_BODY, GRIPPER_MAX_OPENING, WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
 from secrun.sim.shells import CAP_STRIPS, open_box_names, shell_names
 from secrun.spec import Action, Role
 from secrun.spec.binding import check_binding
 from secrun.spec.inside_solid import findings, locate, owner_role, scene_stage
+from secrun.spec.layout import half_extents
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
 from secrun.spec.source import KeyPath, dotted
 
