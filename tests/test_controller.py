@@ -41,7 +41,7 @@ def test_controller_holds_home_within_1_mrad_for_2_s() -> None:
 
 
 def test_controller_holds_the_arm_horizontal_where_gravity_is_largest() -> None:
-    # A2 = -90 deg: 42 Nm (arm, lwr4_facts.md §6) + 6 Nm (gripper) on A2 would sag 24 mrad through
+    # A2 = -90 deg: 42 Nm (arm) + 6 Nm (gripper) on A2 would sag 24 mrad through
     # K = 2000 without g(q).
     horizontal = np.array([0.0, -np.pi / 2, 0.0, 0.0, 0.0, 0.0, 0.0])
     robot, data, controller = _start(horizontal)

@@ -106,7 +106,7 @@ class Cell:
         ctl.set_gripper(0.0)
         ctl.run(0.5)
         z_grasped = self.data.xpos[self.box][2]
-        # Ramped, not stepped: a step lift slips on the box's inertia (lwr4_facts.md §4).
+        # Ramped, not stepped: a step lift slips on the box's inertia.
         self.move(above + [0.0, 0.0, LIFT - 0.12 + GRASP_HEIGHT], 2.0)
         ctl.run(0.2)
         run.lift_height = float(self.data.xpos[self.box][2] - z_grasped)

@@ -8,7 +8,7 @@
 
   <default>
     <default class="lwr4">
-      <!-- armature and damping: menagerie Panda values (lwr4_facts.md §2), they stabilise the light wrist. -->
+      <!-- armature and damping: menagerie Panda values (MENAG), they stabilise the light wrist. -->
       <joint armature="0.1" damping="1"/>
       <!-- Joint impedance in C: force = K*ctrl - K*q - D*qdot; the controller puts q_ref + g(q)/K in ctrl. -->
       <general gaintype="fixed" biastype="affine" ctrllimited="false"/>
@@ -193,7 +193,7 @@
   </sensor>
 
   <keyframe>
-    <!-- Table-top pick pose (lwr4_facts.md §5), gripper open 0.09 m. ctrl holds q without gravity. -->
+    <!-- Table-top pick pose, gripper open 0.09 m. ctrl holds q without gravity. -->
     <key name="home" qpos="0 -0.5236 0 1.5708 0 -1.0472 0 0.045 0.045"
          ctrl="0 -0.5236 0 1.5708 0 -1.0472 0 0.09"/>
   </keyframe>

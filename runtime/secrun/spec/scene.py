@@ -1,6 +1,6 @@
 """The scene file: which real objects play an action's roles, where they stand, and how they may vary.
 
-A scene binds each role of one action to an object (DESIGN.md §5)::
+A scene binds each role of one action to an object (docs/design.md, scenes)::
 
     action: put_on
     objects:
