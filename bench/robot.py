@@ -1,6 +1,6 @@
-"""Per-call cost of the robot layer (Pinocchio, mink IK, controller) beside bare ``mj_step`` of scene.xml.
+"""Per-call cost of the robot layer (Pinocchio, mink IK, controller) beside bare ``mj_step`` of its scene.
 
-Usage: ``python bench/robot.py [--rounds 7] [--scene robots/kuka_lwr4/scene.xml]``
+Usage: ``python bench/robot.py [--rounds 7] [--robot NAME]`` (a folder of robots/; default the default robot)
 
 Every operation is timed in the same run, in interleaved rounds (so a noisy neighbour on the shared cores
 hits all of them alike); the table gives the median over rounds of the mean per call, and its ratio to one
@@ -14,7 +14,6 @@ import argparse
 import statistics
 import time
 from collections.abc import Callable
-from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -22,7 +21,7 @@ from rich.console import Console
 from rich.table import Table
 
 from secrun.sim import IK, Controller, Robot, load_scene, tcp_down
-from secrun.sim.robot import SCENE_XML, WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
+from secrun.spec.robot import DEFAULT_ROBOT, RobotDescription, load_robot, robot_names
 
 
 def _per_call_us(operation: Callable[[], object], calls: int) -> float:
@@ -32,10 +31,11 @@ def _per_call_us(operation: Callable[[], object], calls: int) -> float:
     return (time.perf_counter() - start) / calls * 1e6
 
 
-def _operations(scene: Path) -> dict[str, tuple[Callable[[], object], int]]:
+def _operations(description: RobotDescription) -> dict[str, tuple[Callable[[], object], int]]:
     """Each row: (a call, how many calls per round)."""
-    model, data = load_scene(scene)
-    robot = Robot(model)
+    model, data = load_scene(robot=description)
+    robot = Robot(model, description)
+    workspace = description.workspace
     controller = Controller(robot, data)  # ctrl now holds home, so the bare steps below stay at home
     kin = robot.kinematics
     ik = IK(robot)
@@ -43,7 +43,7 @@ def _operations(scene: Path) -> dict[str, tuple[Callable[[], object], int]]:
     rng = np.random.default_rng(0)
     targets = [
         np.array(
-            [rng.uniform(*WORKSPACE_X), rng.uniform(*WORKSPACE_Y), rng.uniform(0.05, WORKSPACE_MAX_HEIGHT)]
+            [rng.uniform(*workspace.x), rng.uniform(*workspace.y), rng.uniform(0.05, workspace.max_height)]
         )
         for _ in range(16)
     ]
@@ -56,7 +56,7 @@ def _operations(scene: Path) -> dict[str, tuple[Callable[[], object], int]]:
         kin.tcp_jacobian(q)
 
     return {
-        "mj_step (scene.xml, holding home)": (lambda: mujoco.mj_step(model, data), 2000),
+        "mj_step (the robot's scene, holding home)": (lambda: mujoco.mj_step(model, data), 2000),
         "Pinocchio FK (Kinematics.tcp_pose)": (lambda: kin.tcp_pose(q), 2000),
         "Pinocchio FK + Jacobian (tcp_pose + tcp_jacobian)": (fk_and_jacobian, 2000),
         "Pinocchio gravity (Kinematics.gravity)": (lambda: kin.gravity(q), 2000),
@@ -76,9 +76,10 @@ def _operations(scene: Path) -> dict[str, tuple[Callable[[], object], int]]:
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=7)
-    parser.add_argument("--scene", type=Path, default=SCENE_XML)
+    parser.add_argument("--robot", choices=robot_names(), default=DEFAULT_ROBOT)
     args = parser.parse_args(argv)
-    operations = _operations(args.scene)
+    description = load_robot(args.robot)
+    operations = _operations(description)
     samples: dict[str, list[float]] = {name: [] for name in operations}
     for operation, _ in operations.values():
         _per_call_us(operation, 20)  # warm up caches and lazily built QP structures
@@ -86,8 +87,8 @@ def main(argv: list[str] | None = None) -> None:
         for name, (operation, calls) in operations.items():
             samples[name].append(_per_call_us(operation, calls))
     medians = {name: statistics.median(s) for name, s in samples.items()}
-    baseline = medians["mj_step (scene.xml, holding home)"]
-    table = Table(title=f"robot layer, per call ({args.rounds} rounds, median; {args.scene.name})")
+    baseline = medians["mj_step (the robot's scene, holding home)"]
+    table = Table(title=f"robot layer, per call ({args.rounds} rounds, median; {description.name})")
     table.add_column("operation")
     table.add_column("µs / call", justify="right")
     table.add_column("spread (min-max)", justify="right")

@@ -15,7 +15,7 @@ import pytest
 
 from secrun.paths import ROBOTS
 from secrun.sim import IK, Controller, Robot, scene_spec, tcp_down
-from secrun.sim.robot import GRIPPER_MAX_OPENING, TABLE_TOP_Z
+from secrun.sim.robot import TABLE_TOP_Z
 
 SCENES = sorted(ROBOTS.glob("*/scene*.xml"))
 BOX_SIZE, BOX_MASS = 0.05, 0.3  # [m], [kg]
@@ -98,7 +98,7 @@ class Cell:
         run = GraspRun()
         ctl, robot = self.controller, self.robot
         above = np.array([*BOX_XY, TABLE_TOP_Z + 0.12])
-        ctl.set_gripper(GRIPPER_MAX_OPENING * 0.9)
+        ctl.set_gripper(self.robot.max_opening * 0.9)
         self.move(above, 1.0)
         self.move(np.array([*BOX_XY, TABLE_TOP_Z + GRASP_HEIGHT]), 1.0)
         ctl.run(0.2)
@@ -118,7 +118,7 @@ class Cell:
                 run.hold_min_touch = min(run.hold_min_touch, *robot.touch(self.data))
             run.hold_slip = max(run.hold_slip, float(np.linalg.norm(self.box_in_tcp() - start)))
             run.hold_box_contacts |= self.box_contacts()
-        ctl.set_gripper(GRIPPER_MAX_OPENING * 0.9)
+        ctl.set_gripper(self.robot.max_opening * 0.9)
         ctl.run(0.5)
         run.touch_after_open = robot.touch(self.data)
         run.warnings = sum(w.number for w in self.data.warning)

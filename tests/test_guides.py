@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from secrun.paths import ACTIONS, ROOT
-from secrun.sim.robot import WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
+from secrun.spec.robot import load_robot
 
 PACKAGE = ROOT / "runtime" / "secrun"
 GUIDES = (ACTIONS / "README.md", ACTIONS / "scenes" / "README.md", ACTIONS / "tasks" / "README.md")
@@ -99,7 +99,8 @@ def _workspace_in(guide: Path) -> tuple[float, ...]:
 
 def test_the_scenes_guide_states_the_workspace_the_reach_check_uses() -> None:
     stated = _workspace_in(ACTIONS / "scenes" / "README.md")
-    assert stated == (*WORKSPACE_X, *WORKSPACE_Y, WORKSPACE_MAX_HEIGHT)
+    workspace = load_robot().workspace  # the default robot's, which the guide describes
+    assert stated == (*workspace.x, *workspace.y, workspace.max_height)
 
 
 # --- the ranges the scenes guide states are the models' -------------------------------------------------

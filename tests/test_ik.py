@@ -19,7 +19,7 @@ from secrun.exceptions import PrimitiveError
 from secrun.sim import IK, Robot, load_scene, tcp_down
 from secrun.sim.controller import CONTROL_PERIOD
 from secrun.sim.ik import ANGLE_TOLERANCE, POSITION_TOLERANCE, describe_pose
-from secrun.sim.robot import TABLE_TOP_Z, WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
+from secrun.sim.robot import TABLE_TOP_Z
 
 #: Fingertips this far above the table at the lowest grid height [m].
 TABLE_CLEARANCE = 0.005
@@ -56,10 +56,11 @@ def _fingertip_depth(robot: Robot) -> float:
 def _grid(robot: Robot, nx: int, ny: int, nz: int, yaws: tuple[float, ...]) -> list[tuple[np.ndarray, float]]:
     """Top-grasp targets over the workspace, from fingertips just above the table to the maximum height."""
     z_low = TABLE_TOP_Z + _fingertip_depth(robot) + TABLE_CLEARANCE
+    workspace = robot.description.workspace
     axes = (
-        np.linspace(*WORKSPACE_X, nx),
-        np.linspace(*WORKSPACE_Y, ny),
-        np.linspace(z_low, TABLE_TOP_Z + WORKSPACE_MAX_HEIGHT, nz),
+        np.linspace(*workspace.x, nx),
+        np.linspace(*workspace.y, ny),
+        np.linspace(z_low, TABLE_TOP_Z + workspace.max_height, nz),
     )
     return [(np.array(p), yaw) for p in itertools.product(*axes) for yaw in yaws]
 

@@ -15,7 +15,6 @@ import re
 import shutil
 from pathlib import Path
 
-import mujoco
 import numpy as np
 import pytest
 
@@ -24,7 +23,6 @@ from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS, SCENES, TASKS
 from secrun.sim import bodies
 from secrun.sim.primitives import gripper, move, positions
-from secrun.sim.robot import GRIPPER_MAX_OPENING, Robot, load_scene
 from secrun.sim.run import prepare, run_in_scene
 from secrun.sim.scene import build_scene, scene_action
 from secrun.spec import Role, lint_file, load_action, load_scene_file
@@ -206,26 +204,12 @@ def test_a_round_wall_counts_only_outside_its_segments_polygon() -> None:
     assert bodies.WALL_SEGMENTS == WALL_SEGMENTS
 
 
-def test_the_hands_numbers_are_the_models_and_the_primitives() -> None:
-    assert spec_hand.GRASP_DEPTH == positions.GRASP_DEPTH
-    assert spec_hand.PAD_BELOW_TCP == positions.FINGERTIP_BELOW_TCP
-    assert spec_hand.GRASP_CLEARANCE == positions.FINGERTIP_CLEARANCE
-    assert spec_hand.PAD_HALF_WIDTH == positions.FINGER_HALF_THICKNESS
-    assert spec_hand.MAX_OPENING == GRIPPER_MAX_OPENING
-    assert spec_hand.RELEASE_MARGIN == gripper.RELEASE_MARGIN
-    model, data = load_scene()
-    robot = Robot(model)
-    mujoco.mj_forward(model, data)
-    tcp, rot = robot.tcp_pose(data)
-    assert robot.opening(data) == pytest.approx(spec_hand.HOME_OPENING)
-    assert positions.yaw_of(rot) == pytest.approx(spec_hand.HOME_YAW)
-    pad = model.geom("left_pad")
-    assert pad.size[2] == pytest.approx(spec_hand.PAD_BELOW_TCP)  # centred on the TCP, 4 cm tall
-    assert 2 * pad.size[1] == pytest.approx(spec_hand.PAD_THICKNESS)
-    assert pad.size[0] == pytest.approx(spec_hand.PAD_HALF_WIDTH)
-    # Centred on the TCP: their lower ends PAD_BELOW_TCP under it, the gripper pointing down.
-    assert data.geom_xpos[pad.id][2] == pytest.approx(tcp[2], abs=1e-6)
-    assert rot[2, 2] == pytest.approx(-1.0)
+def test_the_walk_and_the_primitives_share_one_grasp_policy() -> None:
+    """The checks without physics and the primitives read the same policy numbers (the hand's geometry is
+    the robot's description, checked against each model in tests/robots)."""
+    assert positions.GRASP_DEPTH is spec_hand.GRASP_DEPTH
+    assert positions.GRASP_CLEARANCE is spec_hand.GRASP_CLEARANCE
+    assert gripper.RELEASE_MARGIN is spec_hand.RELEASE_MARGIN
 
 
 # --- the walk foresees where the running primitives go --------------------------------------------------

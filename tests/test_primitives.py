@@ -26,7 +26,9 @@ from secrun.sim.primitives import (
 )
 from secrun.sim.primitives.cartesian import ANGULAR_LIMITS, LINEAR_LIMITS, CartesianLine
 from secrun.sim.primitives.move import POSITION_TOLERANCE
-from secrun.sim.primitives.positions import FINGER_HALF_THICKNESS, GRASP_DEPTH, yaw_of
+from secrun.sim.primitives.positions import yaw_of
+from secrun.spec.hand import GRASP_DEPTH
+from secrun.spec.robot import load_robot
 from secrun.sim.primitives.shapes import period_dmp, rollout, template
 from secrun.sim.scene import BuiltScene, build_scene, settle
 from secrun.sim.sensing import Sensing
@@ -233,7 +235,7 @@ def test_positions_resolve_with_an_empty_hand(position: Position, expected: list
         # the support function of the box (half sizes 0.025, 0.02, yaw 0) along u
         extent = abs(u[0]) * BOX_HALF[0] + abs(u[1]) * BOX_HALF[1]
         start = GOAL[:2] if expected == "arrived" else box
-        xy = start - (extent + position.gap + FINGER_HALF_THICKNESS) * u
+        xy = start - (extent + position.gap + load_robot().hand.pad_half_width) * u
         assert target.pos == pytest.approx([*xy, BOX_HALF[2]], abs=1e-6)
         assert target.rot[:, 0] @ np.append(u, 0) == pytest.approx(-1.0, abs=1e-9) or target.rot[
             :, 0

@@ -11,7 +11,6 @@ import pytest
 from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS, TASKS
 from secrun.sim.controller import Controller
-from secrun.sim.robot import GRIPPER_MAX_OPENING
 from secrun.sim.scene import build_scene, grasp_held_tool, settle
 from secrun.sim.task import step_actions_of
 from secrun.sim.task_scene import build_task_world, held_view, settle_task_world, step_view
@@ -59,7 +58,7 @@ def test_pads_that_do_not_grip_the_held_tool_are_located_at_the_tasks_object() -
     world = build_task_world(load_task_file(TASK))
     controller = Controller(world.robot, world.data)
     controller.set_reference(world.robot.home, label="settle")
-    controller.set_gripper(GRIPPER_MAX_OPENING)  # let go of it
+    controller.set_gripper(controller.robot.max_opening)  # let go of it
     controller.run(0.3)
     view = held_view(world)
     assert view is not None

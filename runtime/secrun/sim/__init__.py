@@ -1,4 +1,4 @@
-"""The simulated world: the LWR IV robot (MuJoCo + Pinocchio), its controller and IK.
+"""The simulated world: the robot (MuJoCo + Pinocchio, from its description), its controller and IK.
 
 MuJoCo prints its warnings ("Nan, Inf or huge value in QACC ...") to stdout and appends them to
 ``MUJOCO_LOG.TXT`` in the working directory. secrun reads them from ``MjData.warning`` instead (a scene that
@@ -10,7 +10,7 @@ import mujoco
 
 from secrun.sim.controller import Controller
 from secrun.sim.ik import IK, tcp_down
-from secrun.sim.robot import SCENE_XML, TABLE_TOP_Z, JointLimits, Kinematics, Robot, load_scene, scene_spec
+from secrun.sim.robot import TABLE_TOP_Z, JointLimits, Kinematics, Robot, load_scene, scene_spec
 
 
 def _quiet(message: str) -> None:
@@ -21,7 +21,6 @@ mujoco.set_mju_user_warning(_quiet)
 
 __all__ = (
     "IK",
-    "SCENE_XML",
     "TABLE_TOP_Z",
     "Controller",
     "JointLimits",

@@ -20,22 +20,22 @@ import mujoco
 import numpy as np
 
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import BASE_BODY, CAMERA, HOME_KEY
 from secrun.sim.shells import SHELL_SHAPES, open_box, shell, yaw_quat
 from secrun.spec import Role
 from secrun.spec.layout import Placement, half_extents
+from secrun.spec.robot import RobotDescription
 from secrun.spec.scene import OPEN_SHAPES, ObjectShape, ObjectSpec, Scene
 
 GEOM = mujoco.mjtGeom
 #: The table's body and top geom in the robot scene.
 TABLE_BODY, TABLE_TOP = "table", "table_top"
-#: Name of the camera a scene file defines (the robot scene's own is ``scene_camera``).
+#: Name of the camera a scene file defines (the robot scene's own is the description's ``camera``).
 SCENE_FILE_CAMERA = "scene_file_camera"
 #: Geom group of objects (what the camera's ray casts see; the robot's geoms are in groups 2 and 3).
 OBJECT_GROUP = 0
 #: Content volumes are drawn but never collide.
 CONTENT_GROUP = 1
-#: Contact parameters of a held tool: the pads' (robots/kuka_lwr4/lwr4.xml, class "pad").
+#: Contact parameters of a held tool: those of the shipped robots' pads (their class "pad").
 HELD_SOLREF = (0.004, 1.0)
 HELD_SOLIMP = (0.95, 0.99, 0.001, 0.5, 2.0)
 #: Contact time constant of every object [s] (damping ratio 1). MuJoCo's default, 0.02 s, lets a cube
@@ -51,8 +51,8 @@ SHELL_SOLREF = (0.002, 1.0)
 SHELL_SOLIMP = (0.99, 0.99, 0.001, 0.5, 2.0)
 
 
-def place_robot(spec: mujoco.MjSpec, scene: Scene) -> None:
-    base = spec.body(BASE_BODY)
+def place_robot(spec: mujoco.MjSpec, scene: Scene, robot: RobotDescription) -> None:
+    base = spec.body(robot.arm.base)
     base.pos = list(scene.robot.pos)
     base.quat = yaw_quat(np.radians(scene.robot.yaw))
 
@@ -69,13 +69,13 @@ def prepare_table(spec: mujoco.MjSpec) -> np.ndarray:
     return np.array(top.size, dtype=float)
 
 
-def home_tcp(spec: mujoco.MjSpec) -> tuple[np.ndarray, np.ndarray]:
-    """The TCP pose at ``home`` of the robot as placed in ``spec`` (compiled on a copy)."""
+def home_tcp(spec: mujoco.MjSpec, robot: RobotDescription) -> tuple[np.ndarray, np.ndarray]:
+    """The TCP pose at home of ``robot`` as placed in ``spec`` (compiled on a copy)."""
     model = spec.copy().compile()
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, HOME_KEY))
+    mujoco.mj_resetDataKeyframe(model, data, model.key(robot.arm.home).id)
     mujoco.mj_kinematics(model, data)
-    site = model.site("tcp").id
+    site = model.site(robot.arm.tcp).id
     return data.site_xpos[site].copy(), data.site_xmat[site].reshape(3, 3).copy()
 
 
@@ -182,9 +182,10 @@ def add_content(spec: mujoco.MjSpec, obj: ObjectSpec, container: ObjectSpec, siz
     geom.density = obj.mass / _volume(geom)
 
 
-def add_camera(spec: mujoco.MjSpec, scene: Scene) -> str:
+def add_camera(spec: mujoco.MjSpec, scene: Scene, robot: RobotDescription) -> str:
+    """The camera that decides what is hidden: the scene file's, added to ``spec``, or the robot scene's."""
     if scene.camera is None:
-        return CAMERA
+        return robot.camera
     pos, lookat = np.array(scene.camera.pos), np.array(scene.camera.lookat)
     back = pos - lookat
     if np.linalg.norm(back) < 1e-6:
@@ -204,11 +205,16 @@ def add_camera(spec: mujoco.MjSpec, scene: Scene) -> str:
 
 
 def scene_object(
-    model: mujoco.MjModel, role: Role, obj: ObjectSpec, size: tuple[float, ...], table_half: np.ndarray
+    model: mujoco.MjModel,
+    role: Role,
+    obj: ObjectSpec,
+    size: tuple[float, ...],
+    table_half: np.ndarray,
+    robot: RobotDescription,
 ) -> SceneObject:
     caps = obj.offers()
     if obj.shape is ObjectShape.HAND:
-        body = model.body("gripper").id
+        body = model.body(robot.hand.body).id
         geoms = subtree_geoms(model, body, colliding=True)
         return SceneObject(
             role,
@@ -216,7 +222,7 @@ def scene_object(
             body,
             geoms,
             "box",
-            np.array([0.03, 0.075, 0.075]),
+            np.array(robot.hand.bounds),
             caps,
             visual_geoms=subtree_geoms(model, body, colliding=False),
             kind=obj.shape.value,

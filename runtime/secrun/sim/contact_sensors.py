@@ -12,12 +12,14 @@ from typing import NamedTuple, TypeVar
 import mujoco
 
 from secrun.sim.bodies import TABLE_BODY
+from secrun.spec.robot import Hand
 from secrun.spec.scene import ObjectShape, ObjectSpec
 
 #: Name of the contact sensor that counts contacts between an object (or a pad) and another.
 CONTACT_SENSOR = "secrun_contact_{first}_{second}"
-#: The gripper's pad geoms, each with a sensor against every object but the hand.
-PADS = ("left_pad", "right_pad")
+#: How the left and the right pad are written in a pair (the hand's pad geoms, each with a sensor against
+#: every object but the hand).
+PADS = ("pad_left", "pad_right")
 
 K = TypeVar("K", bound=Hashable)
 #: The MuJoCo object a sensor side names: (object type, name).
@@ -36,7 +38,7 @@ class ContactPair(NamedTuple):
 
 
 def contact_pairs(
-    objects: Mapping[K, ObjectSpec], label: Callable[[K], str], hand: K | None
+    objects: Mapping[K, ObjectSpec], label: Callable[[K], str], hand: K | None, parts: Hand
 ) -> list[ContactPair]:
     """Every pair of the colliding ``objects`` (in their order), then every pad × object but the hand.
 
@@ -44,12 +46,13 @@ def contact_pairs(
         objects: the objects, keyed by role or by name; content never collides, so it has no sensor.
         label: how a key is written in a sensor's name and as a pair's ``first``.
         hand: the key of the robot's hand among ``objects``, or None (no pad sensors then).
+        parts: the robot's hand: its root body and its pads' geoms.
     """
     kind = mujoco.mjtObj
     sides: dict[K, Side] = {}
     for key, spec in objects.items():
         if spec.shape is ObjectShape.HAND:
-            sides[key] = (kind.mjOBJ_XBODY, "gripper")  # the gripper's subtree: palm, fingers and pads
+            sides[key] = (kind.mjOBJ_XBODY, parts.body)  # the hand's subtree: palm, fingers and pads
         elif spec.shape is ObjectShape.TABLE:
             sides[key] = (kind.mjOBJ_BODY, TABLE_BODY)
         elif spec.shape is not ObjectShape.CONTENT:
@@ -63,9 +66,9 @@ def contact_pairs(
     if hand is not None and hand in sides:
         out += [
             ContactPair(
-                pad, b, (kind.mjOBJ_GEOM, pad), sides[b], CONTACT_SENSOR.format(first=pad, second=label(b))
+                pad, b, (kind.mjOBJ_GEOM, geom), sides[b], CONTACT_SENSOR.format(first=pad, second=label(b))
             )
-            for pad in PADS
+            for pad, geom in zip(PADS, (parts.left.geom, parts.right.geom), strict=True)
             for b in keys
             if b != hand
         ]

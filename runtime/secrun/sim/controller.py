@@ -29,7 +29,7 @@ import mujoco
 import numpy as np
 
 from secrun.exceptions import PrimitiveError
-from secrun.sim.robot import GRIPPER_MAX_OPENING, Robot
+from secrun.sim.robot import Robot
 
 #: The default control tick [s] (see the module docstring for why 20 ms).
 CONTROL_PERIOD = 0.02
@@ -84,7 +84,7 @@ class Controller:
 
     def set_gripper(self, opening: float) -> None:
         """Commands the pad opening [m], clipped to [0, 0.10]; 0 closes with the full grip force."""
-        self.data.ctrl[self.robot.gripper_ctrl] = min(max(opening, 0.0), GRIPPER_MAX_OPENING)
+        self.data.ctrl[self.robot.gripper_ctrl] = min(max(opening, 0.0), self.robot.max_opening)
 
     def update(self) -> None:
         """Writes ``ctrl = q_ref + g(q)/K`` for the arm from the current state (one control tick's work)."""

@@ -28,14 +28,19 @@ import mujoco
 import numpy as np
 
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import ARM_JOINTS, FINGER_JOINTS
+from secrun.spec.robot import RobotDescription
 
 #: Names of the fixtures (the ``secrun_`` prefix is reserved: no scene object may take it).
 PIN = "secrun_pin_{name}"
 LOCK = "secrun_lock_{joint}"
 OBSTACLE = "secrun_obstacle"
-#: Joints a lock can hold: the arm's seven and the left finger (the right one follows it, coupled).
-LOCKABLE: tuple[str, ...] = (*ARM_JOINTS, FINGER_JOINTS[0])
+
+
+def lockable(robot: RobotDescription) -> tuple[str, ...]:
+    """Joints a lock can hold: the arm's and the left finger (the right one follows it, coupled)."""
+    return (*robot.arm.joints, robot.hand.fingers[0])
+
+
 #: Where the obstacle waits, world [m]: far above the scene, out of every camera's view.
 OBSTACLE_PARKING = (0.0, 0.0, 20.0)
 #: Where removed objects go, world [m]: beside one another, far from the scene; each is pinned there.
@@ -54,7 +59,7 @@ STIFF_SOLREF = (0.002, 1.0)
 STIFF_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 
 
-def add_fixtures(spec: mujoco.MjSpec, movable: list[str]) -> None:
+def add_fixtures(spec: mujoco.MjSpec, movable: list[str], robot: RobotDescription) -> None:
     """Adds the inactive pins (one per body name in ``movable``), joint locks and the parked obstacle."""
     for name in movable:
         weld = spec.add_equality(
@@ -67,7 +72,7 @@ def add_fixtures(spec: mujoco.MjSpec, movable: list[str]) -> None:
             solimp=list(STIFF_SOLIMP),
         )
         weld.data = _WELD_DATA
-    for joint in LOCKABLE:
+    for joint in lockable(robot):
         lock = spec.add_equality(
             name=LOCK.format(joint=joint),
             type=mujoco.mjtEq.mjEQ_JOINT,
@@ -118,10 +123,11 @@ class Fixtures:
             name = model.equality(eq).name
             if name.startswith(prefix) and model.eq_type[eq] == mujoco.mjtEq.mjEQ_WELD:
                 fixtures.pins[int(model.eq_obj1id[eq])] = eq
-        for joint in LOCKABLE:
-            eq = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, LOCK.format(joint=joint))
-            if eq >= 0:
-                fixtures.locks[joint] = eq
+        lock_prefix = LOCK.format(joint="")
+        for eq in range(model.neq):
+            name = model.equality(eq).name
+            if name.startswith(lock_prefix) and model.eq_type[eq] == mujoco.mjtEq.mjEQ_JOINT:
+                fixtures.locks[name.removeprefix(lock_prefix)] = eq
         fixtures._obstacle_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, OBSTACLE)
         fixtures._obstacle_geom = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, OBSTACLE)
         if fixtures._obstacle_body >= 0:
@@ -212,7 +218,7 @@ class Fixtures:
 
 __all__ = (
     "LOCK",
-    "LOCKABLE",
+    "lockable",
     "OBSTACLE",
     "OBSTACLE_GROUP",
     "OBSTACLE_PARKING",

@@ -1,29 +1,19 @@
-"""Inverse kinematics of the LWR IV's TCP with mink (daqp), one-shot and differential.
+"""Inverse kinematics of the robot's TCP with mink (daqp), one-shot and differential.
 
-The QP runs on an arm-only MuJoCo model compiled from the same ``lwr4.xml`` with the finger joints removed
-(fingers, coupling, tendon and gripper actuator deleted), placed at the scene's base pose. So free objects in
-the scene and the fingers are never QP variables, and the QP stays 7-dimensional.
+The QP runs on an arm-only MuJoCo model compiled from the robot's own model file with the finger joints
+removed (fingers, coupling, tendon and hand actuator deleted), placed at the scene's base pose. So free
+objects in the scene and the fingers are never QP variables, and the QP has the arm's joints only.
 Poses are in the world frame; rotations are 3×3 matrices whose columns are the TCP axes in world axes.
 """
 
 from __future__ import annotations
-
-from pathlib import Path
 
 import mink
 import mujoco
 import numpy as np
 
 from secrun.exceptions import PrimitiveError
-from secrun.sim.robot import (
-    ARM_JOINTS,
-    BASE_BODY,
-    FINGER_JOINTS,
-    GRIPPER_ACTUATOR,
-    MODEL_XML,
-    TCP_SITE,
-    Robot,
-)
+from secrun.sim.robot import Robot
 
 #: Acceptance of a one-shot solve: position [m] and orientation [rad] residuals.
 POSITION_TOLERANCE = 1e-3
@@ -40,19 +30,19 @@ def tcp_down(yaw: float = 0.0) -> np.ndarray:
     return rz @ np.diag([-1.0, 1.0, -1.0])
 
 
-def arm_model(robot: Robot, model_xml: str | Path = MODEL_XML) -> mujoco.MjModel:
-    """Compiles the 7-DoF arm-only model of ``robot`` (rigid fingers) at the robot's base pose."""
-    spec = mujoco.MjSpec.from_file(str(model_xml))
+def arm_model(robot: Robot) -> mujoco.MjModel:
+    """Compiles the arm-only model of ``robot`` (rigid fingers) at the robot's base pose."""
+    desc = robot.description
+    spec = mujoco.MjSpec.from_file(str(desc.model_path))
     for key in list(spec.keys):
         spec.delete(key)  # their qpos would have 9 entries
-    spec.delete(spec.actuator(GRIPPER_ACTUATOR))
+    spec.delete(spec.actuator(desc.hand.actuator))
     for element in (*spec.equalities, *spec.tendons):
         spec.delete(element)
-    for name in FINGER_JOINTS:
+    for name in desc.hand.fingers:
         spec.delete(spec.joint(name))
-    base = mujoco.mj_name2id(robot.model, mujoco.mjtObj.mjOBJ_BODY, BASE_BODY)
-    spec.body(BASE_BODY).pos = robot.model.body_pos[base]
-    spec.body(BASE_BODY).quat = robot.model.body_quat[base]
+    spec.body(desc.arm.base).pos = robot.model.body_pos[robot.base_body]
+    spec.body(desc.arm.base).quat = robot.model.body_quat[robot.base_body]
     return spec.compile()
 
 
@@ -92,31 +82,46 @@ class IK:
         self.robot = robot
         self.model = arm_model(robot)
         self.configuration = mink.Configuration(self.model, robot.home)
+        arm = robot.description.arm
         self.frame_task = mink.FrameTask(
-            TCP_SITE, "site", position_cost=1.0, orientation_cost=1.0, lm_damping=1.0
+            arm.tcp, "site", position_cost=1.0, orientation_cost=1.0, lm_damping=1.0
         )
         self.posture_task = mink.PostureTask(self.model, cost=posture_cost)
         self.posture_task.set_target(robot.home)
         self._tasks = [self.frame_task, self.posture_task]
         self._position_limit = mink.ConfigurationLimit(self.model)
-        velocities = dict(zip(ARM_JOINTS, robot.limits.velocity, strict=True))
+        velocities = dict(zip(arm.joints, robot.limits.velocity, strict=True))
         self._limits = [self._position_limit]
         self._limits_with_velocity = [self._position_limit, mink.VelocityLimit(self.model, velocities)]
         self.damping = damping
         self.solver = solver
-        self._site = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, TCP_SITE)
-        body = {i: mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, f"link_{i}") for i in range(2, 7)}
-        # For the reasons of a miss: the shoulder (link_2 origin, on A2) to the wrist (link_6 origin, on A5)
-        # distance is set by the elbow joint_a3 alone, between a folded minimum and the stretched reach.
-        upper = float(sum(np.linalg.norm(self.model.body_pos[body[i]]) for i in (3, 4)))
-        fore = float(sum(np.linalg.norm(self.model.body_pos[body[i]]) for i in (5, 6)))
-        elbow_max = float(self.model.jnt_range[self.model.joint("joint_a3").id, 1])
-        self._reach = upper + fore
-        self._fold = float(np.sqrt(upper**2 + fore**2 + 2 * upper * fore * np.cos(elbow_max)))
+        self._site = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, arm.tcp)
+        self._elbow = arm.reach.elbow
+        self._elbow_limit = float(np.degrees(np.abs(self.model.joint(arm.reach.elbow).range).max()))
+        self._fold, self._reach = self._wrist_range()
         data = self.configuration.data
-        self._shoulder = data.xpos[body[2]].copy()
-        self._base_rot = data.xmat[self.model.body(BASE_BODY).id].reshape(3, 3).copy()
-        self._wrist_to_tcp = float(np.linalg.norm(data.site_xpos[self._site] - data.xpos[body[6]]))
+        self._shoulder = data.xpos[self.model.body(arm.reach.shoulder).id].copy()
+        self._base_rot = data.xmat[self.model.body(arm.base).id].reshape(3, 3).copy()
+        wrist = self.model.body(arm.reach.wrist).id
+        self._wrist_to_tcp = float(np.linalg.norm(data.site_xpos[self._site] - data.xpos[wrist]))
+
+    def _wrist_range(self) -> tuple[float, float]:
+        """The nearest and farthest the wrist centre comes to the shoulder [m], over the elbow's range.
+
+        For the reasons of a miss: the shoulder-to-wrist distance is set by the elbow alone (the joints
+        between turn about axes through both points), so sweeping the elbow with the others at home gives
+        the folded minimum and the stretched reach."""
+        arm = self.robot.description.arm
+        elbow = self.model.joint(arm.reach.elbow)
+        shoulder, wrist = self.model.body(arm.reach.shoulder).id, self.model.body(arm.reach.wrist).id
+        data = mujoco.MjData(self.model)
+        data.qpos[:] = self.robot.home
+        distances = []
+        for angle in np.linspace(*self.model.jnt_range[elbow.id], 181):
+            data.qpos[self.model.jnt_qposadr[elbow.id]] = angle
+            mujoco.mj_kinematics(self.model, data)
+            distances.append(float(np.linalg.norm(data.xpos[wrist] - data.xpos[shoulder])))
+        return min(distances), max(distances)
 
     def why_unreachable(self, pos: np.ndarray, rot: np.ndarray) -> str | None:
         """The geometric reason no arm angles reach the pose, or None when the wrist distance is feasible."""
@@ -129,7 +134,8 @@ class IK:
             )
         if distance < self._fold:
             return (
-                f"the wrist would be {distance:.3f} m from the shoulder; the elbow joint_a3 (limit 120 deg) "
+                f"the wrist would be {distance:.3f} m from the shoulder; the elbow {self._elbow} "
+                f"(limit {self._elbow_limit:.0f} deg) "
                 f"folds it no closer than {self._fold:.3f} m"
             )
         return None
@@ -253,15 +259,16 @@ class IK:
         return position, _rotation_angle(data.site_xmat[self._site].reshape(3, 3), rot)
 
     def _seeds_toward(self, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``home`` with joint_a1 turned toward ``pos``, and its mirror image reaching over the shoulder."""
+        """``home`` with the first joint turned toward ``pos``, and its mirror image reaching over the
+        shoulder."""
         d = self._base_rot.T @ (np.asarray(pos) - self._shoulder)
         azimuth = float(np.arctan2(d[1], d[0]))
         lower, upper = self.robot.limits.lower, self.robot.limits.upper
         turned = self.robot.home.copy()
         turned[0] = azimuth
-        # Negating the three pitch joints (A2, A3, A5) mirrors the arm through the A1 axis.
+        # Negating the pitch joints the description names mirrors the arm through the first joint's axis.
         mirrored = turned.copy()
-        mirrored[[1, 3, 5]] *= -1
+        mirrored[list(self.robot.description.arm.mirror)] *= -1
         mirrored[0] = np.angle(np.exp(1j * (azimuth + np.pi)))
         return np.clip(turned, lower, upper), np.clip(mirrored, lower, upper)
 
@@ -273,7 +280,7 @@ class IK:
         margin = np.radians(0.5)
         at_limit = [
             f"{name} at {np.degrees(qi):.0f} deg"
-            for name, qi, lo, hi in zip(ARM_JOINTS, q, lim.lower, lim.upper, strict=True)
+            for name, qi, lo, hi in zip(lim.names, q, lim.lower, lim.upper, strict=True)
             if qi < lo + margin or qi > hi - margin
         ]
         if at_limit:

@@ -1,4 +1,4 @@
-"""Build the MuJoCo scene of a scene file: the robot's scene (``robot.scene_spec()``) plus the objects.
+"""Build the MuJoCo scene of a scene file: its robot's scene (``robot.scene_spec()``) plus the objects.
 
 Everything is added through ``mujoco.MjSpec``. Movable objects get a free joint; a held tool is placed
 between the open pads at ``home`` and the gripper's own actuator closes on it (:func:`settle`): it is held
@@ -44,10 +44,11 @@ from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import FINGER_JOINTS, GRIPPER_MAX_OPENING, HOME_KEY, Robot, scene_spec
+from secrun.sim.robot import Robot, scene_spec
 from secrun.sim.scene_checks import check_held_fits, check_names, check_reach, check_roles, mujoco_rejects
 from secrun.spec import Action, Role, load_action
 from secrun.spec.layout import Placement, draw, draw_goal, rest_heights, scaled
+from secrun.spec.robot import RobotDescription, load_robot
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
 
 
@@ -118,18 +119,19 @@ def build_scene(
                 f"action: this scene serves {scene.action!r}, not {action.name!r}",
             )
         check_roles(scene, action)
-    spec = scene_spec()
+    description = load_robot(scene.robot.name)
+    spec = scene_spec(robot=description)
     bound = scene.objects.bound()
     check_names(scene, spec, bound)
     placements = draw(scene, rng)
     goal = draw_goal(scene, rng)
     sizes = {role: scaled(spec_, placements.get(role)) for role, spec_ in bound.items()}
     rests = rest_heights(scene, sizes, placements)
-    check_held_fits(scene, bound, sizes)
+    check_held_fits(scene, bound, sizes, description)
     with mujoco_rejects(scene):
-        place_robot(spec, scene)
+        place_robot(spec, scene, description)
         table = prepare_table(spec)
-        tcp = home_tcp(spec) if any(s.held for s in bound.values()) else None
+        tcp = home_tcp(spec, description) if any(s.held for s in bound.values()) else None
         for role, obj in bound.items():
             if obj.shape in BUILTIN_SHAPES or obj.shape is ObjectShape.CONTENT:
                 continue
@@ -144,20 +146,22 @@ def build_scene(
                 assert obj.inside is not None
                 with mujoco_rejects(scene, role):
                     add_content(spec, obj, bound[obj.inside], sizes[obj.inside])
-        camera_name = add_camera(spec, scene)
-        sensed = _role_contact_pairs(bound)
+        camera_name = add_camera(spec, scene, description)
+        sensed = _role_contact_pairs(bound, description)
         add_contact_sensors(spec, sensed)
         movable = [
             obj.name
             for obj in bound.values()
             if obj.shape not in BUILTIN_SHAPES and obj.shape is not ObjectShape.CONTENT and not obj.fixed
         ]
-        add_fixtures(spec, movable)
+        add_fixtures(spec, movable, description)
         model = spec.compile()
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, HOME_KEY))
-    robot = Robot(model)
-    objects = {role: scene_object(model, role, obj, sizes[role], table) for role, obj in bound.items()}
+    mujoco.mj_resetDataKeyframe(model, data, model.key(description.arm.home).id)
+    robot = Robot(model, description)
+    objects = {
+        role: scene_object(model, role, obj, sizes[role], table, description) for role, obj in bound.items()
+    }
     opening = robot.opening(data)
     built = BuiltScene(
         scene,
@@ -190,8 +194,7 @@ def squeeze_held_tool(built: BuiltScene) -> None:
     tool = built.held_tool()
     if tool is None:
         return
-    for name in FINGER_JOINTS:
-        built.data.qpos[built.model.joint(name).qposadr[0]] = tool.half_size[1]
+    built.data.qpos[built.robot.finger_qpos_adr] = tool.half_size[1]
     built.gripper_opening = 0.0
     built.data.ctrl[built.robot.gripper_ctrl] = 0.0
 
@@ -313,7 +316,7 @@ def grasp_held_tool(built: BuiltScene, controller: Controller, duration: float =
             "loose-grip",
             f"objects.tool: the pads do not grip the held {tool.name} "
             f"(touch {left:.1f} N / {right:.1f} N, need > {threshold} N); is it "
-            f"{2 * tool.half_size[1]:.3f} m thick across the fingers, under the {GRIPPER_MAX_OPENING} m "
+            f"{2 * tool.half_size[1]:.3f} m thick across the fingers, under the {built.robot.max_opening} m "
             "stroke?",
         )
 
@@ -343,12 +346,12 @@ def _body_velocity(model: mujoco.MjModel, data: mujoco.MjData, body: int) -> np.
     return vel[3:]
 
 
-def _role_contact_pairs(bound: dict[Role, ObjectSpec]) -> list[ContactPair]:
+def _role_contact_pairs(bound: dict[Role, ObjectSpec], robot: RobotDescription) -> list[ContactPair]:
     """The contact sensors of a scene: every pair of its bound roles, and each pad × role when the tool is
     the hand (:mod:`secrun.sim.contact_sensors`)."""
     tool = bound.get(Role.TOOL)
     hand = Role.TOOL if tool is not None and tool.shape is ObjectShape.HAND else None
-    return contact_pairs(bound, lambda role: role.value, hand)
+    return contact_pairs(bound, lambda role: role.value, hand, robot.hand)
 
 
 # The geom groups (bodies.py) and the contact sensors' name (contact_sensors.py), for the sensing modules.

@@ -21,12 +21,12 @@ import numpy as np
 from secrun.exceptions import SecrunError, raise_all
 from secrun.sim.bodies import SCENE_FILE_CAMERA, free_joint
 from secrun.sim.ik import tcp_down
-from secrun.sim.robot import BASE_BODY, GRIPPER_MAX_OPENING, WORKSPACE_MAX_HEIGHT, WORKSPACE_X, WORKSPACE_Y
 from secrun.sim.shells import CAP_STRIPS, open_box_names, shell_names
 from secrun.spec import Action, Role
 from secrun.spec.binding import check_binding
 from secrun.spec.inside_solid import findings, locate, owner_role, scene_stage
 from secrun.spec.layout import half_extents
+from secrun.spec.robot import RobotDescription
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
 from secrun.spec.source import KeyPath, dotted
 
@@ -136,16 +136,20 @@ def _free_name(obj: ObjectSpec, role: Role, taken: dict[str, str], mine: dict[st
 
 
 def check_held_fits(
-    scene: Scene, bound: dict[Role, ObjectSpec], sizes: dict[Role, tuple[float, ...]]
+    scene: Scene,
+    bound: dict[Role, ObjectSpec],
+    sizes: dict[Role, tuple[float, ...]],
+    robot: RobotDescription,
 ) -> None:
-    """A held tool (at its drawn scale) is narrower across the fingers than the gripper opens."""
+    """A held tool (at its drawn scale) is narrower across the fingers than the robot's hand opens."""
+    widest = robot.hand.max_opening
     for role, obj in bound.items():
-        if obj.held and half_extents(obj, sizes[role])[1] * 2 >= GRIPPER_MAX_OPENING:
+        if obj.held and half_extents(obj, sizes[role])[1] * 2 >= widest:
             raise scene.error(
                 ("objects", role.value, "size"),
                 "too-wide",
                 f"objects.{role.value}: {obj.name} is {2 * half_extents(obj, sizes[role])[1]:.3f} m across "
-                f"the fingers; the gripper opens {GRIPPER_MAX_OPENING} m",
+                f"the fingers; the {robot.name} hand opens {widest} m",
             )
 
 
@@ -193,9 +197,8 @@ def check_reach(built: BuiltScene, randomised: bool, roles: Collection[Role] | N
     ``roles`` limits the objects checked to those roles' (a task's step checks only the objects no earlier
     step moved: where the others are is the run's doing, and a move toward one out of reach fails the step).
     """
-    scene, data = built.scene, built.data
-    base = built.model.body(BASE_BODY).id
-    base_pos, base_rot = data.xpos[base], data.xmat[base].reshape(3, 3)
+    scene, data, robot = built.scene, built.data, built.robot
+    workspace = robot.description.workspace
     points: list[tuple[tuple, str, np.ndarray]] = []
     for role, obj in built.objects.items():
         if roles is not None and role not in roles:
@@ -211,15 +214,14 @@ def check_reach(built: BuiltScene, randomised: bool, roles: Collection[Role] | N
         varied = randomised and scene.randomize.goal is not None
         points.append((("randomize", "goal") if varied else ("goal",), "the goal", built.goal))
     for where, what, point in points:
-        local = base_rot.T @ (point - base_pos)
-        inside = WORKSPACE_X[0] <= local[0] <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= local[1] <= WORKSPACE_Y[1]
-        if not inside or local[2] > WORKSPACE_MAX_HEIGHT:
+        local = robot.in_base(data, point)
+        if not workspace.holds(local[0], local[1]) or local[2] > workspace.max_height:
             raise scene.error(
                 where,
                 "out-of-reach",
                 f"{what} at ({local[0]:.3f}, {local[1]:.3f}, {local[2]:.3f}) m from the robot base "
-                f"is outside the workspace x {list(WORKSPACE_X)}, y {list(WORKSPACE_Y)}, "
-                f"height <= {WORKSPACE_MAX_HEIGHT} m",
+                f"is outside the {robot.description.name} workspace x {list(workspace.x)}, "
+                f"y {list(workspace.y)}, height <= {workspace.max_height} m",
             )
         why = built.ik.why_unreachable(point + np.array([0.0, 0.0, 0.1]), tcp_down())
         if why is not None:

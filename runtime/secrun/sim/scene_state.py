@@ -23,7 +23,6 @@ import mujoco
 import numpy as np
 
 from secrun.sim.bodies import subtree_geoms
-from secrun.sim.robot import GRIPPER_BODY
 from secrun.sim.sensing import PAIR_INDEX, ROLES
 from secrun.sim.world import MujocoWorld
 
@@ -77,8 +76,8 @@ class SceneReader:
         owner = np.full(model.ngeom, -1, dtype=np.int64)
         if tool is None or tool.kind != "hand":
             self._hand = len(names)
-            gripper = model.body(GRIPPER_BODY).id
-            names.append(HAND if HAND not in names else GRIPPER_BODY)
+            gripper = built.robot.hand_body
+            names.append(HAND if HAND not in names else built.robot.description.hand.body)
             bodies.append(gripper)
             owner[list(subtree_geoms(model, gripper, colliding=True))] = self._hand
             for j, role in enumerate(of_role.values()):

@@ -42,10 +42,10 @@ import mujoco
 import numpy as np
 
 from secrun.sim.bodies import TABLE_TOP
+from secrun.sim.contact_sensors import PADS
 from secrun.sim.nearness import Between, PairBounds
 from secrun.sim.objects import SceneObject
 from secrun.sim.push_latch import FORCE_MEMORY, FORCE_RELEASE, FORCE_TIME_CONSTANT, PushLatch
-from secrun.sim.robot import GRIPPER_MAX_OPENING, LEFT_TOUCH, RIGHT_TOUCH
 from secrun.sim.scene import BuiltScene
 from secrun.sim.visibility import Visibility
 from secrun.spec import PAIRS, Contact, RelationValue, Role, Sensor, Thresholds
@@ -119,8 +119,8 @@ class Sensing:
         adr, flat, flat_of, pad_flat, pad_of = [], [], [], [], []
         for (first, second), address in built.contact_sensors.items():
             b = _INDEX[second]
-            if first in ("left_pad", "right_pad"):
-                pad_flat.append(4 * (first == "right_pad") + b)
+            if first in PADS:
+                pad_flat.append(4 * PADS.index(first) + b)
                 pad_of.append(len(adr))
             else:
                 a = _INDEX[Role(first)]
@@ -136,14 +136,14 @@ class Sensing:
             np.array(pad_flat, dtype=np.int64),
             np.array(pad_of, dtype=np.int64),
         )
-        self.touch_adr = np.array([model.sensor_adr[model.sensor(n).id] for n in (LEFT_TOUCH, RIGHT_TOUCH)])
+        self.touch_adr = np.array([self.robot.left_touch_adr, self.robot.right_touch_adr])
         self.content = [i for i, obj in enumerate(self.objects) if obj is not None and obj.kind == "content"]
         # Per role: its colliding geoms; and the cheap first test of nearness, which grows the hand's bound by
         # what the fingers can still open.
         self._members = {
             i: np.array(o.geoms, dtype=np.int64) for i, o in enumerate(self.objects) if o and o.geoms
         }
-        opening = max(0.0, GRIPPER_MAX_OPENING - self.robot.opening(built.data)) / 2 if self.hand else 0.0
+        opening = max(0.0, self.robot.max_opening - self.robot.opening(built.data)) / 2 if self.hand else 0.0
         self._bounds = PairBounds(
             model, built.data, self.objects, self._members, opening, self.thresholds.contact_margin
         )

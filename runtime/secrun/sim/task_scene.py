@@ -37,11 +37,12 @@ from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import HOME_KEY, TABLE_TOP_Z, Robot, scene_spec
+from secrun.sim.robot import TABLE_TOP_Z, Robot, scene_spec
 from secrun.sim.scene import BuiltScene, grasp_held_tool, squeeze_held_tool
 from secrun.sim.scene_checks import check_held_fits, check_reach
 from secrun.spec import Action, Role
 from secrun.spec.layout import Placement, draw_task, scaled, task_rest_heights
+from secrun.spec.robot import load_robot
 from secrun.spec.scene import ObjectShape, ObjectSpec
 from secrun.spec.task import HAND, Task
 from secrun.spec.task_scenes import step_scene, world_scene
@@ -89,13 +90,14 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
     specs = {name: task.object_spec(name) for name in names}
     placements = draw_task(task, specs, rng)
     sizes = {name: scaled(s, placements.get(name)) for name, s in specs.items()}
-    spec = scene_spec()
+    description = load_robot(task.scene.robot.name)
+    spec = scene_spec(robot=description)
     _check_names(task, spec)
     scene = world_scene(task)
     held = task.held()
     if held is not None:
-        check_held_fits(scene, {Role.TOOL: specs[held]}, {Role.TOOL: sizes[held]})
-    place_robot(spec, scene)
+        check_held_fits(scene, {Role.TOOL: specs[held]}, {Role.TOOL: sizes[held]}, description)
+    place_robot(spec, scene, description)
     table = prepare_table(spec)
     rests = task_rest_heights(task, specs, sizes, placements)
     try:
@@ -103,23 +105,26 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
             if name in placements:
                 add_object(spec, obj, sizes[name], placements[name], rests[name])
             elif name == held:
-                add_held_tool(spec, obj, sizes[name], home_tcp(spec))
+                add_held_tool(spec, obj, sizes[name], home_tcp(spec, description))
         for name, entry in task.scene.objects.items():
             if entry.shape is ObjectShape.CONTENT:
                 add_content(spec, specs[name], specs[entry.inside], sizes[entry.inside])
-        camera = add_camera(spec, scene)
-        sensed = contact_pairs(specs, str, HAND)  # every pair of the task's objects, and each pad x object
+        camera = add_camera(spec, scene, description)
+        # Every pair of the task's objects, and each pad x object.
+        sensed = contact_pairs(specs, str, HAND, description.hand)
         add_contact_sensors(spec, sensed)
-        add_fixtures(spec, [n for n in placements if not specs[n].fixed])
+        add_fixtures(spec, [n for n in placements if not specs[n].fixed], description)
         model = spec.compile()
     except ValueError as err:
         if isinstance(err, SecrunError):
             raise
         raise task.error(("scene", "objects"), "cannot-build", f"MuJoCo refuses the scene: {err}") from err
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, HOME_KEY))
-    robot = Robot(model)
-    objects = {name: scene_object(model, Role.OBJ1, s, sizes[name], table) for name, s in specs.items()}
+    mujoco.mj_resetDataKeyframe(model, data, model.key(description.arm.home).id)
+    robot = Robot(model, description)
+    objects = {
+        name: scene_object(model, Role.OBJ1, s, sizes[name], table, description) for name, s in specs.items()
+    }
     sensors = contact_sensor_addresses(model, sensed)
     world = TaskWorld(
         task,

@@ -33,9 +33,11 @@ from secrun.spec.layout import (
     scaled,
     task_rest_heights,
 )
+from secrun.spec.robot import load_robot
 from secrun.spec.scene import ObjectShape, ObjectSpec, Scene
 from secrun.spec.solids import Depth, Piece, deepest
 from secrun.spec.source import Document, KeyPath, load_file
+from secrun.spec.stage import at_home
 from secrun.spec.targets import MoveTarget
 from secrun.spec.task import Task
 from secrun.spec.vocabulary import Role
@@ -108,7 +110,9 @@ def scene_stage(scene: Scene, placements: dict[Role, Placement], goal: np.ndarra
             names.get(spec.inside) if spec.inside is not None else None,
         )
     tool = bound.get(Role.TOOL)
-    stage = Stage(objects, names, (float(goal[0]), float(goal[1])) if goal is not None else None)
+    robot = load_robot(scene.robot.name)
+    xy = (float(goal[0]), float(goal[1])) if goal is not None else None
+    stage = Stage(objects, names, robot, at_home(robot), xy)
     _hold(stage, tool)
     return stage
 
@@ -138,13 +142,14 @@ def task_problems(
         )
         for name, spec in specs.items()
     }
-    stage = Stage(objects, {})
+    robot = load_robot(task.scene.robot.name)
+    stage = Stage(objects, {}, robot, at_home(robot))
     held = task.held()
     _hold(stage, specs[held] if held is not None else None)
     out: list[SecrunError] = []
     for i, (step, action) in enumerate(zip(task.steps, actions, strict=True)):
         bound = {role: name for role, name in step.roles().items() if action.roles.used(role)}
-        stage = Stage(objects, bound, step.goal, stage.hand)
+        stage = Stage(objects, bound, robot, stage.hand, step.goal)
         found = findings(action, stage)
         doc = _action_doc(step.action, task) if found else None
         for finding in found:

@@ -32,6 +32,7 @@ from pydantic import Field
 
 from secrun.exceptions import SceneError, SecrunError, raise_all
 from secrun.spec.base import FileModel, Model
+from secrun.spec.robot import DEFAULT_ROBOT
 from secrun.spec.source import load_file
 from secrun.spec.validate import validate
 from secrun.spec.vocabulary import Capability, Role
@@ -231,8 +232,13 @@ class Camera(Model):
 
 
 class RobotBase(Model):
-    """Where the robot's base plate stands on the table."""
+    """Which robot runs the scene, and where its base plate stands on the table."""
 
+    name: str = Field(
+        DEFAULT_ROBOT,
+        pattern=r"^[A-Za-z_][A-Za-z0-9_]*$",
+        description="the robot, a folder of robots/ (`secrun robots` lists them)",
+    )
     pos: tuple[Coordinate, Coordinate, Coordinate] = Field((0.0, 0.0, 0.0), description="world position [m]")
     yaw: float = Field(0.0, ge=-360.0, le=360.0, description="turn about the vertical [deg]")
 

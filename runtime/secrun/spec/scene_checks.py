@@ -11,6 +11,8 @@ from __future__ import annotations
 from typing import Any
 
 from secrun.exceptions import SecrunError
+from secrun.spec.base import FileModel
+from secrun.spec.robot import robot_names
 from secrun.spec.scene import (
     BUILTIN_SHAPES,
     MIN_LENGTH,
@@ -19,6 +21,7 @@ from secrun.spec.scene import (
     SIZE_WORDS,
     ObjectShape,
     ObjectSpec,
+    RobotBase,
     Scene,
 )
 from secrun.spec.source import KeyPath, dotted
@@ -28,9 +31,24 @@ from secrun.spec.vocabulary import Role
 HELD_SHAPES = (ObjectShape.BOX, ObjectShape.CYLINDER)
 
 
+def check_robot(file: FileModel, at: KeyPath, robot: RobotBase) -> list[SecrunError]:
+    """The robot a scene (or a task's scene) names at ``at`` is one of ``robots/``."""
+    known = robot_names()
+    if robot.name in known:
+        return []
+    return [
+        file.error(
+            (*at, "name"),
+            "unknown-robot",
+            f"{dotted((*at, 'name'))}: no robot named {robot.name!r} (robots: {', '.join(known) or 'none'})",
+        )
+    ]
+
+
 def check_scene(scene: Scene) -> list[SecrunError]:
-    """What the schema cannot say: sizes per shape, poses, ``rests_on`` / ``in`` / ``held`` references."""
-    out: list[SecrunError] = []
+    """What the schema cannot say: the robot, sizes per shape, poses, ``rests_on`` / ``in`` / ``held``
+    references."""
+    out: list[SecrunError] = check_robot(scene, ("robot",), scene.robot)
     bound = scene.objects.bound()
     names: dict[str, Role] = {}
     for role, spec in bound.items():

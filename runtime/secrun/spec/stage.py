@@ -6,12 +6,12 @@ Frames: world [m]; yaws about world z [rad].
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
-from secrun.spec.hand import HOME_OPENING, HOME_YAW
 from secrun.spec.layout import TABLE_TOP_Z, half_extents
+from secrun.spec.robot import RobotDescription
 from secrun.spec.scene import ObjectShape, ObjectSpec
 from secrun.spec.solids import pieces_of
 from secrun.spec.vocabulary import Role
@@ -66,8 +66,8 @@ class Hand:
     """
 
     tool: str | None = None
-    yaw: float | None = HOME_YAW
-    half_opening: float | None = HOME_OPENING / 2
+    yaw: float | None = 0.0
+    half_opening: float | None = 0.0
     holding: str | None = None
     grip: float = 0.0
     turned: tuple[float | None, float | None] = (None, None)
@@ -77,12 +77,19 @@ class Hand:
 
 @dataclass
 class Stage:
-    """What one action runs in: the objects by name, which plays each role, and the goal (x, y) [m]."""
+    """What one action runs in: the objects by name, which plays each role, the goal (x, y) [m], the robot
+    and its hand as the walk knows it (default: at home)."""
 
     objects: dict[str, Standing]
     bound: dict[Role, str]
+    robot: RobotDescription
+    hand: Hand
     goal: tuple[float, float] | None = None
-    hand: Hand = field(default_factory=Hand)
+
+
+def at_home(robot: RobotDescription) -> Hand:
+    """The hand of ``robot`` at its home pose, holding nothing."""
+    return Hand(yaw=robot.arm.home_yaw, half_opening=robot.hand.home_opening / 2)
 
 
 def turned(hand: Hand) -> float | None:
@@ -183,6 +190,7 @@ __all__ = (
     "BOXES",
     "Hand",
     "Stage",
+    "at_home",
     "Standing",
     "bottom_of",
     "extent",

@@ -40,7 +40,7 @@ from secrun.spec.scene import (
     RobotBase,
     Variation,
 )
-from secrun.spec.scene_checks import HELD_SHAPES, check_held_tool
+from secrun.spec.scene_checks import HELD_SHAPES, check_held_tool, check_robot
 from secrun.spec.source import Document, KeyPath, load_file
 from secrun.spec.validate import validate
 from secrun.spec.vocabulary import Role
@@ -163,7 +163,7 @@ class Task(FileModel):
 
 def check_task(task: Task) -> list[SecrunError]:
     """What the schema cannot say: names, sizes per shape, poses, ``rests_on`` / ``in`` references, ranges."""
-    out: list[SecrunError] = []
+    out: list[SecrunError] = check_robot(task, ("scene", "robot"), task.scene.robot)
     if not task.steps:
         out.append(task.error(("steps",), "bad-length", "steps: a task has at least one step"))
     objects = task.scene.objects

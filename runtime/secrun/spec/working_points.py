@@ -23,15 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from secrun.spec.action import Action
-from secrun.spec.hand import (
-    HOME_YAW,
-    MAX_OPENING,
-    PAD_HALF_WIDTH,
-    RELEASE_MARGIN,
-    grasp_height,
-    pad_points,
-    stroke,
-)
+from secrun.spec.hand import RELEASE_MARGIN, grasp_height, pad_points, stroke
 from secrun.spec.positions import Anchor, Position
 from secrun.spec.primitives import Close, Exert, Grasp, Move, Open, Ungrasp
 from secrun.spec.scene import OPEN_SHAPES
@@ -111,7 +103,8 @@ def walk(action: Action, stage: Stage) -> Iterator[Reach]:
             hand.lost = True  # the held tool is let go: where it and its tip go is the run's to say
         elif isinstance(primitive, Open):
             _release(stage)
-            width = MAX_OPENING if primitive.width is None else min(primitive.width, MAX_OPENING)
+            widest = stage.robot.hand.max_opening
+            width = widest if primitive.width is None else min(primitive.width, widest)
             hand.half_opening = width / 2
         elif isinstance(primitive, Close) and hand.holding is None and hand.tool is None:
             hand.half_opening = 0.0
@@ -126,7 +119,7 @@ def walk(action: Action, stage: Stage) -> Iterator[Reach]:
 def _move(target: MoveTarget, stage: Stage) -> Reach | None:
     hand = stage.hand
     if target.builtin:
-        hand.yaw, hand.last = HOME_YAW, ("home", None, None)
+        hand.yaw, hand.last = stage.robot.arm.home_yaw, ("home", None, None)
         return None
     position = target.position
     if position is None:
@@ -189,7 +182,7 @@ def _resolve(
         if hand.tool is not None or obj is None:
             working = np.array([point[0], point[1], top])
         else:
-            working = np.array([point[0], point[1], grasp_height(top, bottom)])
+            working = np.array([point[0], point[1], grasp_height(stage.robot.hand, top, bottom)])
             yaw = grasp_yaw(obj)
     elif relation == "behind":
         found = _behind(position, stage, obj, point)
@@ -237,7 +230,7 @@ def _behind(
         return None
     u = push / distance
     start = toward if position.arrived else np.array([obj.x, obj.y])
-    reach = extent(obj, u) + position.gap + PAD_HALF_WIDTH
+    reach = extent(obj, u) + position.gap + stage.robot.hand.pad_half_width
     return np.append(start - reach * u, z), float(np.arctan2(u[1], u[0])), True
 
 
@@ -269,7 +262,7 @@ def _bodies(
         pieces = _pieces(stage, known, hand.holding, aim)
         yield Body(f"the {held.spec.name} it carries", points, pieces, carried=hand.holding)
     if hand.half_opening is not None and hand.yaw is not None and known:
-        pads = pad_points(working, hand.yaw, hand.half_opening)
+        pads = pad_points(stage.robot.hand, working, hand.yaw, hand.half_opening)
         yield Body(PADS, pads, _pieces(stage, True, hand.holding, aim), sideways=True)
 
 
@@ -316,7 +309,7 @@ def _grasp(stage: Stage) -> None:
         return
     top = top_of(stage, name)  # type: ignore[arg-type]
     assert top is not None
-    hand.holding, hand.grip = name, grasp_height(top, obj.bottom) - obj.bottom
+    hand.holding, hand.grip = name, grasp_height(stage.robot.hand, top, obj.bottom) - obj.bottom
     hand.turned = (hand.yaw, obj.yaw)
     hand.half_opening = extent(obj, stroke(hand.yaw)) if hand.yaw is not None else None
     forget(stage, name)

@@ -22,7 +22,6 @@ from secrun.sim.faults import stacks
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import WORKSPACE_X, WORKSPACE_Y
 from secrun.spec import Role
 
 #: The least automatic displacement [m], and the margin beyond the two half widths.
@@ -57,7 +56,8 @@ class Displace(PhysicalFault):
 
     def _out_of_the_way(self, moved: list[SceneObject]) -> np.ndarray:
         """The offset with the most clearance from the other objects and the tool, staying in reach."""
-        data, obj = self.data, moved[0]
+        data, obj, robot = self.data, moved[0], self.world.built.robot
+        here_z = float(obj.position(data)[2])
         here = obj.position(data)[:2]
         mine = float(np.max(obj.half_size[:2]))
         tool = self.world.built.objects.get(Role.TOOL)
@@ -81,9 +81,8 @@ class Displace(PhysicalFault):
         best, best_room = None, -np.inf
         for angle in np.arange(AUTO_DIRECTIONS) * 2 * np.pi / AUTO_DIRECTIONS:
             there = here + distance * np.array([np.cos(angle), np.sin(angle)])
-            inside = (
-                WORKSPACE_X[0] <= there[0] <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= there[1] <= WORKSPACE_Y[1]
-            )
+            local = robot.in_base(data, np.append(there, here_z))
+            inside = robot.description.workspace.holds(local[0], local[1])
             room = min(
                 (
                     float(np.linalg.norm(there - o.position(data)[:2]))

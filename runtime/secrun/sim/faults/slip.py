@@ -11,16 +11,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
-
 from secrun.exceptions import FaultError
 from secrun.sim.faults.base import CannotApply
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
 from secrun.spec import Role
-
-PADS = ("left_pad", "right_pad")
 
 
 @register
@@ -42,7 +38,7 @@ class Slip(PhysicalFault):
     def bind_targets(self) -> None:
         if self.role is not None:
             self.object(self.role)
-        self._pads = np.array([self.model.geom(p).id for p in PADS])
+        self._pads = self.world.built.robot.pad_geoms
         self._saved = self.model.geom_friction[self._pads, 0].copy()
         self._obj: SceneObject | None = None
 
@@ -68,4 +64,4 @@ class Slip(PhysicalFault):
             self.data.xfrc_applied[self._obj.body, :3] = 0.0
 
 
-__all__ = ("PADS", "Slip")
+__all__ = ("Slip",)

@@ -15,10 +15,6 @@ from typing import Literal
 
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
-from secrun.sim.robot import ARM_JOINTS, FINGER_JOINTS
-
-#: The joints each choice locks.
-JOINTS = {"arm": ARM_JOINTS, "hand": FINGER_JOINTS[:1], "robot": (*ARM_JOINTS, FINGER_JOINTS[0])}
 
 
 @register
@@ -31,18 +27,26 @@ class Stall(PhysicalFault):
 
     what: Literal["robot", "arm", "hand"] = field(default="robot", metadata={"doc": "what stops"})
 
+    @property
+    def joints(self) -> tuple[str, ...]:
+        """The joints it locks: the arm's, the left finger (the right one is coupled to it), or both."""
+        robot = self.world.built.robot.description
+        arm, hand = robot.arm.joints, robot.hand.fingers[:1]
+        return {"arm": arm, "hand": hand, "robot": (*arm, *hand)}[self.what]
+
     def apply(self) -> str:
-        self.fixtures.lock(JOINTS[self.what])
+        self.fixtures.lock(self.joints)
         if self.what != "arm":
             gripper = self.world.built.robot.gripper_ctrl
             self._range = (gripper, self.model.actuator_ctrlrange[gripper].copy())
             self.model.actuator_ctrlrange[gripper] = self.data.ctrl[gripper]
-        return {"arm": "the arm's seven joints", "hand": "the fingers", "robot": "the arm and the fingers"}[
+        n = len(self.world.built.robot.joint_names)
+        return {"arm": f"the arm's {n} joints", "hand": "the fingers", "robot": "the arm and the fingers"}[
             self.what
         ] + " locked"
 
     def clear(self) -> None:
-        self.fixtures.unlock(JOINTS[self.what])
+        self.fixtures.unlock(self.joints)
         if self.what != "arm":
             gripper, ctrlrange = self._range
             self.model.actuator_ctrlrange[gripper] = ctrlrange
@@ -54,4 +58,4 @@ class Stall(PhysicalFault):
             self.world.controller.set_reference(robot.q(self.data), label="stall")
 
 
-__all__ = ("JOINTS", "Stall")
+__all__ = ("Stall",)

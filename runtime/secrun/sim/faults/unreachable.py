@@ -51,7 +51,7 @@ class Unreachable(PhysicalFault):
         self._obj = self.movable(self.role, "moved out of reach")
         place = self.world.built.objects.get(Role.PLACE)
         if place is not None and place.geoms:
-            base = self.data.xpos[self.model.body("base").id][:2]
+            base = self.data.xpos[self.world.built.robot.base_body][:2]
             lo, hi = place.box(self.model, self.data)
             corners = np.array([[x, y] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])])
             farthest = float(np.max(np.linalg.norm(corners - base, axis=1)))
@@ -65,7 +65,7 @@ class Unreachable(PhysicalFault):
         data = self.data
         moved = self.stack(self._obj)
         obj = moved[0]
-        base = data.xpos[self.model.body("base").id]
+        base = data.xpos[self.world.built.robot.base_body]
         here = obj.position(data)
         radial = here[:2] - base[:2]
         norm = float(np.linalg.norm(radial))

@@ -14,8 +14,8 @@ as there was room).
 from __future__ import annotations
 
 from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
-from secrun.sim.robot import GRIPPER_MAX_OPENING
 from secrun.spec import Close, Grasp, Open, Ungrasp
+from secrun.spec.hand import RELEASE_MARGIN
 
 #: Speed at which grasp closes the commanded opening [m/s] (slow enough not to knock the object away).
 CLOSING_SPEED = 0.1
@@ -31,8 +31,6 @@ HOLD_TIME = 0.05
 HAND_TIMEOUT = 2.0
 #: Opening left when a grasp has closed on nothing [m]: the pads have met.
 CLOSED_ON_NOTHING = 0.002
-#: How far ungrasp opens beyond the opening where the pads let go [m].
-RELEASE_MARGIN = 0.02
 #: ``open`` and ``close`` fell short when the fingers moved less than this toward a command this much
 #: farther [m], and touch nothing (a locked drive); a hair of travel is not moving.
 STUCK_TRAVEL = 0.001
@@ -70,7 +68,7 @@ class HandPrimitive(SimPrimitive):
         self.command = self._last_opening
 
     def _command(self, opening: float) -> None:
-        self.command = min(max(opening, 0.0), GRIPPER_MAX_OPENING)
+        self.command = min(max(opening, 0.0), self.ctx.robot.max_opening)
         self.ctx.controller.set_gripper(self.command)
 
     def _count(self, condition: bool) -> bool:
@@ -117,7 +115,8 @@ class OpenPrimitive(HandPrimitive):
 
     def __init__(self, spec: Open, ctx: PrimitiveContext) -> None:
         super().__init__(ctx, spec.label)
-        self.width = GRIPPER_MAX_OPENING if spec.width is None else min(spec.width, GRIPPER_MAX_OPENING)
+        widest = self.ctx.robot.max_opening
+        self.width = widest if spec.width is None else min(spec.width, widest)
         self._from = 0.0
 
     def start(self) -> None:

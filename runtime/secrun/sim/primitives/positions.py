@@ -23,18 +23,7 @@ from secrun.sim.objects import SceneObject
 from secrun.sim.primitives.base import PrimitiveContext
 from secrun.sim.robot import TABLE_TOP_Z
 from secrun.spec import Anchor, Capability, Position, Role
-
-#: How deep the pads reach below an object's top for a grasp ``at`` it [m] (pads are 4 cm tall).
-GRASP_DEPTH = 0.025
-#: The fingertips lie this far below the TCP [m] (pad and finger ends, robots/kuka_lwr4/lwr4.xml).
-FINGERTIP_BELOW_TCP = 0.02
-#: Least height of the fingertips above the surface an object stands on, in a grasp [m].
-FINGERTIP_CLEARANCE = 0.005
-#: Half the thickness of the closed fingers along the TCP x axis [m]: a push's contact face.
-FINGER_HALF_THICKNESS = 0.01
-#: The finger bodies on each side; an object touching both sides is held.
-LEFT_FINGER_BODIES = ("left_finger", "left_pad")
-RIGHT_FINGER_BODIES = ("right_finger", "right_pad")
+from secrun.spec.hand import GRASP_CLEARANCE, GRASP_DEPTH
 
 
 @dataclass(frozen=True)
@@ -88,17 +77,13 @@ def extent_along(obj: SceneObject, data: mujoco.MjData, direction: np.ndarray) -
     return float(np.abs(direction @ obj.rotation(data)) @ obj.half_size)
 
 
-def _bodies(model: mujoco.MjModel, names: tuple[str, ...]) -> np.ndarray:
-    return np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in names])
-
-
 def held_object(ctx: PrimitiveContext) -> SceneObject | None:
     """The scene object (not the place, not the hand) touching both fingers now: the one the hand holds."""
     data, model = ctx.data, ctx.model
     pairs = model.geom_bodyid[data.contact.geom[: data.ncon]]
     if not len(pairs):
         return None
-    left, right = _bodies(model, LEFT_FINGER_BODIES), _bodies(model, RIGHT_FINGER_BODIES)
+    left, right = ctx.robot.left_bodies, ctx.robot.right_bodies  # an object touching both sides is held
     for role, obj in ctx.objects.items():
         if role is Role.PLACE or Capability.HAND in obj.capabilities:
             continue
@@ -198,7 +183,8 @@ def _resolve(position: Position, ctx: PrimitiveContext, label: str, what: str) -
             working = np.array([point[0], point[1], _top(ctx, point, obj)])
         else:
             bottom = obj.bottom_z(data)
-            z = max(obj.top_z(data) - GRASP_DEPTH, bottom + FINGERTIP_BELOW_TCP + FINGERTIP_CLEARANCE)
+            below = ctx.robot.description.hand.pad_below_tcp  # the fingertips, the hand's lowest point
+            z = max(obj.top_z(data) - GRASP_DEPTH, bottom + below + GRASP_CLEARANCE)
             working = np.array([point[0], point[1], z])
             yaw = grasp_yaw(obj, data)
     elif relation in ("onto", "covering", "inside"):
@@ -256,7 +242,9 @@ def _behind(
         )
     u = push / distance
     start = toward[:2] if position.arrived else point[:2]
-    reach = horizontal_extent(obj, ctx.data, u) + position.gap + FINGER_HALF_THICKNESS
+    # The closed fingers' half thickness along the TCP x axis: a push's contact face.
+    finger = ctx.robot.description.hand.pad_half_width
+    reach = horizontal_extent(obj, ctx.data, u) + position.gap + finger
     working = np.append(start - reach * u, obj.bottom_z(ctx.data) + obj.half_size[2])
     # tcp x along the push: the closed fingers' wide face (both fingers side by side) leads.
     return working, float(np.arctan2(u[1], u[0]))

@@ -18,20 +18,19 @@ import numpy as np
 
 from secrun.sim.objects import SceneObject
 from secrun.sim.primitives.base import PrimitiveContext
-from secrun.sim.primitives.positions import FINGERTIP_BELOW_TCP, held_object, held_tool
+from secrun.sim.primitives.positions import held_object, held_tool
 from secrun.spec import Role
 
 #: How far what moves keeps from what stands in the way [m].
 CLEARANCE = 0.03
-#: The open hand's half extents around the TCP, horizontally [m] (palm 6 x 15 cm, fingers open to 10 cm).
-HAND_HALF = np.array([0.04, 0.08])
 #: Samples along the straight line where the swept volume is checked.
 SAMPLES = 25
 
 
 def _mover_box(ctx: PrimitiveContext, tcp: np.ndarray) -> tuple[np.ndarray, float]:
     """Horizontal half extents [m] of what moves with the TCP, and how far below the TCP it reaches [m]."""
-    half, below = HAND_HALF.copy(), FINGERTIP_BELOW_TCP
+    hand = ctx.robot.description.hand  # the open hand's outline about the TCP, and its fingertips' depth
+    half, below = np.array(hand.footprint), hand.pad_below_tcp
     for carried in (held_object(ctx), held_tool(ctx)):
         if carried is None:
             continue
@@ -128,4 +127,4 @@ def _sweeps(line: np.ndarray, half: np.ndarray, below: float, lows: np.ndarray, 
     return False
 
 
-__all__ = ("CLEARANCE", "HAND_HALF", "SAMPLES", "waypoints")
+__all__ = ("CLEARANCE", "SAMPLES", "waypoints")

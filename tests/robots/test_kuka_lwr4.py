@@ -1,4 +1,5 @@
-"""Every robot scene on disk loads, holds home and agrees between MuJoCo and Pinocchio."""
+"""The KUKA LWR IV's own facts: its flange height, limits and README tables are the model's (what every
+robot shares is in test_descriptions.py)."""
 
 from __future__ import annotations
 
@@ -11,88 +12,41 @@ import pinocchio as pin
 import pytest
 
 from secrun.exceptions import RobotModelError
-from secrun.paths import ROBOTS
-from secrun.sim import Controller, Robot, load_scene, scene_spec
-from secrun.sim.robot import CAMERA, MODEL_XML, Kinematics
+from secrun.sim import Robot, load_scene, scene_spec
+from secrun.sim.robot import Kinematics
+from secrun.spec.robot import load_robot
 
-SCENES = sorted(ROBOTS.glob("*/scene*.xml"))
-
-
-def _ids(paths: list[Path]) -> list[str]:
-    return [str(p.relative_to(ROBOTS)) for p in paths]
+LWR = load_robot("kuka_lwr4")
+MODEL_XML = LWR.model_path
 
 
-def test_there_are_scenes() -> None:
-    assert SCENES, f"no robots/*/scene*.xml under {ROBOTS}"
-
-
-@pytest.mark.parametrize("path", SCENES, ids=_ids(SCENES))
-def test_scene_holds_home_for_2s_without_warnings(path: Path) -> None:
-    model, data = load_scene(path)
-    robot = Robot(model)
-    assert model.opt.timestep == 0.001
-    assert model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
-    assert model.opt.impratio == pytest.approx(10)
-    controller = Controller(robot, data)
-    controller.run(2.0)
-    assert [w.number for w in data.warning] == [0] * len(data.warning)
-    assert np.abs(robot.q(data) - robot.home).max() < 1e-3
-    assert robot.touch(data) == (0.0, 0.0)
-    assert data.ncon == 0, "the robot touches something while holding home"
-
-
-@pytest.mark.parametrize("path", SCENES, ids=_ids(SCENES))
-def test_scene_has_the_named_elements(path: Path) -> None:
-    model, _ = load_scene(path)
+def test_the_lwr_scene_has_its_own_named_elements() -> None:
+    """Beyond what the description names: the flange site, the floor and the table."""
+    model, _ = load_scene(robot=LWR)
     obj = mujoco.mjtObj
     named = {
-        obj.mjOBJ_BODY: ("base", "link_7", "gripper", "left_finger", "right_finger", "left_pad", "right_pad"),
-        obj.mjOBJ_GEOM: ("left_pad", "right_pad", "floor", "table_top"),
-        obj.mjOBJ_SITE: ("tcp", "wrist_ft", "left_touch", "right_touch", "attachment_site"),
-        obj.mjOBJ_SENSOR: ("left_touch", "right_touch", "wrist_force", "wrist_torque"),
-        obj.mjOBJ_ACTUATOR: ("gripper",),
-        obj.mjOBJ_CAMERA: (CAMERA,),
-        obj.mjOBJ_KEY: ("home",),
+        obj.mjOBJ_BODY: ("link_7",),
+        obj.mjOBJ_GEOM: ("floor", "table_top"),
+        obj.mjOBJ_SITE: ("left_touch", "right_touch", "attachment_site"),
     }
     missing = [(k.name, n) for k, names in named.items() for n in names if mujoco.mj_name2id(model, k, n) < 0]
     assert not missing
 
 
 def test_straight_up_flange_is_at_1_1785() -> None:
-    model, data = load_scene()
+    model, data = load_scene(robot=LWR)
     data.qpos[:] = 0
     mujoco.mj_kinematics(model, data)
     assert data.site("attachment_site").xpos == pytest.approx([0, 0, 1.1785], abs=1e-12)
-    kin = Kinematics()
+    kin = Kinematics(LWR)
     flange = kin.model.getFrameId("attachment_site")
     pin.framesForwardKinematics(kin.model, kin.data, np.zeros(kin.model.nq))
     assert kin.data.oMf[flange].translation == pytest.approx([0, 0, 1.1785], abs=1e-12)
 
 
-def test_mujoco_and_pinocchio_agree_at_100_random_configurations() -> None:
-    model, data = load_scene()
-    robot = Robot(model)
-    kin = robot.kinematics
-    rng = np.random.default_rng(2024)
-    jacp, jacr = np.zeros((3, model.nv)), np.zeros((3, model.nv))
-    for _ in range(100):
-        data.qpos[robot.qpos_adr] = rng.uniform(robot.limits.lower, robot.limits.upper)
-        data.qpos[robot.finger_qpos_adr] = rng.uniform(0.0, 0.05)
-        data.qvel[:] = 0
-        mujoco.mj_forward(model, data)
-        q = robot.full_q(data)
-        pos, rot = kin.tcp_pose(q)
-        mj_pos, mj_rot = robot.tcp_pose(data)
-        np.testing.assert_allclose(pos, mj_pos, atol=1e-9)
-        np.testing.assert_allclose(rot, mj_rot, atol=1e-9)
-        mujoco.mj_jacSite(model, data, jacp, jacr, robot.tcp_site)
-        np.testing.assert_allclose(kin.tcp_jacobian(q), np.vstack((jacp, jacr))[:, robot.qvel_adr], atol=1e-9)
-        # At rest qfrc_bias is MuJoCo's gravity torque.
-        np.testing.assert_allclose(kin.gravity(q), data.qfrc_bias[robot.qvel_adr], atol=1e-9)
-
-
-def test_limits_come_from_the_fact_sheet() -> None:
-    model, _ = load_scene()
+def test_limits_are_the_published_ones() -> None:
+    """CentroEPiaggio/kuka-lwr: the URDF's ranges and efforts, joint_limits.yaml's speeds."""
+    model, _ = load_scene(robot=LWR)
     lim = Robot(model).limits
     np.testing.assert_allclose(np.degrees(lim.upper), [170, 120, 170, 120, 170, 120, 170], atol=0.01)
     np.testing.assert_allclose(lim.lower, -lim.upper)
@@ -122,20 +76,11 @@ def test_a_model_without_the_gripper_is_a_robot_model_error() -> None:
         Robot(spec.compile())
 
 
-READMES = sorted(ROBOTS.glob("*/README.md"))
 _NUMBER = r"[+−-]?[\d.]+(?:e-?\d+)?"
 
 
 def _float(text: str) -> float:
     return float(text.strip().replace("−", "-").replace("+", ""))
-
-
-@pytest.mark.parametrize("readme", READMES, ids=_ids(READMES))
-def test_readme_example_runs(readme: Path) -> None:
-    blocks = re.findall(r"```python\n(.*?)```", readme.read_text(), flags=re.S)
-    assert blocks, f"{readme}: no python example"
-    for block in blocks:
-        exec(compile(block, str(readme), "exec"), {})
 
 
 def test_readme_kinematics_table_is_the_model() -> None:
@@ -146,7 +91,7 @@ def test_readme_kinematics_table_is_the_model() -> None:
         readme,
         flags=re.M,
     )
-    model, _ = load_scene()
+    model, _ = load_scene(robot=LWR)
     robot = Robot(model)
     assert [r[0] for r in rows] == list(robot.joint_names)
     for i, (joint, child, offset, axis, limit, velocity, torque) in enumerate(rows):
