@@ -15,7 +15,7 @@ import pytest
 
 from secrun.paths import ROBOTS
 from secrun.sim import IK, Controller, Robot, scene_spec, tcp_down
-from secrun.sim.robot import TABLE_TOP_Z
+from secrun.sim.robot import TABLE_TOP_Z, compile_model
 
 SCENES = sorted(ROBOTS.glob("*/scene*.xml"))
 BOX_SIZE, BOX_MASS = 0.05, 0.3  # [m], [kg]
@@ -55,7 +55,7 @@ class Cell:
             mass=BOX_MASS,
             rgba=[0.8, 0.2, 0.2, 1],
         )
-        self.model = spec.compile()
+        self.model = compile_model(spec)
         if pad_friction is not None:
             for pad in ("left_pad", "right_pad"):
                 self.model.geom(pad).friction[0] = pad_friction

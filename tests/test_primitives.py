@@ -27,9 +27,8 @@ from secrun.sim.primitives import (
 from secrun.sim.primitives.cartesian import ANGULAR_LIMITS, LINEAR_LIMITS, CartesianLine
 from secrun.sim.primitives.move import POSITION_TOLERANCE
 from secrun.sim.primitives.positions import yaw_of
-from secrun.spec.hand import GRASP_DEPTH
-from secrun.spec.robot import load_robot
 from secrun.sim.primitives.shapes import period_dmp, rollout, template
+from secrun.sim.robot import compile_model
 from secrun.sim.scene import BuiltScene, build_scene, settle
 from secrun.sim.sensing import Sensing
 from secrun.spec import (
@@ -52,6 +51,8 @@ from secrun.spec import (
     load_scene_file,
     primitive_of,
 )
+from secrun.spec.hand import GRASP_DEPTH
+from secrun.spec.robot import load_robot
 
 BOX_HALF = np.array([0.025, 0.02, 0.025])  # 5 cm tall, 4 cm across its narrow side
 SUPPORT_HALF = np.array([0.05, 0.05, 0.05])
@@ -114,7 +115,7 @@ def make_world(*boxes: Box) -> World:
         )
         body.add_freejoint()
         body.add_geom(name=box.name, type=mujoco.mjtGeom.mjGEOM_BOX, size=box.half, mass=box.mass)
-    model = spec.compile()
+    model = compile_model(spec)
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     mujoco.mj_forward(model, data)

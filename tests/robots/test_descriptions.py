@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import ast
 import re
+import shutil
 from pathlib import Path
 
 import mujoco
@@ -16,7 +17,15 @@ from secrun.paths import ROBOTS
 from secrun.sim import Controller, Robot, load_scene
 from secrun.sim.primitives.positions import yaw_of
 from secrun.spec.positions import BUILTIN_POSITIONS
-from secrun.spec.robot import DESCRIPTION_FILE, RobotDescription, load_robot, load_robot_file, robot_names
+from secrun.spec.robot import (
+    DESCRIPTION_FILE,
+    HANDS,
+    HOME_KEY,
+    RobotDescription,
+    load_robot,
+    load_robot_file,
+    robot_names,
+)
 
 ROBOT_NAMES = robot_names()
 RUNTIME = Path(__file__).resolve().parents[2] / "runtime" / "secrun"
@@ -25,7 +34,7 @@ LOADER = RUNTIME / "spec" / "robot.py"
 
 
 def test_every_robot_folder_has_a_description() -> None:
-    folders = sorted(p.name for p in ROBOTS.iterdir() if p.is_dir())
+    folders = sorted(p.name for p in ROBOTS.iterdir() if p.is_dir() and p != HANDS)
     assert ROBOT_NAMES and folders == ROBOT_NAMES
 
 
@@ -41,23 +50,18 @@ def test_the_description_is_named_after_its_folder(description: RobotDescription
 def test_every_element_the_description_names_is_in_the_model(description: RobotDescription) -> None:
     model, _ = load_scene(robot=description)
     obj = mujoco.mjtObj
-    arm, hand, wrist = description.arm, description.hand, description.wrist
+    arm, hand = description.arm, description.gripper
+    wrist = hand.wrist
+    reach = (arm.reach.shoulder, arm.reach.wrist) if arm.reach is not None else ()
     named = {
-        obj.mjOBJ_BODY: (
-            arm.base,
-            arm.reach.shoulder,
-            arm.reach.wrist,
-            hand.body,
-            *hand.left.bodies,
-            *hand.right.bodies,
-        ),
-        obj.mjOBJ_JOINT: (*arm.joints, arm.reach.elbow, *hand.fingers),
+        obj.mjOBJ_BODY: (arm.base, *reach, hand.body, *hand.left.bodies, *hand.right.bodies),
+        obj.mjOBJ_JOINT: (*arm.joints, *([arm.reach.elbow] if arm.reach else []), *hand.fingers),
         obj.mjOBJ_ACTUATOR: (*arm.actuators, hand.actuator),
         obj.mjOBJ_GEOM: (hand.left.geom, hand.right.geom),
-        obj.mjOBJ_SITE: (arm.tcp, wrist.site),
+        obj.mjOBJ_SITE: (hand.tcp, wrist.site),
         obj.mjOBJ_SENSOR: (hand.left.touch, hand.right.touch, wrist.force, wrist.torque),
         obj.mjOBJ_CAMERA: (description.camera,),
-        obj.mjOBJ_KEY: (arm.home,),
+        obj.mjOBJ_KEY: (HOME_KEY,),
     }
     missing = [(k.name, n) for k, names in named.items() for n in names if mujoco.mj_name2id(model, k, n) < 0]
     assert not missing
@@ -71,7 +75,7 @@ def test_every_element_the_description_names_is_in_the_model(description: RobotD
 def test_the_hands_numbers_are_the_models(description: RobotDescription) -> None:
     model, data = load_scene(robot=description)
     robot = Robot(model, description)
-    hand = description.hand
+    hand = description.gripper
     fingers = [model.joint(name) for name in hand.fingers]
     assert sum(float(f.range[1]) for f in fingers) == pytest.approx(hand.max_opening)
     assert robot.opening(data) == pytest.approx(hand.home_opening)
@@ -100,6 +104,8 @@ def test_the_velocity_limits_are_one_per_joint(description: RobotDescription) ->
 def test_mirroring_the_arm_leaves_the_tcp_where_it_was(description: RobotDescription) -> None:
     """The description's ``mirror`` joints, negated with the first joint turned half round, reach the same
     TCP pose from the other side: the IK's second start."""
+    if not description.arm.mirror:
+        pytest.skip(f"{description.name} states no mirror (its IK has one start)")
     model, data = load_scene(robot=description)
     robot = Robot(model, description)
     kin = robot.kinematics
@@ -131,7 +137,7 @@ def test_mujoco_and_pinocchio_agree_at_100_random_configurations(description: Ro
     kin = robot.kinematics
     rng = np.random.default_rng(2024)
     jacp, jacr = np.zeros((3, model.nv)), np.zeros((3, model.nv))
-    finger_range = model.jnt_range[[model.joint(n).id for n in description.hand.fingers]]
+    finger_range = model.jnt_range[[model.joint(n).id for n in description.gripper.fingers]]
     for _ in range(100):
         data.qpos[robot.qpos_adr] = rng.uniform(robot.limits.lower, robot.limits.upper)
         data.qpos[robot.finger_qpos_adr] = rng.uniform(finger_range[:, 0], finger_range[:, 1])
@@ -227,34 +233,57 @@ def test_no_module_of_the_runtime_names_a_robots_part_or_states_its_numbers(name
 # --- a broken description is a located error ----------------------------------------------------------
 
 
-def _broken(tmp_path: Path, old: str, new: str) -> Path:
-    source = ROBOTS / ROBOT_NAMES[0]
-    for file in source.iterdir():
-        if file.is_file():
-            (tmp_path / file.name).write_bytes(file.read_bytes())
-    path = tmp_path / DESCRIPTION_FILE
+def _broken(tmp_path: Path, file: str, old: str, new: str) -> Path:
+    """A copy of robots/ with one edit in ``file`` (a path inside it); returns the first robot's
+    description in the copy."""
+    shutil.copytree(ROBOTS, tmp_path / "robots")
+    path = tmp_path / "robots" / file
     text = path.read_text()
-    assert old in text
+    assert old in text, old
     path.write_text(text.replace(old, new, 1))
-    return path
+    return tmp_path / "robots" / ROBOT_NAMES[0] / DESCRIPTION_FILE
+
+
+HAND_FILE = "hands/tactile_gripper/hand.yaml"
 
 
 @pytest.mark.parametrize(
-    ("old", "new", "expected"),
+    ("file", "old", "new", "expected"),
     [
-        ("max_opening:", "max_openin:", r"robot\.yaml:\d+:\d+: .*max_openin"),
-        ("kind: parallel", "kind: three_finger", r"robot\.yaml:\d+:\d+: .*kind"),
-        ("model: ", "model: missing_", r"robot\.yaml:\d+:\d+: missing-file: .*missing_"),
+        (HAND_FILE, "max_opening:", "max_openin:", r"hand\.yaml:\d+:\d+: .*max_openin"),
+        (HAND_FILE, "kind: parallel", "kind: three_finger", r"hand\.yaml:\d+:\d+: .*kind"),
+        (HAND_FILE, "model: ", "model: missing_", r"hand\.yaml:\d+:\d+: missing-file: .*missing_"),
+        (
+            f"{ROBOT_NAMES[0]}/{DESCRIPTION_FILE}",
+            "model: ",
+            "model: missing_",
+            r"robot\.yaml:\d+:\d+: missing-file",
+        ),
+        (
+            f"{ROBOT_NAMES[0]}/{DESCRIPTION_FILE}",
+            "workspace:",
+            "workspac:",
+            r"robot\.yaml:\d+:\d+: .*workspac",
+        ),
+        (
+            f"{ROBOT_NAMES[0]}/{DESCRIPTION_FILE}",
+            "hand: ../hands/",
+            "hand: ../gloves/",
+            r"robot\.yaml:\d+:\d+: missing-file",
+        ),
     ],
 )
-def test_a_broken_description_is_a_located_error(tmp_path: Path, old: str, new: str, expected: str) -> None:
+def test_a_broken_description_is_a_located_error(
+    tmp_path: Path, file: str, old: str, new: str, expected: str
+) -> None:
     with pytest.raises(SpecError, match=expected):
-        load_robot_file(_broken(tmp_path, old, new))
+        load_robot_file(_broken(tmp_path, file, old, new))
 
 
 def test_a_description_that_disagrees_with_its_joints_is_refused(tmp_path: Path) -> None:
-    text = (ROBOTS / ROBOT_NAMES[0] / DESCRIPTION_FILE).read_text()
+    name = f"{ROBOT_NAMES[0]}/{DESCRIPTION_FILE}"
+    text = (ROBOTS / name).read_text()
     velocity = next(line for line in text.splitlines() if line.strip().startswith("velocity_limits:"))
-    path = _broken(tmp_path, velocity, velocity.replace("[", "[1.0, "))
+    path = _broken(tmp_path, name, velocity, velocity.replace("[", "[1.0, "))
     with pytest.raises(SpecError, match="velocity_limits has"):
         load_robot_file(path)

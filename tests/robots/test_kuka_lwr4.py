@@ -13,7 +13,7 @@ import pytest
 
 from secrun.exceptions import RobotModelError
 from secrun.sim import Robot, load_scene, scene_spec
-from secrun.sim.robot import Kinematics
+from secrun.sim.robot import Kinematics, compile_model, robot_spec
 from secrun.spec.robot import load_robot
 
 LWR = load_robot("kuka_lwr4")
@@ -59,21 +59,21 @@ def test_a_scene_builder_can_add_a_free_body() -> None:
     body = spec.worldbody.add_body(name="box", pos=[0.5, 0.0, 0.025])
     body.add_freejoint()
     body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.025] * 3, mass=0.3)
-    model = spec.compile()
+    model = compile_model(spec)
     robot = Robot(model)
     assert model.nq == 16 and robot.qpos_adr.tolist() == list(range(7))
 
 
 def test_missing_scene_is_a_robot_model_error(tmp_path: Path) -> None:
-    with pytest.raises(RobotModelError, match="no such robot scene file"):
+    with pytest.raises(RobotModelError, match="no such robot model or scene file"):
         scene_spec(tmp_path / "scene.xml")
 
 
 def test_a_model_without_the_gripper_is_a_robot_model_error() -> None:
-    spec = mujoco.MjSpec.from_file(str(MODEL_XML))
+    spec = robot_spec(LWR)
     spec.delete(spec.sensor("left_touch"))
     with pytest.raises(RobotModelError, match="no sensor named 'left_touch'"):
-        Robot(spec.compile())
+        Robot(compile_model(spec), LWR)
 
 
 _NUMBER = r"[+−-]?[\d.]+(?:e-?\d+)?"
@@ -113,7 +113,7 @@ def test_readme_mass_table_is_the_model() -> None:
         readme,
         flags=re.M,
     )
-    model = mujoco.MjModel.from_xml_path(str(MODEL_XML))  # the robot alone: the scene's table has mass too
+    model = compile_model(robot_spec(LWR))  # arm and gripper alone: the scene's table has mass too
     checked = []
     for names, mass, com, diagonal, iyz in rows:
         bodies = ["left_finger", "right_finger"] if names == "left/right_finger" else [names]

@@ -20,10 +20,11 @@ import mujoco
 import numpy as np
 
 from secrun.sim.objects import SceneObject
+from secrun.sim.robot import compile_model
 from secrun.sim.shells import SHELL_SHAPES, open_box, shell, yaw_quat
 from secrun.spec import Role
 from secrun.spec.layout import Placement, half_extents
-from secrun.spec.robot import RobotDescription
+from secrun.spec.robot import HOME_KEY, RobotDescription
 from secrun.spec.scene import OPEN_SHAPES, ObjectShape, ObjectSpec, Scene
 
 GEOM = mujoco.mjtGeom
@@ -71,11 +72,11 @@ def prepare_table(spec: mujoco.MjSpec) -> np.ndarray:
 
 def home_tcp(spec: mujoco.MjSpec, robot: RobotDescription) -> tuple[np.ndarray, np.ndarray]:
     """The TCP pose at home of ``robot`` as placed in ``spec`` (compiled on a copy)."""
-    model = spec.copy().compile()
+    model = compile_model(spec.copy())
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key(robot.arm.home).id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key(HOME_KEY).id)
     mujoco.mj_kinematics(model, data)
-    site = model.site(robot.arm.tcp).id
+    site = model.site(robot.gripper.tcp).id
     return data.site_xpos[site].copy(), data.site_xmat[site].reshape(3, 3).copy()
 
 
@@ -214,7 +215,7 @@ def scene_object(
 ) -> SceneObject:
     caps = obj.offers()
     if obj.shape is ObjectShape.HAND:
-        body = model.body(robot.hand.body).id
+        body = model.body(robot.gripper.body).id
         geoms = subtree_geoms(model, body, colliding=True)
         return SceneObject(
             role,
@@ -222,7 +223,7 @@ def scene_object(
             body,
             geoms,
             "box",
-            np.array(robot.hand.bounds),
+            np.array(robot.gripper.bounds),
             caps,
             visual_geoms=subtree_geoms(model, body, colliding=False),
             kind=obj.shape.value,

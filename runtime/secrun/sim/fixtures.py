@@ -38,7 +38,7 @@ OBSTACLE = "secrun_obstacle"
 
 def lockable(robot: RobotDescription) -> tuple[str, ...]:
     """Joints a lock can hold: the arm's and the left finger (the right one follows it, coupled)."""
-    return (*robot.arm.joints, robot.hand.fingers[0])
+    return (*robot.arm.joints, robot.gripper.fingers[0])
 
 
 #: Where the obstacle waits, world [m]: far above the scene, out of every camera's view.

@@ -13,7 +13,8 @@ import mujoco
 import numpy as np
 
 from secrun.exceptions import PrimitiveError
-from secrun.sim.robot import Robot
+from secrun.sim.robot import Robot, compile_model, robot_spec
+from secrun.spec.robot import Reach
 
 #: Acceptance of a one-shot solve: position [m] and orientation [rad] residuals.
 POSITION_TOLERANCE = 1e-3
@@ -33,17 +34,17 @@ def tcp_down(yaw: float = 0.0) -> np.ndarray:
 def arm_model(robot: Robot) -> mujoco.MjModel:
     """Compiles the arm-only model of ``robot`` (rigid fingers) at the robot's base pose."""
     desc = robot.description
-    spec = mujoco.MjSpec.from_file(str(desc.model_path))
+    spec = robot_spec(desc)
     for key in list(spec.keys):
-        spec.delete(key)  # their qpos would have 9 entries
-    spec.delete(spec.actuator(desc.hand.actuator))
+        spec.delete(key)  # their qpos would hold the fingers too
+    spec.delete(spec.actuator(desc.gripper.actuator))
     for element in (*spec.equalities, *spec.tendons):
         spec.delete(element)
-    for name in desc.hand.fingers:
+    for name in desc.gripper.fingers:
         spec.delete(spec.joint(name))
     spec.body(desc.arm.base).pos = robot.model.body_pos[robot.base_body]
     spec.body(desc.arm.base).quat = robot.model.body_quat[robot.base_body]
-    return spec.compile()
+    return compile_model(spec)
 
 
 def _rotation_angle(r_a: np.ndarray, r_b: np.ndarray) -> float:
@@ -82,10 +83,8 @@ class IK:
         self.robot = robot
         self.model = arm_model(robot)
         self.configuration = mink.Configuration(self.model, robot.home)
-        arm = robot.description.arm
-        self.frame_task = mink.FrameTask(
-            arm.tcp, "site", position_cost=1.0, orientation_cost=1.0, lm_damping=1.0
-        )
+        arm, tcp = robot.description.arm, robot.description.gripper.tcp
+        self.frame_task = mink.FrameTask(tcp, "site", position_cost=1.0, orientation_cost=1.0, lm_damping=1.0)
         self.posture_task = mink.PostureTask(self.model, cost=posture_cost)
         self.posture_task.set_target(robot.home)
         self._tasks = [self.frame_task, self.posture_task]
@@ -95,25 +94,28 @@ class IK:
         self._limits_with_velocity = [self._position_limit, mink.VelocityLimit(self.model, velocities)]
         self.damping = damping
         self.solver = solver
-        self._site = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, arm.tcp)
-        self._elbow = arm.reach.elbow
-        self._elbow_limit = float(np.degrees(np.abs(self.model.joint(arm.reach.elbow).range).max()))
-        self._fold, self._reach = self._wrist_range()
+        self._site = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, tcp)
         data = self.configuration.data
-        self._shoulder = data.xpos[self.model.body(arm.reach.shoulder).id].copy()
+        self._base = data.xpos[self.model.body(arm.base).id].copy()
         self._base_rot = data.xmat[self.model.body(arm.base).id].reshape(3, 3).copy()
-        wrist = self.model.body(arm.reach.wrist).id
-        self._wrist_to_tcp = float(np.linalg.norm(data.site_xpos[self._site] - data.xpos[wrist]))
+        self._reach_check = arm.reach
+        self._home_azimuth = self._azimuth(data.site_xpos[self._site])
+        if arm.reach is not None:
+            self._elbow = arm.reach.elbow
+            self._elbow_limit = float(np.degrees(np.abs(self.model.joint(arm.reach.elbow).range).max()))
+            self._fold, self._reach = self._wrist_range(arm.reach)
+            self._shoulder = data.xpos[self.model.body(arm.reach.shoulder).id].copy()
+            wrist = self.model.body(arm.reach.wrist).id
+            self._wrist_to_tcp = float(np.linalg.norm(data.site_xpos[self._site] - data.xpos[wrist]))
 
-    def _wrist_range(self) -> tuple[float, float]:
+    def _wrist_range(self, reach: Reach) -> tuple[float, float]:
         """The nearest and farthest the wrist centre comes to the shoulder [m], over the elbow's range.
 
         For the reasons of a miss: the shoulder-to-wrist distance is set by the elbow alone (the joints
         between turn about axes through both points), so sweeping the elbow with the others at home gives
         the folded minimum and the stretched reach."""
-        arm = self.robot.description.arm
-        elbow = self.model.joint(arm.reach.elbow)
-        shoulder, wrist = self.model.body(arm.reach.shoulder).id, self.model.body(arm.reach.wrist).id
+        elbow = self.model.joint(reach.elbow)
+        shoulder, wrist = self.model.body(reach.shoulder).id, self.model.body(reach.wrist).id
         data = mujoco.MjData(self.model)
         data.qpos[:] = self.robot.home
         distances = []
@@ -124,7 +126,10 @@ class IK:
         return min(distances), max(distances)
 
     def why_unreachable(self, pos: np.ndarray, rot: np.ndarray) -> str | None:
-        """The geometric reason no arm angles reach the pose, or None when the wrist distance is feasible."""
+        """The geometric reason no arm angles reach the pose, or None when the wrist distance is feasible (or
+        the description states no reach to judge it by)."""
+        if self._reach_check is None:
+            return None
         wrist = np.asarray(pos) - self._wrist_to_tcp * np.asarray(rot)[:, 2]
         distance = float(np.linalg.norm(wrist - self._shoulder))
         if distance > self._reach:
@@ -258,19 +263,26 @@ class IK:
         position = float(np.linalg.norm(data.site_xpos[self._site] - pos))
         return position, _rotation_angle(data.site_xmat[self._site].reshape(3, 3), rot)
 
-    def _seeds_toward(self, pos: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``home`` with the first joint turned toward ``pos``, and its mirror image reaching over the
-        shoulder."""
-        d = self._base_rot.T @ (np.asarray(pos) - self._shoulder)
-        azimuth = float(np.arctan2(d[1], d[0]))
+    def _azimuth(self, pos: np.ndarray) -> float:
+        """The bearing of a world point about the base's vertical axis [rad]."""
+        d = self._base_rot.T @ (np.asarray(pos) - self._base)
+        return float(np.arctan2(d[1], d[0]))
+
+    def _seeds_toward(self, pos: np.ndarray) -> list[np.ndarray]:
+        """``home`` with the first joint turned toward ``pos``, and (when the description says how) its
+        mirror image reaching over the shoulder."""
         lower, upper = self.robot.limits.lower, self.robot.limits.upper
         turned = self.robot.home.copy()
-        turned[0] = azimuth
-        # Negating the pitch joints the description names mirrors the arm through the first joint's axis.
-        mirrored = turned.copy()
-        mirrored[list(self.robot.description.arm.mirror)] *= -1
-        mirrored[0] = np.angle(np.exp(1j * (azimuth + np.pi)))
-        return np.clip(turned, lower, upper), np.clip(mirrored, lower, upper)
+        turned[0] += np.angle(np.exp(1j * (self._azimuth(pos) - self._home_azimuth)))
+        seeds = [np.clip(turned, lower, upper)]
+        mirror = list(self.robot.description.arm.mirror)
+        if mirror:
+            # Negating the pitch joints the description names mirrors the arm through the first joint's axis.
+            mirrored = turned.copy()
+            mirrored[mirror] *= -1
+            mirrored[0] = np.angle(np.exp(1j * (turned[0] + np.pi)))
+            seeds.append(np.clip(mirrored, lower, upper))
+        return seeds
 
     def _why(self, q: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> str:
         geometric = self.why_unreachable(pos, rot)

@@ -14,6 +14,7 @@ direction (out of the flange) and its y axis along the finger stroke.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,27 +24,73 @@ import pinocchio as pin
 
 from secrun.exceptions import RobotModelError
 from secrun.spec.layout import TABLE_TOP_Z as TABLE_TOP_Z  # the plane objects stand on, re-exported
-from secrun.spec.robot import RobotDescription, load_robot
+from secrun.spec.robot import HOME_KEY, RobotDescription, load_robot
+
+
+def _read_spec(path: Path) -> mujoco.MjSpec:
+    if not path.is_file():
+        raise RobotModelError(f"{path}: no such robot model or scene file")
+    try:
+        return mujoco.MjSpec.from_file(str(path))
+    except ValueError as err:
+        raise RobotModelError(f"{path}: MuJoCo cannot read it: {err}") from err
+
+
+def compose(spec: mujoco.MjSpec, robot: RobotDescription) -> mujoco.MjSpec:
+    """Completes a spec holding the robot's arm: attaches a separate hand at the flange (MjSpec attach: its
+    bodies, sensors, tendon, equality and actuator come along under their own names) and adds the home
+    keyframe (the description's arm angles, the hand at its home opening). Returns ``spec``."""
+    hand = robot.gripper
+    if robot.mount is not None:
+        assert hand.model is not None
+        source = _read_spec(Path(hand.model))
+        robot_names = {b.name for b in spec.bodies}
+        spec.body(robot.mount.body).add_frame().attach_body(source.body(hand.body), "", "")
+        for body in robot.mount.excludes:
+            if body in robot_names:
+                spec.add_exclude(bodyname1=body, bodyname2=hand.body)
+    half = hand.home_opening / 2
+    spec.add_key(
+        name=HOME_KEY,
+        qpos=[*robot.arm.home, half, half],
+        ctrl=[*robot.arm.home, hand.home_opening],
+    )
+    return spec
+
+
+def compile_model(spec: mujoco.MjSpec) -> mujoco.MjModel:
+    """``spec.compile()`` of a robot's composed spec.
+
+    A hand is attached under its own names (no prefix): the names the hand's description gives. MuJoCo
+    warns then that such a spec may not save to XML correctly; secrun never saves one, so that warning
+    alone is silenced.
+
+    Raises:
+        ValueError: MuJoCo refuses the spec (its message says why).
+    """
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "Attaching a spec with an empty prefix", UserWarning)
+        return spec.compile()
+
+
+def robot_spec(robot: RobotDescription | None = None) -> mujoco.MjSpec:
+    """The robot alone (its arm and hand, no table), composed as :func:`compose` does."""
+    robot = robot or load_robot()
+    return compose(_read_spec(robot.model_path), robot)
 
 
 def scene_spec(path: str | Path | None = None, *, robot: RobotDescription | None = None) -> mujoco.MjSpec:
     """Returns the editable MjSpec of the robot in its scene, to which a scene builder adds objects.
 
     Args:
-        path: a scene file holding the robot (default: the robot's own scene).
+        path: a scene file holding the robot's arm (default: the robot's own scene).
         robot: the robot (default: :func:`secrun.spec.robot.load_robot`'s default).
 
     Raises:
         RobotModelError: the file is missing or does not parse.
     """
     robot = robot or load_robot()
-    path = Path(path) if path is not None else robot.scene_path
-    if not path.is_file():
-        raise RobotModelError(f"{path}: no such robot scene file (expected e.g. {robot.scene_path})")
-    try:
-        return mujoco.MjSpec.from_file(str(path))
-    except ValueError as err:
-        raise RobotModelError(f"{path}: MuJoCo cannot read it: {err}") from err
+    return compose(_read_spec(Path(path) if path is not None else robot.scene_path), robot)
 
 
 def load_scene(
@@ -53,12 +100,11 @@ def load_scene(
     robot's home keyframe."""
     robot = robot or load_robot()
     try:
-        model = scene_spec(path, robot=robot).compile()
+        model = compile_model(scene_spec(path, robot=robot))
     except ValueError as err:
         raise RobotModelError(f"{path or robot.scene_path}: MuJoCo cannot compile it: {err}") from err
     data = mujoco.MjData(model)
-    home = _require_id(model, mujoco.mjtObj.mjOBJ_KEY, robot.arm.home, robot)
-    mujoco.mj_resetDataKeyframe(model, data, home)
+    mujoco.mj_resetDataKeyframe(model, data, model.key(HOME_KEY).id)
     mujoco.mj_forward(model, data)
     return model, data
 
@@ -120,9 +166,10 @@ class Kinematics:
             RobotModelError: Pinocchio reads no joints or not the expected ones.
         """
         robot = robot or load_robot()
-        self.model = pin.buildModelFromMJCF(str(robot.model_path))
+        hand = robot.gripper
+        self.model = _pinocchio_model(robot)
         names = tuple(self.model.names)[1:]
-        expected = (*robot.arm.joints, *robot.hand.fingers)
+        expected = (*robot.arm.joints, *hand.fingers)
         if names != expected:
             raise RobotModelError(
                 f"{robot.model_path}: Pinocchio read joints {names}, expected {expected} "
@@ -137,10 +184,10 @@ class Kinematics:
         # Joint 1 hangs off the fixed base, so moving its placement moves the whole arm into the world frame.
         self.model.jointPlacements[1] = world_T_base * self.model.jointPlacements[1]
         self.data = self.model.createData()
-        self.tcp_frame = self.model.getFrameId(robot.arm.tcp)
+        self.tcp_frame = self.model.getFrameId(hand.tcp)
         self.dof = len(robot.arm.joints)
         self._q = np.zeros(self.model.nq)
-        self._q[self.dof :] = robot.hand.home_opening / 2
+        self._q[self.dof :] = hand.home_opening / 2
 
     def _full(self, q: np.ndarray) -> np.ndarray:
         n = len(q)
@@ -167,6 +214,29 @@ class Kinematics:
     def gravity(self, q: np.ndarray) -> np.ndarray:
         """Returns the n arm torques [Nm] that hold the robot (with hand, no payload) against gravity."""
         return pin.computeGeneralizedGravity(self.model, self.data, self._full(q))[: self.dof].copy()
+
+
+def _pinocchio_model(robot: RobotDescription) -> pin.Model:
+    """The arm's MJCF as Pinocchio reads it, with a separate hand appended at the flange's frame.
+
+    Pinocchio's MJCF reader drops the sites of a body fixed to the world, as a hand file's root body is;
+    the TCP site is added back as a frame where MuJoCo puts it (the hand's own spec says where)."""
+    model = pin.buildModelFromMJCF(str(robot.model_path))
+    if robot.mount is None:
+        return model
+    hand = robot.gripper
+    assert hand.model is not None
+    flange = model.getFrameId(robot.mount.body, pin.FrameType.BODY)
+    combined = pin.appendModel(model, pin.buildModelFromMJCF(hand.model), flange, pin.SE3.Identity())
+    site = _read_spec(Path(hand.model)).site(hand.tcp)
+    w, x, y, z = site.quat
+    placement = pin.SE3(pin.Quaternion(w, x, y, z).toRotationMatrix(), np.array(site.pos, dtype=float))
+    root = combined.getFrameId(hand.body, pin.FrameType.BODY)
+    parent = combined.frames[root]
+    combined.addFrame(
+        pin.Frame(hand.tcp, parent.parentJoint, root, parent.placement * placement, pin.FrameType.OP_FRAME)
+    )
+    return combined
 
 
 def _require_id(model: mujoco.MjModel, kind: mujoco.mjtObj, name: str, robot: RobotDescription) -> int:
@@ -206,7 +276,8 @@ class Robot:
             RobotModelError: an element of the robot is missing or the actuators are not joint impedances.
         """
         desc = self.description = description or load_robot()
-        arm, hand, wrist = desc.arm, desc.hand, desc.wrist
+        arm, hand = desc.arm, desc.gripper
+        wrist = hand.wrist
         obj = mujoco.mjtObj
 
         def require(kind: mujoco.mjtObj, name: str) -> int:
@@ -234,7 +305,7 @@ class Robot:
         }
         self.left_touch_adr, self.right_touch_adr = sensor[hand.left.touch], sensor[hand.right.touch]
         self.wrist_force_adr, self.wrist_torque_adr = sensor[wrist.force], sensor[wrist.torque]
-        self.tcp_site = require(obj.mjOBJ_SITE, arm.tcp)
+        self.tcp_site = require(obj.mjOBJ_SITE, hand.tcp)
         self.wrist_site = require(obj.mjOBJ_SITE, wrist.site)
         self.hand_body = require(obj.mjOBJ_BODY, hand.body)
         self.left_bodies = np.array([require(obj.mjOBJ_BODY, n) for n in hand.left.bodies])
@@ -242,7 +313,7 @@ class Robot:
         self.finger_bodies = np.concatenate((self.left_bodies, self.right_bodies))
         self.pad_geoms = np.array([require(obj.mjOBJ_GEOM, p.geom) for p in (hand.left, hand.right)])
         self.gripper_mass = float(model.body_subtreemass[self.hand_body])
-        self.home = model.key_qpos[require(obj.mjOBJ_KEY, arm.home), self.qpos_adr].copy()
+        self.home = np.array(arm.home, dtype=float)
         self.limits = JointLimits(
             names=arm.joints,
             lower=model.jnt_range[self.joint_ids, 0].copy(),
@@ -265,7 +336,7 @@ class Robot:
     @property
     def max_opening(self) -> float:
         """The widest opening between the pads [m]."""
-        return self.description.hand.max_opening
+        return self.description.gripper.max_opening
 
     def in_base(self, data: mujoco.MjData, point: np.ndarray) -> np.ndarray:
         """A world point [m] in the base's frame (where the workspace is stated)."""

@@ -44,11 +44,11 @@ from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import Robot, scene_spec
+from secrun.sim.robot import Robot, compile_model, scene_spec
 from secrun.sim.scene_checks import check_held_fits, check_names, check_reach, check_roles, mujoco_rejects
 from secrun.spec import Action, Role, load_action
 from secrun.spec.layout import Placement, draw, draw_goal, rest_heights, scaled
-from secrun.spec.robot import RobotDescription, load_robot
+from secrun.spec.robot import HOME_KEY, RobotDescription, load_robot
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
 
 
@@ -155,9 +155,9 @@ def build_scene(
             if obj.shape not in BUILTIN_SHAPES and obj.shape is not ObjectShape.CONTENT and not obj.fixed
         ]
         add_fixtures(spec, movable, description)
-        model = spec.compile()
+        model = compile_model(spec)
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key(description.arm.home).id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key(HOME_KEY).id)
     robot = Robot(model, description)
     objects = {
         role: scene_object(model, role, obj, sizes[role], table, description) for role, obj in bound.items()
@@ -351,7 +351,7 @@ def _role_contact_pairs(bound: dict[Role, ObjectSpec], robot: RobotDescription) 
     the hand (:mod:`secrun.sim.contact_sensors`)."""
     tool = bound.get(Role.TOOL)
     hand = Role.TOOL if tool is not None and tool.shape is ObjectShape.HAND else None
-    return contact_pairs(bound, lambda role: role.value, hand, robot.hand)
+    return contact_pairs(bound, lambda role: role.value, hand, robot.gripper)
 
 
 # The geom groups (bodies.py) and the contact sensors' name (contact_sensors.py), for the sensing modules.

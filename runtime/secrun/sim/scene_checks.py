@@ -142,7 +142,7 @@ def check_held_fits(
     robot: RobotDescription,
 ) -> None:
     """A held tool (at its drawn scale) is narrower across the fingers than the robot's hand opens."""
-    widest = robot.hand.max_opening
+    widest = robot.gripper.max_opening
     for role, obj in bound.items():
         if obj.held and half_extents(obj, sizes[role])[1] * 2 >= widest:
             raise scene.error(

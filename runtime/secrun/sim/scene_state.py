@@ -77,7 +77,7 @@ class SceneReader:
         if tool is None or tool.kind != "hand":
             self._hand = len(names)
             gripper = built.robot.hand_body
-            names.append(HAND if HAND not in names else built.robot.description.hand.body)
+            names.append(HAND if HAND not in names else built.robot.description.gripper.body)
             bodies.append(gripper)
             owner[list(subtree_geoms(model, gripper, colliding=True))] = self._hand
             for j, role in enumerate(of_role.values()):

@@ -37,12 +37,12 @@ from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import TABLE_TOP_Z, Robot, scene_spec
+from secrun.sim.robot import TABLE_TOP_Z, Robot, compile_model, scene_spec
 from secrun.sim.scene import BuiltScene, grasp_held_tool, squeeze_held_tool
 from secrun.sim.scene_checks import check_held_fits, check_reach
 from secrun.spec import Action, Role
 from secrun.spec.layout import Placement, draw_task, scaled, task_rest_heights
-from secrun.spec.robot import load_robot
+from secrun.spec.robot import HOME_KEY, load_robot
 from secrun.spec.scene import ObjectShape, ObjectSpec
 from secrun.spec.task import HAND, Task
 from secrun.spec.task_scenes import step_scene, world_scene
@@ -111,16 +111,16 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
                 add_content(spec, specs[name], specs[entry.inside], sizes[entry.inside])
         camera = add_camera(spec, scene, description)
         # Every pair of the task's objects, and each pad x object.
-        sensed = contact_pairs(specs, str, HAND, description.hand)
+        sensed = contact_pairs(specs, str, HAND, description.gripper)
         add_contact_sensors(spec, sensed)
         add_fixtures(spec, [n for n in placements if not specs[n].fixed], description)
-        model = spec.compile()
+        model = compile_model(spec)
     except ValueError as err:
         if isinstance(err, SecrunError):
             raise
         raise task.error(("scene", "objects"), "cannot-build", f"MuJoCo refuses the scene: {err}") from err
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key(description.arm.home).id)
+    mujoco.mj_resetDataKeyframe(model, data, model.key(HOME_KEY).id)
     robot = Robot(model, description)
     objects = {
         name: scene_object(model, Role.OBJ1, s, sizes[name], table, description) for name, s in specs.items()

@@ -1,21 +1,22 @@
-"""The robot description: what secrun must know about an arm and its hand, beside the model file.
+"""The robot description: what secrun must know about an arm and its hand, beside the model files.
 
 Each robot is a folder ``robots/NAME/`` holding its model (MJCF, read by MuJoCo and by Pinocchio alike), the
-scene that stands it on the table, and ``robot.yaml``, the description this module reads. The description
-names the model's elements the runtime drives or reads (joints, actuators, sites, sensors, bodies) and
-gives the numbers the model itself does not hold (joint speed limits, the hand's geometry as the checks
-without physics see it, the workspace). Nothing else in the runtime names a robot's element or states one
-of its numbers: it asks :func:`load_robot` (``tests/robots`` checks this, and checks each description
-against its model).
+scene that stands it on the table, and ``robot.yaml``, the description this module reads. A hand is either
+part of the arm's model (``hand:`` inline) or a model of its own, ``robots/hands/HAND/`` with its
+``hand.yaml``, that the arm carries at its flange (``mount:``): arms and hands compose, and secrun attaches
+the hand for MuJoCo and for Pinocchio alike. A description names the elements the runtime drives or reads
+(joints, actuators, sites, sensors, bodies) and gives the numbers the model itself does not hold (joint
+speed limits, the home pose, the hand's geometry as the checks without physics see it, the workspace).
+Nothing else in the runtime names a robot's element or states one of its numbers: it asks
+:func:`load_robot` (``tests/robots`` checks this, and checks each description against its model).
 
 ::
 
-    name: kuka_lwr4
-    model: lwr4.xml
+    name: ur5
+    model: ur5.xml
     scene: scene.xml
-    arm:
-      joints: [joint_a1, ...]
-      ...
+    arm: {joints: [shoulder_pan_joint, ...], home: [0.0, -1.5708, ...], ...}
+    mount: {hand: ../hands/tactile_gripper/hand.yaml, body: flange}
 """
 
 from __future__ import annotations
@@ -36,6 +37,8 @@ from secrun.spec.validate import validate
 DEFAULT_ROBOT = "kuka_lwr4"
 #: The description's file name inside a robot's folder.
 DESCRIPTION_FILE = "robot.yaml"
+#: The keyframe secrun adds to every robot's scene: the description's home pose, the hand open.
+HOME_KEY = "home"
 
 _NAME = r"^[A-Za-z_][A-Za-z0-9_]*$"
 Length = float
@@ -67,26 +70,31 @@ class Arm(Model):
     velocity_limits: tuple[float, ...] = Field(
         description="joint speed limits [rad/s], in the joints' order (MuJoCo has none of its own)"
     )
-    tcp: str = Field(
-        pattern=_NAME,
-        description="the tool-centre-point site, midway between the pads: z the approach direction, "
-        "y the finger stroke",
-    )
-    home: str = Field(pattern=_NAME, description="the keyframe the robot starts every run from")
+    home: tuple[float, ...] = Field(description="the arm angles every run starts from [rad], one per joint")
     home_yaw: float = Field(
         description="the TCP's turn about the vertical at home [rad]: 0 when the finger stroke runs along "
         "world y with the TCP pointing down"
     )
     mirror: tuple[int, ...] = Field(
+        (),
         description="indices of the joints whose sign is flipped, with the first joint turned by 180 deg, "
-        "to mirror the arm through the first joint's axis (the second start of the IK)"
+        "to mirror the arm through the first joint's axis (the IK's second start); none: no second start",
     )
-    reach: Reach
+    reach: Reach | None = Field(
+        None,
+        description="where the wrist can go, for the reason a pose is out of reach (an arm whose wrist "
+        "centre is not fixed relative to the TCP has none)",
+    )
 
     @model_validator(mode="after")
     def _per_joint(self) -> Arm:
         n = len(self.joints)
-        for name, values in (("actuators", self.actuators), ("velocity_limits", self.velocity_limits)):
+        per_joint = (
+            ("actuators", self.actuators),
+            ("velocity_limits", self.velocity_limits),
+            ("home", self.home),
+        )
+        for name, values in per_joint:
             if len(values) != n:
                 raise ValueError(f"{name} has {len(values)} entries, one per joint ({n}) expected")
         if any(v <= 0 for v in self.velocity_limits):
@@ -104,12 +112,25 @@ class Pad(Model):
     bodies: tuple[str, ...] = Field(min_length=1, description="the finger's bodies, the pad's among them")
 
 
+class Wrist(Model):
+    """The force/torque sensor between the flange and the hand."""
+
+    site: str = Field(pattern=_NAME, description="the sensor's site; its frame is the readings' frame")
+    force: str = Field(pattern=_NAME, description="the force sensor on that site [N]")
+    torque: str = Field(pattern=_NAME, description="the torque sensor on that site [Nm]")
+
+
 class Hand(Model):
     """A parallel-jaw hand: two fingers sliding along the TCP's y axis, a pad with a touch sensor on each."""
 
     kind: Literal["parallel"] = Field(description="the hand's kind; `parallel`: two opposed fingers")
     body: str = Field(
         pattern=_NAME, description="the hand's root body: its subtree is the palm, the fingers and the pads"
+    )
+    tcp: str = Field(
+        pattern=_NAME,
+        description="the tool-centre-point site, midway between the pads: z the approach direction, "
+        "y the finger stroke",
     )
     fingers: tuple[str, str] = Field(description="the left and right finger slide joints [m]")
     actuator: str = Field(pattern=_NAME, description="the position servo on the opening between the pads")
@@ -133,6 +154,13 @@ class Hand(Model):
         "the first, cheap test of what the hand may touch"
     )
 
+    wrist: Wrist
+    model: str | None = Field(
+        None,
+        description="the hand's own MJCF when it is separate from the arm (a hand file's `model`; the loader "
+        "makes it absolute)",
+    )
+
     @model_validator(mode="after")
     def _opening(self) -> Hand:
         if self.home_opening > self.max_opening:
@@ -140,12 +168,27 @@ class Hand(Model):
         return self
 
 
-class Wrist(Model):
-    """The force/torque sensor between the flange and the hand."""
+class HandFile(FileModel, Hand):
+    """A separate hand's ``hand.yaml``: its model beside it, and what an arm that carries it needs to know."""
 
-    site: str = Field(pattern=_NAME, description="the sensor's site; its frame is the readings' frame")
-    force: str = Field(pattern=_NAME, description="the force sensor on that site [N]")
-    torque: str = Field(pattern=_NAME, description="the torque sensor on that site [Nm]")
+    name: str = Field(pattern=_NAME, description="the hand's name, its folder's name")
+    description: str = Field("", description="what the hand is, with the sources of its numbers")
+    model: str | None = Field(description="the hand's MJCF, beside this file; its root body is `body`")
+
+    noun: ClassVar[str] = "hand description"
+    unlocated: ClassVar[type[SecrunError]] = RobotModelError
+
+
+class Mount(Model):
+    """Where an arm carries a separate hand."""
+
+    hand: str = Field(description="the hand's description, a path from this file (`../hands/NAME/hand.yaml`)")
+    body: str = Field(
+        pattern=_NAME, description="the arm's flange body; the hand's root body goes at its frame"
+    )
+    excludes: tuple[str, ...] = Field(
+        (), description="the arm's bodies the hand touches by construction (no contact between them)"
+    )
 
 
 class Workspace(Model):
@@ -178,9 +221,15 @@ class RobotDescription(FileModel):
     scene: str = Field(description="the robot on its table, with floor, light and camera, beside this file")
     camera: str = Field(pattern=_NAME, description="the scene's camera that decides what is hidden")
     arm: Arm
-    hand: Hand
-    wrist: Wrist
+    hand: Hand | None = Field(None, description="the hand, when it is part of the arm's model")
+    mount: Mount | None = Field(None, description="a separate hand the arm carries at its flange")
     workspace: Workspace
+
+    @model_validator(mode="after")
+    def _one_hand(self) -> RobotDescription:
+        if (self.hand is None) == (self.mount is None):
+            raise ValueError("a robot has either `hand` (in its model) or `mount` (a separate hand): one")
+        return self
 
     noun: ClassVar[str] = "robot description"
     unlocated: ClassVar[type[SecrunError]] = RobotModelError
@@ -200,9 +249,20 @@ class RobotDescription(FileModel):
         """The robot on its table."""
         return self.folder / self.scene
 
+    @property
+    def gripper(self) -> Hand:
+        """The robot's hand (a separate one is loaded with the description)."""
+        assert self.hand is not None, "a loaded description always holds its hand"
+        return self.hand
+
+
+#: The folder of separate hands, beside the robots.
+HANDS = ROBOTS / "hands"
+
 
 def robot_names() -> list[str]:
-    """The robots secrun ships: each folder of ``robots/`` holding a description, sorted."""
+    """The robots secrun ships: each folder of ``robots/`` holding a description, sorted (the hands in
+    ``robots/hands/`` are not robots by themselves)."""
     return sorted(p.parent.name for p in ROBOTS.glob(f"*/{DESCRIPTION_FILE}"))
 
 
@@ -219,7 +279,35 @@ def load_robot_file(path: str | Path) -> RobotDescription:
     for key, file in (("model", robot.model_path), ("scene", robot.scene_path)):
         if not file.is_file():
             raise robot.error((key,), "missing-file", f"{file} does not exist")
+    if robot.mount is not None:
+        hand_path = robot.folder / robot.mount.hand
+        if not hand_path.is_file():
+            raise robot.error(("mount", "hand"), "missing-file", f"{hand_path} does not exist")
+        robot = _with_hand(robot, load_hand_file(hand_path))
     return robot
+
+
+def load_hand_file(path: str | Path) -> Hand:
+    """Loads a separate hand's description; its ``model`` comes back as an absolute path.
+
+    Raises:
+        SpecError: the problem, located in the hand's file.
+    """
+    doc = load_file(path)
+    hand = validate(doc, HandFile)
+    hand._source = doc
+    model = Path(path).parent / str(hand.model)
+    if not model.is_file():
+        raise hand.error(("model",), "missing-file", f"{model} does not exist")
+    fields = {name: getattr(hand, name) for name in Hand.model_fields}
+    return Hand(**{**fields, "model": str(model.resolve())})
+
+
+def _with_hand(robot: RobotDescription, hand: Hand) -> RobotDescription:
+    """The description with its separate hand in ``hand`` (the source document kept, for located errors)."""
+    out = robot.model_copy(update={"hand": hand})
+    out._source = robot._source
+    return out
 
 
 @cache
@@ -240,14 +328,19 @@ def load_robot(name: str = DEFAULT_ROBOT) -> RobotDescription:
 __all__ = (
     "DEFAULT_ROBOT",
     "DESCRIPTION_FILE",
+    "HANDS",
+    "HOME_KEY",
     "Arm",
     "Hand",
+    "HandFile",
+    "Mount",
     "Pad",
     "Reach",
     "RobotDescription",
     "SpecError",
     "Workspace",
     "Wrist",
+    "load_hand_file",
     "load_robot",
     "load_robot_file",
     "robot_names",

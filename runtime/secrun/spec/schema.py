@@ -9,13 +9,14 @@ from typing import Any
 from pydantic import BaseModel
 
 from secrun.spec.action import Action
-from secrun.spec.robot import RobotDescription
+from secrun.spec.robot import HandFile, RobotDescription
 from secrun.spec.scene import Scene
 from secrun.spec.task import Task
 
 #: Each schema file and the model it is generated from.
 SCHEMAS: dict[str, type[BaseModel]] = {
     "action.schema.json": Action,
+    "hand.schema.json": HandFile,
     "robot.schema.json": RobotDescription,
     "scene.schema.json": Scene,
     "task.schema.json": Task,

@@ -89,7 +89,7 @@ class Stage:
 
 def at_home(robot: RobotDescription) -> Hand:
     """The hand of ``robot`` at its home pose, holding nothing."""
-    return Hand(yaw=robot.arm.home_yaw, half_opening=robot.hand.home_opening / 2)
+    return Hand(yaw=robot.arm.home_yaw, half_opening=robot.gripper.home_opening / 2)
 
 
 def turned(hand: Hand) -> float | None:

@@ -103,7 +103,7 @@ def walk(action: Action, stage: Stage) -> Iterator[Reach]:
             hand.lost = True  # the held tool is let go: where it and its tip go is the run's to say
         elif isinstance(primitive, Open):
             _release(stage)
-            widest = stage.robot.hand.max_opening
+            widest = stage.robot.gripper.max_opening
             width = widest if primitive.width is None else min(primitive.width, widest)
             hand.half_opening = width / 2
         elif isinstance(primitive, Close) and hand.holding is None and hand.tool is None:
@@ -230,7 +230,7 @@ def _behind(
         return None
     u = push / distance
     start = toward if position.arrived else np.array([obj.x, obj.y])
-    reach = extent(obj, u) + position.gap + stage.robot.hand.pad_half_width
+    reach = extent(obj, u) + position.gap + stage.robot.gripper.pad_half_width
     return np.append(start - reach * u, z), float(np.arctan2(u[1], u[0])), True
 
 

@@ -31,7 +31,7 @@ class Stall(PhysicalFault):
     def joints(self) -> tuple[str, ...]:
         """The joints it locks: the arm's, the left finger (the right one is coupled to it), or both."""
         robot = self.world.built.robot.description
-        arm, hand = robot.arm.joints, robot.hand.fingers[:1]
+        arm, hand = robot.arm.joints, robot.gripper.fingers[:1]
         return {"arm": arm, "hand": hand, "robot": (*arm, *hand)}[self.what]
 
     def apply(self) -> str:

@@ -183,7 +183,7 @@ def _resolve(position: Position, ctx: PrimitiveContext, label: str, what: str) -
             working = np.array([point[0], point[1], _top(ctx, point, obj)])
         else:
             bottom = obj.bottom_z(data)
-            below = ctx.robot.description.hand.pad_below_tcp  # the fingertips, the hand's lowest point
+            below = ctx.robot.description.gripper.pad_below_tcp  # the fingertips, the hand's lowest point
             z = max(obj.top_z(data) - GRASP_DEPTH, bottom + below + GRASP_CLEARANCE)
             working = np.array([point[0], point[1], z])
             yaw = grasp_yaw(obj, data)
@@ -243,7 +243,7 @@ def _behind(
     u = push / distance
     start = toward[:2] if position.arrived else point[:2]
     # The closed fingers' half thickness along the TCP x axis: a push's contact face.
-    finger = ctx.robot.description.hand.pad_half_width
+    finger = ctx.robot.description.gripper.pad_half_width
     reach = horizontal_extent(obj, ctx.data, u) + position.gap + finger
     working = np.append(start - reach * u, obj.bottom_z(ctx.data) + obj.half_size[2])
     # tcp x along the push: the closed fingers' wide face (both fingers side by side) leads.

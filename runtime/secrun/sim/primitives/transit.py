@@ -29,7 +29,7 @@ SAMPLES = 25
 
 def _mover_box(ctx: PrimitiveContext, tcp: np.ndarray) -> tuple[np.ndarray, float]:
     """Horizontal half extents [m] of what moves with the TCP, and how far below the TCP it reaches [m]."""
-    hand = ctx.robot.description.hand  # the open hand's outline about the TCP, and its fingertips' depth
+    hand = ctx.robot.description.gripper  # the open hand's outline about the TCP, and its fingertips' depth
     half, below = np.array(hand.footprint), hand.pad_below_tcp
     for carried in (held_object(ctx), held_tool(ctx)):
         if carried is None:
