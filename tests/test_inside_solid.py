@@ -22,7 +22,7 @@ import pytest
 from secrun.cli import main
 from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS, SCENES, TASKS
-from secrun.sim import bodies
+from secrun.sim import shells
 from secrun.sim.primitives import gripper, move, positions
 from secrun.sim.robot import GRIPPER_MAX_OPENING, Robot, load_scene
 from secrun.sim.run import prepare, run_in_scene
@@ -203,7 +203,7 @@ def test_a_round_wall_counts_only_outside_its_segments_polygon() -> None:
     assert depth_in(np.array([0.0995, 0.0, 0.03]), pieces) is None  # within TOLERANCE of the outer face
     wall = depth_in(np.array([0.0966, 0.0, 0.03]), pieces)  # outside the polygon wherever its corners are
     assert wall is not None and wall.piece.name == "wall" and wall.side == pytest.approx(0.0034, abs=1e-4)
-    assert bodies.WALL_SEGMENTS == WALL_SEGMENTS
+    assert shells.WALL_SEGMENTS == WALL_SEGMENTS
 
 
 def test_the_hands_numbers_are_the_models_and_the_primitives() -> None:

@@ -116,13 +116,13 @@ def xy_of(stage: Stage, name: str) -> tuple[float, float] | None:
 
 
 def bottom_of(stage: Stage, name: str) -> float | None:
-    """World z of the object's underside; content: of the liquid, which starts a wall above its
-    container's bottom (sim/bodies.py add_content)."""
+    """World z of the object's underside; content: of the liquid, which starts a floor's thickness above
+    its container's bottom (sim/bodies.py add_content)."""
     obj = stage.objects[name]
     if obj.inside is not None:
         container = stage.objects[obj.inside]
         below = bottom_of(stage, obj.inside)
-        return below + container.spec.wall if below is not None else None
+        return below + container.spec.floor_thickness if below is not None else None
     return obj.bottom
 
 
@@ -134,7 +134,7 @@ def top_of(stage: Stage, name: str) -> float | None:
         return None
     if obj.inside is not None:
         container = stage.objects[obj.inside]
-        return bottom + obj.spec.fill * (container.size[1] - container.spec.wall)
+        return bottom + obj.spec.fill * (container.size[1] - container.spec.floor_thickness)
     if obj.spec.shape is ObjectShape.TABLE:
         return TABLE_TOP_Z
     return bottom + 2 * float(obj.half[2])
