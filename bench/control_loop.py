@@ -14,8 +14,10 @@ Measured side by side in one run, repetitions interleaved so machine noise hits 
   It is cheaper than the motion itself (a resting scene's warm-started solver needs no iteration), so its
   ratio also counts the physics of moving; printed beside, for comparison with earlier runs.
 
-Then where the runtime's time goes (one instrumented run), and the whole-process time of
-``secrun actions/put_on.yaml --scene`` beside ``python -c "import mujoco, pinocchio, mink"``.
+Then a row per robot (``robots/*/``): put_on's default scene run by each, the runtime against bare
+``mj_step`` of the same motion, paired as above; where the runtime's time goes (one instrumented run); and
+the whole-process time of ``secrun actions/put_on.yaml --scene`` beside ``python -c "import mujoco,
+pinocchio, mink"``.
 
     python bench/control_loop.py [--repeat 7]
 """
@@ -41,6 +43,7 @@ from secrun.report.trace import TraceWriter
 from secrun.sim.run import default_scene_path, prepare
 from secrun.sim.world import MujocoWorld
 from secrun.spec import load_action
+from secrun.spec.robot import DEFAULT_ROBOT, robot_names
 from secrun.spec.scene import load_scene_file
 
 ACTION = ACTIONS / "put_on.yaml"
@@ -202,6 +205,32 @@ def main() -> None:
         f"ratio traced / untraced runtime (median of {args.repeat} paired runs): "
         f"[bold]{statistics.median(trace_ratios):.2f}×[/] ({trace.stat().st_size / 1e3:.0f} kB of trace)"
     )
+
+    per_robot = Table(title=f"put_on, default scene, by each robot (median of {args.repeat} paired runs)")
+    for col in ("robot", "sim s", "runtime ms / sim s", "bare ms / sim s", "× bare, same motion"):
+        per_robot.add_column(col, justify="left" if col == "robot" else "right")
+    for name in robot_names():
+        if name == DEFAULT_ROBOT:
+            robot_runs, robot_replays, robot_steps = runs, replays, steps
+        else:
+            robot_scene = scene.run_by(name)
+            _runtime(action, robot_scene, machine)  # warm-up
+            robot_runs, robot_replays = [], []
+            for _ in range(args.repeat):
+                ctrls = []
+                wall, robot_steps, world = _runtime(action, robot_scene, machine, ctrls=ctrls)
+                replay, _ = _replayed(action, robot_scene, ctrls, world.controller.steps_per_tick)
+                robot_runs.append(wall)
+                robot_replays.append(replay)
+        seconds = robot_steps * 0.001
+        per_robot.add_row(
+            name,
+            f"{seconds:.2f}",
+            f"{statistics.median(robot_runs) / seconds * 1e3:.1f}",
+            f"{statistics.median(robot_replays) / seconds * 1e3:.1f}",
+            f"{statistics.median(r / b for r, b in zip(robot_runs, robot_replays, strict=True)):.2f}",
+        )
+    console.print(per_robot)
 
     spent = _instrumented(action, scene, machine)
     where = Table(title="where the runtime's time goes (one instrumented run)")

@@ -19,7 +19,12 @@ from secrun.paths import ACTIONS, ROOT
 from secrun.spec.robot import load_robot
 
 PACKAGE = ROOT / "runtime" / "secrun"
-GUIDES = (ACTIONS / "README.md", ACTIONS / "scenes" / "README.md", ACTIONS / "tasks" / "README.md")
+GUIDES = (
+    ACTIONS / "README.md",
+    ACTIONS / "scenes" / "README.md",
+    ACTIONS / "tasks" / "README.md",
+    ROOT / "robots" / "README.md",
+)
 #: Calls that take a finding code, and the position of the code among their arguments.
 CODE_ARGUMENT = {"error": 1, "_fail": 1, "_warning": 2, "SpecError": 3}
 CODE = re.compile(r"^[a-z]+(-[a-z]+)*$")

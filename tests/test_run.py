@@ -1,8 +1,9 @@
-"""Every action runs to success in MuJoCo, in its default scene and in randomised variants of it.
+"""Every action runs to success in MuJoCo on every robot, in its default scene and in randomised variants.
 
-Parametrised over ``actions/*.yaml`` (each with ``actions/scenes/<stem>.yaml``): a new action gets its runs.
-CI runs 20 seeds per action; ``-m slow`` runs 100 more. Each run is real physics end to end: the scene is
-built and settled, the machine senses the relations and drives the primitives, objects are held by friction.
+Parametrised over ``actions/*.yaml`` (each with ``actions/scenes/<stem>.yaml``) and over ``robots/*/``: a new
+action or a new robot gets its runs. CI runs 20 seeds per action and robot; ``-m slow`` runs 100 more. Each
+run is real physics end to end: the scene is built and settled, the machine senses the relations and drives
+the primitives, objects are held by friction.
 """
 
 from __future__ import annotations
@@ -14,8 +15,10 @@ import pytest
 from secrun.fsm import FailureKind
 from secrun.paths import ACTIONS
 from secrun.sim.run import default_scene_path, run_files
+from secrun.spec.robot import robot_names
 
 ACTION_FILES = sorted(ACTIONS.glob("*.yaml"))
+ROBOTS = robot_names()
 CI_SEEDS = range(20)
 SLOW_SEEDS = range(20, 120)
 
@@ -34,9 +37,10 @@ def test_every_action_has_a_default_scene() -> None:
     assert not missing, f"actions without actions/scenes/<stem>.yaml: {missing}"
 
 
+@pytest.mark.parametrize("robot", ROBOTS)
 @pytest.mark.parametrize("path", ACTION_FILES, ids=_ids(ACTION_FILES))
-def test_action_succeeds_in_its_default_scene(path: Path) -> None:
-    result = run_files(path)
+def test_action_succeeds_in_its_default_scene(path: Path, robot: str) -> None:
+    result = run_files(path, robot=robot)
     outcome = result.outcome
     assert outcome.success, _explain(result)
     machine_states = len(outcome.visited)
@@ -47,18 +51,20 @@ def test_action_succeeds_in_its_default_scene(path: Path) -> None:
 
 
 @pytest.mark.parametrize("seed", CI_SEEDS)
+@pytest.mark.parametrize("robot", ROBOTS)
 @pytest.mark.parametrize("path", ACTION_FILES, ids=_ids(ACTION_FILES))
-def test_action_succeeds_in_randomised_scenes(path: Path, seed: int) -> None:
-    result = run_files(path, seed=seed)
-    assert result.outcome.success, f"seed {seed}: {_explain(result)}"
+def test_action_succeeds_in_randomised_scenes(path: Path, robot: str, seed: int) -> None:
+    result = run_files(path, seed=seed, robot=robot)
+    assert result.outcome.success, f"{robot}, seed {seed}: {_explain(result)}"
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", SLOW_SEEDS)
+@pytest.mark.parametrize("robot", ROBOTS)
 @pytest.mark.parametrize("path", ACTION_FILES, ids=_ids(ACTION_FILES))
-def test_action_succeeds_in_many_randomised_scenes(path: Path, seed: int) -> None:
-    result = run_files(path, seed=seed)
-    assert result.outcome.success, f"seed {seed}: {_explain(result)}"
+def test_action_succeeds_in_many_randomised_scenes(path: Path, robot: str, seed: int) -> None:
+    result = run_files(path, seed=seed, robot=robot)
+    assert result.outcome.success, f"{robot}, seed {seed}: {_explain(result)}"
 
 
 def test_same_seed_same_outcome_different_seed_different_scene() -> None:

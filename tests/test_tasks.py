@@ -1,5 +1,5 @@
-"""Tasks run: every task file on disk runs to success in its one world, nominal and in seeds; a step's
-failure names the step and ends the task.
+"""Tasks run: every task file on disk runs to success in its one world on every robot, nominal and in seeds;
+step's failure names the step and ends the task.
 
 The world persists from step to step (one model, settled once; the objects stay where a step leaves them),
 and each step's start is the previous one's end in sim time. More seeds under ``-m slow``.
@@ -19,16 +19,18 @@ from secrun.sim.task import run_task, run_task_file, step_actions_of
 from secrun.sim.task_scene import build_task_world, step_view
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Role, lint_file
+from secrun.spec.robot import robot_names
 from secrun.spec.task import load_task_file
 
 TASK_FILES = sorted(TASKS.glob("*.yaml"))
+ROBOTS = robot_names()
 ONTO_THE_BUCKET = Path(__file__).parent / "data" / "failing_tasks" / "onto_the_bucket.yaml"
 SEEDS = (None, 1)
 SLOW_SEEDS = range(2, 8)
 
 
-def _check_success(path: Path, seed: int | None) -> None:
-    result = run_task_file(path, seed=seed)
+def _check_success(path: Path, seed: int | None, robot: str) -> None:
+    result = run_task(load_task_file(path).run_by(robot), seed=seed)
     failed = result.failed
     why = f"step {failed.index} {failed.action}: {failed.outcome.failure}" if failed else "a step did not run"
     assert result.success, why
@@ -36,16 +38,18 @@ def _check_success(path: Path, seed: int | None) -> None:
 
 
 @pytest.mark.parametrize("seed", SEEDS, ids=lambda s: f"seed{s}")
+@pytest.mark.parametrize("robot", ROBOTS)
 @pytest.mark.parametrize("path", TASK_FILES, ids=[p.stem for p in TASK_FILES])
-def test_every_task_runs_to_success(path: Path, seed: int | None) -> None:
-    _check_success(path, seed)
+def test_every_task_runs_to_success(path: Path, robot: str, seed: int | None) -> None:
+    _check_success(path, seed, robot)
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", SLOW_SEEDS, ids=lambda s: f"seed{s}")
+@pytest.mark.parametrize("robot", ROBOTS)
 @pytest.mark.parametrize("path", TASK_FILES, ids=[p.stem for p in TASK_FILES])
-def test_every_task_runs_to_success_in_more_seeds(path: Path, seed: int) -> None:
-    _check_success(path, seed)
+def test_every_task_runs_to_success_in_more_seeds(path: Path, robot: str, seed: int) -> None:
+    _check_success(path, seed, robot)
 
 
 def test_one_world_persists_through_the_steps() -> None:

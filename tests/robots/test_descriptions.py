@@ -81,7 +81,7 @@ def test_the_hands_numbers_are_the_models(description: RobotDescription) -> None
     assert robot.opening(data) == pytest.approx(hand.home_opening)
     tcp, rot = robot.tcp_pose(data)
     assert rot[2, 2] == pytest.approx(-1.0, abs=1e-6), "the TCP points down at home"
-    assert yaw_of(rot) == pytest.approx(description.arm.home_yaw, abs=1e-6)
+    assert yaw_of(rot) == pytest.approx(description.arm.home_yaw, abs=1e-3)  # home written to 1e-4 rad
     for side in (hand.left, hand.right):
         pad = model.geom(side.geom)
         assert pad.type[0] == mujoco.mjtGeom.mjGEOM_BOX
@@ -154,9 +154,12 @@ def test_mujoco_and_pinocchio_agree_at_100_random_configurations(description: Ro
         np.testing.assert_allclose(kin.gravity(q), data.qfrc_bias[robot.qvel_adr], atol=1e-9)
 
 
-@pytest.mark.parametrize("name", ROBOT_NAMES)
-def test_the_readme_example_runs(name: str) -> None:
-    readme = ROBOTS / name / "README.md"
+FOLDERS = [ROBOTS / name for name in ROBOT_NAMES] + sorted(p for p in HANDS.iterdir() if p.is_dir())
+
+
+@pytest.mark.parametrize("folder", FOLDERS, ids=[str(p.relative_to(ROBOTS)) for p in FOLDERS])
+def test_the_readme_example_runs(folder: Path) -> None:
+    readme = folder / "README.md"
     blocks = re.findall(r"```python\n(.*?)```", readme.read_text(), flags=re.S)
     assert blocks, f"{readme}: no python example"
     for block in blocks:

@@ -30,7 +30,7 @@ from secrun.spec import check_action_file
 #: ``--scene`` given without a value: use the action's default scene.
 DEFAULT_SCENE = "<default>"
 #: Options that only mean something when the action runs, as the error names them.
-RUN_OPTIONS = ("trace", "seed", "retry", "inject", "viewer", "record", "fps", "size")
+RUN_OPTIONS = ("trace", "seed", "retry", "inject", "viewer", "record", "fps", "size", "robot")
 #: Options that only mean something with ``--record``.
 RECORD_OPTIONS = ("fps", "size")
 _RECORD_SUFFIXES = (".mp4", ".gif")
@@ -50,6 +50,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--trace", metavar="OUT.jsonl", help="write the run's events as JSON lines")
     options.add_scene_seed(parser)
+    options.add_robot(parser)
     parser.add_argument(
         "--retry",
         type=options.retry,

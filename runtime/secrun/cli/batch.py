@@ -73,6 +73,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="FAULT[@STATE][:k=v,...]",
         help="inject a fault into every episode (repeatable; `secrun inject --list` lists them)",
     )
+    options.add_robot(parser)
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
     parser.add_argument("--out", metavar="EPISODES.jsonl", help="write each episode as a JSON line")
     parser.add_argument("--png", metavar="SUCCESS.png|svg", help="draw success over the randomised poses")
@@ -111,7 +112,13 @@ def run(args: argparse.Namespace) -> int:
         if pictured_role(load_scene_file(scene)) is None:
             return _usage(f"--png {args.png}: the scene randomises no object's x or y: no range to draw")
     tasks = plan_batch(
-        action, scene, n=args.n, seed=args.seed, faults=args.inject, max_seed=options.SEED_RANGE[1]
+        action,
+        scene,
+        n=args.n,
+        seed=args.seed,
+        faults=args.inject,
+        max_seed=options.SEED_RANGE[1],
+        robot=args.robot,
     )
     engine = make_engine(args.engine, args.jobs, args.address)
     writer = EpisodeWriter(args.out) if args.out else None

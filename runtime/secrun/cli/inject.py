@@ -45,6 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=1,
         help=f"processes to run cases in, {options.JOBS_RANGE[0]} to {options.JOBS_RANGE[1]} (default 1)",
     )
+    options.add_robot(parser)
     parser.add_argument("--json", action="store_true", help="print the results as JSON (for CI)")
     parser.add_argument(
         "--cases", action="store_true", help="list every case's verdict, not only the odd ones"
@@ -89,7 +90,7 @@ def run(args: argparse.Namespace) -> int:
 
     if not args.all:
         for path in files:
-            cases, timing = plan(path, args.scene, args.seed)
+            cases, timing = plan(path, args.scene, args.seed, args.robot)
             if not timing.outcome.success:
                 failure = timing.outcome.failure
                 print(f"secrun inject: {path}: the nominal run fails: {failure}", file=sys.stderr)
@@ -118,7 +119,10 @@ def run(args: argparse.Namespace) -> int:
             ) -> None:
                 bar.update(task, completed=done, total=total, description=f"{name}: {fault[:40]}")
 
-            results.append(run_suite(path, args.scene, seed=args.seed, jobs=args.jobs, progress=advance))
+            suite = run_suite(
+                path, args.scene, seed=args.seed, jobs=args.jobs, progress=advance, robot=args.robot
+            )
+            results.append(suite)
             bar.update(task, description=f"{Path(path).stem}: done")
     failed_nominal = [c for c in results if not c.nominal.success]
     if args.json:

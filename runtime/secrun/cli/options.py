@@ -8,6 +8,8 @@ from __future__ import annotations
 import argparse
 from collections.abc import Callable
 
+from secrun.spec.robot import robot_names
+
 #: ``--seed N``: the scene's randomised variant; numpy and MuJoCo take any 32-bit unsigned seed.
 SEED_RANGE = (0, 2**32 - 1)
 #: ``--retry N``: the bound an action file's own ``retry`` has (secrun.spec.Action).
@@ -65,6 +67,18 @@ episodes = whole_number("a number of episodes", *EPISODES_RANGE)
 fps = whole_number("frames per second", *FPS_RANGE)
 probability = number_in("a probability", 0.0, 1.0)
 percentage = number_in("a percentage", 0.0, 100.0)
+
+
+def add_robot(parser: argparse.ArgumentParser) -> None:
+    """``--robot NAME``: run by this robot instead of the one the scene names (every command that runs)."""
+    names = robot_names()
+    parser.add_argument(
+        "--robot",
+        choices=names,
+        default=None,
+        metavar="NAME",
+        help=f"run by this robot instead of the one the scene names: {', '.join(names)}",
+    )
 
 
 def add_scene_seed(parser: argparse.ArgumentParser) -> None:

@@ -35,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
     # A misspelt fault is bad input, found before any physics.
     faults = build_faults(args.inject, args.machine)
     # Every problem of the scene file that needs no physics, at once, before anything is built.
-    scene = load_scene_for(args.scene, action, args.action_doc)
+    scene = load_scene_for(args.scene, action, args.action_doc, args.robot)
     # soft_wrap: live lines stay whole when piped to a log, whatever the terminal width.
     console = Console(highlight=False, soft_wrap=True)
     writers: list[TraceWriter | Recorder] = []

@@ -34,6 +34,7 @@ if TYPE_CHECKING:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("task", metavar="TASK.yaml", help="the task file, or the name of a shipped task")
     options.add_scene_seed(parser)
+    options.add_robot(parser)
     parser.add_argument("--trace", metavar="OUT.jsonl", help="write the whole task's events as JSON lines")
 
 
@@ -51,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
     if problem:
         return _usage_error(f"cannot write the trace {args.trace}: {problem}")
     # Every error of the task file (its steps' bindings, the chain) at once, before anything is built.
-    task = check_task_file(path)
+    task = check_task_file(path).run_by(args.robot)
     # Imported only to run, so that a bad task file is refused without loading MuJoCo.
     from rich.console import Console
 

@@ -58,6 +58,7 @@ def plan_batch(
     faults: Sequence[str] = (),
     retry: int | None = None,
     max_seed: int = 2**32 - 1,
+    robot: str | None = None,
 ) -> list[EpisodeTask]:
     """The batch's episodes, once the action, the scene and the faults are found good (in this process,
     before any worker starts).
@@ -73,9 +74,9 @@ def plan_batch(
     # Absolute: a worker of a remote scheduler runs in a folder of its own.
     action_path = str(Path(action_path).resolve())
     scene = str(Path(scene_path if scene_path is not None else default_scene_path(action_path)).resolve())
-    _, _, machine = loaded(action_path, scene)
+    _, _, machine = loaded(action_path, scene, robot)
     build_faults(faults, machine)  # a misspelt fault is bad input, found before any worker starts
-    return [EpisodeTask(k, action_path, scene, seed + k, tuple(faults), retry) for k in range(n)]
+    return [EpisodeTask(k, action_path, scene, seed + k, tuple(faults), retry, robot) for k in range(n)]
 
 
 @dataclass

@@ -50,6 +50,7 @@ class EpisodeTask:
     seed: int
     faults: tuple[str, ...] = ()
     retry: int | None = None
+    robot: str | None = None
 
 
 @dataclass(frozen=True)
@@ -97,10 +98,11 @@ class Episode:
 
 
 @functools.lru_cache(maxsize=4)
-def loaded(action_path: str, scene_path: str) -> tuple[Action, Scene, Machine]:
-    """The action, scene and machine of a batch, loaded once per process."""
+def loaded(action_path: str, scene_path: str, robot: str | None = None) -> tuple[Action, Scene, Machine]:
+    """The action, scene (run by ``robot``, None: its own) and machine of a batch, loaded once per
+    process."""
     checked = check_action_file(action_path)
-    scene = load_scene_for(scene_path, checked.action, checked.doc)
+    scene = load_scene_for(scene_path, checked.action, checked.doc, robot)
     return checked.action, scene, compile_action(checked.action, source=action_path)
 
 
@@ -118,7 +120,7 @@ def _offsets(scene: Scene, seed: int) -> dict[str, tuple[float, float]]:
 
 def run_episode(task: EpisodeTask) -> Episode:
     """Runs one episode (in any process); a scene variant that cannot be built is an ``error`` record."""
-    action, scene, machine = loaded(task.action, task.scene)
+    action, scene, machine = loaded(task.action, task.scene, task.robot)
     offsets = _offsets(scene, task.seed)
     began = time.perf_counter()
     try:

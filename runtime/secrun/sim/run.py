@@ -128,9 +128,17 @@ def run_in_scene(
     return RunResult(outcome, world, time.perf_counter() - ready, ready - began, seed, bound)
 
 
-def run_files(action_path: str | Path, scene_path: str | Path | None = None, **kwargs: object) -> RunResult:
-    """:func:`run_in_scene` from files (the scene defaults to :func:`default_scene_path`)."""
+def run_files(
+    action_path: str | Path,
+    scene_path: str | Path | None = None,
+    *,
+    robot: str | None = None,
+    **kwargs: object,
+) -> RunResult:
+    """:func:`run_in_scene` from files (the scene defaults to :func:`default_scene_path`), run by ``robot``
+    (None: the robot the scene names)."""
     action = load_action(action_path)
     scene = load_scene_file(scene_path if scene_path is not None else default_scene_path(action_path))
+    scene = scene.run_by(robot)
     machine = compile_action(action, source=action_path)
     return run_in_scene(action, scene, machine=machine, **kwargs)  # type: ignore[arg-type]

@@ -259,6 +259,15 @@ class Scene(FileModel):
     noun: ClassVar[str] = "scene"
     unlocated: ClassVar[type[SecrunError]] = SceneError
 
+    def run_by(self, robot: str | None) -> Scene:
+        """The scene with ``robot`` in place of the robot it names (``--robot``; None: as it is), its base
+        where the file puts it; the loaded file is kept, for located errors."""
+        if robot is None or robot == self.robot.name:
+            return self
+        out = self.model_copy(update={"robot": self.robot.model_copy(update={"name": robot})})
+        out._source = self._source
+        return out
+
 
 def load_scene_file(path: str | Path) -> Scene:
     """Load and validate a scene file, with the checks of :func:`secrun.spec.scene_checks.check_scene`.

@@ -39,7 +39,9 @@ def lint_scene(doc: Document) -> list[SpecError]:
     return sorted(located, key=lambda e: (e.line, e.col, e.code))
 
 
-def load_scene_for(path: str | Path, action: Action, action_doc: Document | None = None) -> Scene:
+def load_scene_for(
+    path: str | Path, action: Action, action_doc: Document | None = None, robot: str | None = None
+) -> Scene:
     """Load a scene file that must serve ``action``, checking all that needs no physics (positions inside
     a solid included, located in ``action_doc`` when it is given).
 
@@ -47,6 +49,7 @@ def load_scene_for(path: str | Path, action: Action, action_doc: Document | None
         path: the scene file.
         action: the action it must serve.
         action_doc: the action's loaded file, so that messages can point into it.
+        robot: run it by this robot instead of the one it names (``--robot``; None: its own).
 
     Raises:
         SpecError: the scene's one problem; :class:`secrun.exceptions.SpecErrors` for several (all located
@@ -54,7 +57,7 @@ def load_scene_for(path: str | Path, action: Action, action_doc: Document | None
     """
     with internal_errors_located(path):
         doc = load_file(path)
-        scene = _from_file(validate(doc, Scene), doc)
+        scene = _from_file(validate(doc, Scene), doc).run_by(robot)
         problems = check_scene(scene) + check_binding(scene, action, action_doc)
         raise_all(problems or scene_problems(scene, action, action_doc))
     return scene

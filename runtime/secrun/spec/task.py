@@ -138,6 +138,16 @@ class Task(FileModel):
 
     noun: ClassVar[str] = "task"
 
+    def run_by(self, robot: str | None) -> Task:
+        """The task with ``robot`` in place of the robot its scene names (``--robot``; None: as it is); the
+        loaded file is kept, for located errors."""
+        if robot is None or robot == self.scene.robot.name:
+            return self
+        scene = self.scene.model_copy(update={"robot": self.scene.robot.model_copy(update={"name": robot})})
+        out = self.model_copy(update={"scene": scene})
+        out._source = self._source
+        return out
+
     def names(self) -> list[str]:
         """Every object of the task: the hand, the table, then the file's objects in file order."""
         return [HAND, TABLE, *self.scene.objects]

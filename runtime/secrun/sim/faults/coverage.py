@@ -70,12 +70,19 @@ class Observed:
 
 
 def run_case(
-    action_path: str, scene_path: str | None, seed: int | None, fault: str, retry: int = 0
+    action_path: str,
+    scene_path: str | None,
+    seed: int | None,
+    fault: str,
+    retry: int = 0,
+    robot: str | None = None,
 ) -> Observed:
-    """Runs ``fault`` in the action's scene and says what happened (an error is a record too)."""
+    """Runs ``fault`` in the action's scene (by ``robot``; None: its own) and says what happened (an error
+    is a record too)."""
     began = time.perf_counter()
     try:
-        result = run_files(action_path, scene_path, seed=seed, faults=[fault] if fault else [], retry=retry)
+        faults = [fault] if fault else []
+        result = run_files(action_path, scene_path, seed=seed, faults=faults, retry=retry, robot=robot)
     except FaultNotMade as err:
         wall = time.perf_counter() - began
         return Observed(False, None, err.state or "", (), err.time or 0.0, None, "", wall, err.reason)
@@ -232,13 +239,16 @@ class Coverage:
 Progress = Callable[[int, int, str], None]
 
 
-def _work(args: tuple[str, str | None, int | None, str, int]) -> Observed:
+Work = tuple[str, str | None, int | None, str, int, str | None]
+
+
+def _work(args: Work) -> Observed:
     return run_case(*args)
 
 
 def _runs(
     jobs: int,
-    work: list[tuple[str, str | None, int | None, str, int]],
+    work: list[Work],
     progress: Progress | None,
     done: int,
     total: int,
@@ -259,11 +269,14 @@ def _runs(
 
 
 def plan(
-    action_path: str | Path, scene_path: str | Path | None = None, seed: int | None = None
+    action_path: str | Path,
+    scene_path: str | Path | None = None,
+    seed: int | None = None,
+    robot: str | None = None,
 ) -> tuple[list[Case], Profile]:
     """The action's generated cases, timed from one nominal run (which must succeed)."""
     machine = compile_file(action_path)
-    timing = profile(action_path, scene_path, seed)
+    timing = profile(action_path, scene_path, seed, robot)
     return generate(machine, load_action(action_path), timing), timing
 
 
@@ -275,6 +288,7 @@ def run_suite(
     jobs: int = 1,
     recovery: bool = True,
     progress: Progress | None = None,
+    robot: str | None = None,
 ) -> Coverage:
     """Generates the action's suite and runs it (see the module docstring).
 
@@ -282,11 +296,11 @@ def run_suite(
         action_path: the action file. scene_path: its scene (default: the action's default scene).
         seed: the scene's randomised variant (None: the nominal scene).
         jobs: processes to run cases in. recovery: also run the transient cases with retries.
-        progress: called after every run.
+        progress: called after every run. robot: run by this robot (None: the one the scene names).
     """
     action_path = str(action_path)
     scene = str(scene_path if scene_path is not None else default_scene_path(action_path))
-    cases, timing = plan(action_path, scene, seed)
+    cases, timing = plan(action_path, scene, seed, robot)
     outcome = timing.outcome
     failure = outcome.failure
     nominal = Observed(
@@ -303,8 +317,8 @@ def run_suite(
     runnable = [c for c in cases if c.status is not Status.INAPPLICABLE]
     retry = max(1, compile_file(action_path).retry)
     again = [c for c in runnable if recovery and c.recovery is not None]
-    work = [(action_path, scene, seed, c.fault, 0) for c in runnable]
-    work += [(action_path, scene, seed, c.recovery or "", retry) for c in again]
+    work: list[Work] = [(action_path, scene, seed, c.fault, 0, robot) for c in runnable]
+    work += [(action_path, scene, seed, c.recovery or "", retry, robot) for c in again]
     total = len(work)
     observed = list(_runs(jobs, work, progress, 0, total)) if outcome.success else []
     by_case = dict(zip((id(c) for c in runnable), observed[: len(runnable)], strict=False))

@@ -141,11 +141,14 @@ class Profile:
 
 
 def profile(
-    action_path: str | Path, scene_path: str | Path | None = None, seed: int | None = None
+    action_path: str | Path,
+    scene_path: str | Path | None = None,
+    seed: int | None = None,
+    robot: str | None = None,
 ) -> Profile:
-    """Runs the action once without faults and records its timing."""
+    """Runs the action once without faults (by ``robot``; None: the scene's own) and records its timing."""
     recorder = _Recorder()
-    result = run_files(action_path, scene_path, seed=seed, hooks=[recorder])
+    result = run_files(action_path, scene_path, seed=seed, hooks=[recorder], robot=robot)
     world = result.world
     kinds = {role.value: obj.kind for role, obj in world.built.objects.items()}
     movable = frozenset(
