@@ -7,17 +7,15 @@ fed to the joint-impedance controller, and the box rises only because the pads s
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
-
 import mujoco
 import numpy as np
 import pytest
 
-from secrun.paths import ROBOTS
 from secrun.sim import IK, Controller, Robot, scene_spec, tcp_down
 from secrun.sim.robot import TABLE_TOP_Z, compile_model
+from secrun.spec.robot import HOME_KEY, RobotDescription, load_robot, robot_names
 
-SCENES = sorted(ROBOTS.glob("*/scene*.xml"))
+ROBOT_NAMES = robot_names()
 BOX_SIZE, BOX_MASS = 0.05, 0.3  # [m], [kg]
 BOX_XY = np.array([0.55, 0.0])
 #: TCP this far above the table when closing: the pads span the box's middle, fingertips clear the table.
@@ -44,8 +42,9 @@ class GraspRun:
 class Cell:
     """The robot in a scene with a free 5 cm box on the table in front of it."""
 
-    def __init__(self, scene: Path, pad_friction: float | None = None) -> None:
-        spec = scene_spec(scene)
+    def __init__(self, description: RobotDescription, pad_friction: float | None = None) -> None:
+        spec = scene_spec(robot=description)
+        hand = description.gripper
         body = spec.worldbody.add_body(name="box", pos=[*BOX_XY, TABLE_TOP_Z + BOX_SIZE / 2])
         body.add_freejoint()
         body.add_geom(
@@ -57,16 +56,18 @@ class Cell:
         )
         self.model = compile_model(spec)
         if pad_friction is not None:
-            for pad in ("left_pad", "right_pad"):
+            for pad in (hand.left.geom, hand.right.geom):
                 self.model.geom(pad).friction[0] = pad_friction
         self.data = mujoco.MjData(self.model)
-        mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key("home").id)
+        mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key(HOME_KEY).id)
         mujoco.mj_forward(self.model, self.data)
-        self.robot = Robot(self.model)
+        self.robot = Robot(self.model, description)
         self.ik = IK(self.robot)
         self.controller = Controller(self.robot, self.data)
         self.box = self.model.body("box").id
-        self.rot = tcp_down()
+        self.rot = tcp_down(description.arm.home_yaw)
+        # The pads' lower ends this far above the table when they close (the hand's own geometry).
+        self.grasp_height = max(GRASP_HEIGHT, hand.pad_below_tcp + 0.01)
 
     def move(self, target: np.ndarray, duration: float) -> None:
         """Moves the TCP on a straight, minimum-jerk line to ``target``, one IK step per control tick."""
@@ -100,14 +101,14 @@ class Cell:
         above = np.array([*BOX_XY, TABLE_TOP_Z + 0.12])
         ctl.set_gripper(self.robot.max_opening * 0.9)
         self.move(above, 1.0)
-        self.move(np.array([*BOX_XY, TABLE_TOP_Z + GRASP_HEIGHT]), 1.0)
+        self.move(np.array([*BOX_XY, TABLE_TOP_Z + self.grasp_height]), 1.0)
         ctl.run(0.2)
         run.touch_before_close = robot.touch(self.data)
         ctl.set_gripper(0.0)
         ctl.run(0.5)
         z_grasped = self.data.xpos[self.box][2]
         # Ramped, not stepped: a step lift slips on the box's inertia.
-        self.move(above + [0.0, 0.0, LIFT - 0.12 + GRASP_HEIGHT], 2.0)
+        self.move(above + [0.0, 0.0, LIFT - 0.12 + self.grasp_height], 2.0)
         ctl.run(0.2)
         run.lift_height = float(self.data.xpos[self.box][2] - z_grasped)
         start = self.box_in_tcp()
@@ -125,9 +126,11 @@ class Cell:
         return run
 
 
-@pytest.mark.parametrize("scene", SCENES, ids=[str(p.relative_to(ROBOTS)) for p in SCENES])
-def test_gripper_lifts_and_holds_a_box_by_friction(scene: Path) -> None:
-    cell = Cell(scene)
+@pytest.mark.parametrize("name", ROBOT_NAMES)
+def test_gripper_lifts_and_holds_a_box_by_friction(name: str) -> None:
+    description = load_robot(name)
+    cell = Cell(description)
+    hand = description.gripper
     # Friction alone: the only equality is the finger coupling, a joint constraint; nothing welds the box.
     assert [cell.model.eq(i).type for i in range(cell.model.neq)] == [mujoco.mjtEq.mjEQ_JOINT]
     run = cell.pick_lift_hold_open()
@@ -139,12 +142,14 @@ def test_gripper_lifts_and_holds_a_box_by_friction(scene: Path) -> None:
     assert run.lift_height == pytest.approx(LIFT, abs=0.01), measured
     assert run.hold_slip < MAX_SLIP, measured
     assert run.hold_min_touch > MIN_TOUCH, measured
-    assert run.hold_box_contacts == {"left_pad", "right_pad"}, "something besides the pads holds the box"
+    pads = {hand.left.geom, hand.right.geom}
+    assert run.hold_box_contacts == pads, "something besides the pads holds the box"
     assert run.touch_after_open == (0.0, 0.0), measured
     assert run.warnings == 0
 
 
 def test_slippery_pads_drop_the_box() -> None:
-    # The control: at pad friction 0.03 the squeeze (2 pads x 30 N x 0.03 = 1.8 N) cannot carry 2.9 N.
-    run = Cell(SCENES[0], pad_friction=0.03).pick_lift_hold_open()
+    # The control, on the tactile gripper: at pad friction 0.03 the squeeze (2 pads x 30 N x 0.03 = 1.8 N)
+    # cannot carry 2.9 N.
+    run = Cell(load_robot("kuka_lwr4"), pad_friction=0.03).pick_lift_hold_open()
     assert run.lift_height < LIFT / 2

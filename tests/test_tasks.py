@@ -16,6 +16,7 @@ import pytest
 
 from secrun.paths import TASKS
 from secrun.sim.task import run_task, run_task_file, step_actions_of
+from secrun.sim.contact_sensors import PADS
 from secrun.sim.task_scene import build_task_world, step_view
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Role, lint_file
@@ -98,7 +99,7 @@ def test_every_pair_of_task_objects_has_a_contact_sensor_and_each_step_sees_its_
     task = load_task_file(TASKS / "tidy_table.yaml")
     world = build_task_world(task)
     names = task.names()
-    assert {frozenset(k) for k in world.contact_sensors if k[0] not in ("left_pad", "right_pad")} == {
+    assert {frozenset(k) for k in world.contact_sensors if k[0] not in PADS} == {
         frozenset(p) for p in combinations(names, 2)
     }
     for index, action in enumerate(step_actions_of(task)):
@@ -108,7 +109,7 @@ def test_every_pair_of_task_objects_has_a_contact_sensor_and_each_step_sees_its_
         assert bound == {r: n for r, n in task.steps[index].roles().items()}
         assert all(obj.role is role for role, obj in view.objects.items())
         for (first, second), address in view.contact_sensors.items():
-            a = first if first in ("left_pad", "right_pad") else bound[Role(first)]
+            a = first if first in PADS else bound[Role(first)]
             assert address in (
                 world.contact_sensors.get((a, bound[second])),
                 world.contact_sensors.get((bound[second], a)),

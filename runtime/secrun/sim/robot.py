@@ -364,6 +364,12 @@ class Robot:
         bodies = self.model.geom_bodyid[data.contact.geom[: data.ncon]]
         return bool(np.isin(bodies, self.finger_bodies).any())
 
+    def finger_contacts(self, data: mujoco.MjData) -> set[int]:
+        """The bodies (not the hand's own) that a finger or a pad touches now, on any face."""
+        pairs = self.model.geom_bodyid[data.contact.geom[: data.ncon]]
+        mine = np.isin(pairs, self.finger_bodies)
+        return {int(b) for b in pairs[mine[:, ::-1] & ~mine]}
+
     def touch(self, data: mujoco.MjData) -> tuple[float, float]:
         """Normal force on the left and right pad [N] (the touch sensors; 0 when nothing touches)."""
         return float(data.sensordata[self.left_touch_adr]), float(data.sensordata[self.right_touch_adr])

@@ -220,8 +220,8 @@ def check_reach(built: BuiltScene, randomised: bool, roles: Collection[Role] | N
                 where,
                 "out-of-reach",
                 f"{what} at ({local[0]:.3f}, {local[1]:.3f}, {local[2]:.3f}) m from the robot base "
-                f"is outside the {robot.description.name} workspace x {list(workspace.x)}, "
-                f"y {list(workspace.y)}, height <= {workspace.max_height} m",
+                f"is outside the workspace x {list(workspace.x)}, y {list(workspace.y)}, "
+                f"height <= {workspace.max_height} m (of {robot.description.name})",
             )
         why = built.ik.why_unreachable(point + np.array([0.0, 0.0, 0.1]), tcp_down())
         if why is not None:

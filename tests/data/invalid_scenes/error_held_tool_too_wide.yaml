@@ -1,4 +1,4 @@
-# expect: too-wide 10:11 the gripper opens 0.1 m
+# expect: too-wide 10:11 the kuka_lwr4 hand opens 0.1 m
 # fault: a held tool 12 cm across the fingers, wider than the 10 cm stroke
 action: cut
 objects:

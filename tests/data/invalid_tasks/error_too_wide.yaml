@@ -1,4 +1,4 @@
-# expect: too-wide 6:31 m across the fingers; the gripper opens
+# expect: too-wide 6:31 m across the fingers; the kuka_lwr4 hand opens
 # fault: a held tool wider across the fingers than the gripper opens (found as the world is built)
 name: wide_knife
 scene:

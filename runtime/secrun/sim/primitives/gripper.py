@@ -14,6 +14,7 @@ as there was room).
 from __future__ import annotations
 
 from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
+from secrun.sim.primitives.positions import held_object
 from secrun.spec import Close, Grasp, Open, Ungrasp
 from secrun.spec.hand import RELEASE_MARGIN
 
@@ -203,18 +204,26 @@ class GraspPrimitive(HandPrimitive):
 
 
 class UngraspPrimitive(HandPrimitive):
-    """``ungrasp``: open until neither pad touches, then a margin more; done once released and open."""
+    """``ungrasp``: open until neither pad touches, then a margin more; done once released and open.
+
+    The margin stops short where the fingers' backs meet something besides what they let go of (the walls
+    of a box the object was put in): pressing outward there would drag it along on the way up."""
 
     def __init__(self, spec: Ungrasp, ctx: PrimitiveContext) -> None:
         super().__init__(ctx, spec.label)
+        self._released_body = -1
 
     def start(self) -> None:
         super().start()
+        held = held_object(self.ctx)
+        self._released_body = held.body if held is not None else -1
         self._command(self.opening + RELEASE_MARGIN)
 
     def step(self) -> None:
         self._tick()
         released = not any(self._touching())
+        if released and self.ctx.robot.finger_contacts(self.ctx.data) - {self._released_body}:
+            self._command(min(self.command, self.opening))  # met something: open no wider
         opened = self.opening > self.command - OPENING_TOLERANCE or self._stalled()
         self._done = self._count(released and opened) or self.timed_out
         if self._done and not released:
