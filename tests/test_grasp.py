@@ -7,6 +7,7 @@ fed to the joint-impedance controller, and the box rises only because the pads s
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+
 import mujoco
 import numpy as np
 import pytest

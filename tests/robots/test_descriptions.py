@@ -101,11 +101,14 @@ def test_the_velocity_limits_are_one_per_joint(description: RobotDescription) ->
     assert len(robot.limits.velocity) == len(robot.joint_names) == len(robot.home)
 
 
-def test_mirroring_the_arm_leaves_the_tcp_where_it_was(description: RobotDescription) -> None:
+MIRRORED = [name for name in ROBOT_NAMES if load_robot(name).arm.mirror]
+
+
+@pytest.mark.parametrize("name", MIRRORED)
+def test_mirroring_the_arm_leaves_the_tcp_where_it_was(name: str) -> None:
     """The description's ``mirror`` joints, negated with the first joint turned half round, reach the same
-    TCP pose from the other side: the IK's second start."""
-    if not description.arm.mirror:
-        pytest.skip(f"{description.name} states no mirror (its IK has one start)")
+    TCP pose from the other side: the IK's second start (a robot that states none has one start)."""
+    description = load_robot(name)
     model, data = load_scene(robot=description)
     robot = Robot(model, description)
     kin = robot.kinematics
