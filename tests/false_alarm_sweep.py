@@ -5,7 +5,8 @@ Each run is seed S of an action in its default scene (the randomised variant ``-
 tests/test_false_alarms.py's perturbations of that seed: flicker on every watched row, 1 mm of pose
 noise, masses and frictions ±20 %), with the camera at direction ``(7 S) mod 36`` of the camera sphere
 (tests/camera_sphere.py: 5° to 90° elevation, all round) and every wall and floor of the scene's covers,
-containers and open boxes set to thickness ``S mod 7`` of 1, 2, 3, 5, 8, 12 and 20 mm: over 36 seeds
+containers and open boxes set to thickness ``S mod 7`` of 1, 2, 3, 5, 8, 12 and 20 mm, their insides kept
+(a grasped cover's walls only thinner; see ``with_thickness``): over 36 seeds
 every direction comes once, and every thickness with it several times. Each run must succeed and read no
 false A (an object absent with nothing over it, judged from the bodies). Prints one row per action::
 
@@ -23,7 +24,7 @@ from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS
 from secrun.sim.run import run_in_scene
 from secrun.sim.world import MujocoWorld
-from secrun.spec import load_action
+from secrun.spec import Capability, load_action
 from secrun.spec.scene import ObjectShape, Scene, load_scene_file
 from test_false_alarms import perturbations
 
@@ -34,17 +35,30 @@ SHELLS = (ObjectShape.COVER, ObjectShape.CONTAINER, ObjectShape.OPEN_BOX)
 
 
 def with_thickness(scene: Scene, thickness: float) -> Scene:
-    """``scene`` with every shell's wall and floor ``thickness`` thick (where its size leaves room)."""
+    """``scene`` with every shell's walls and floor (a cover's top) ``thickness`` thick, its inside kept:
+    the shell grows or shrinks outward, so what it holds or covers fits as the scene meant (thinning a
+    cover's walls inward instead would leave a 3 cm block no room under a 12 mm-walled cover, a true
+    contact, not a false alarm). A shell the hand grasps keeps its outer size, the grip being the scene's
+    design: its walls only get thinner."""
     objects = scene.objects
     updates = {}
     for role, obj in objects.bound().items():
         if obj.shape not in SHELLS:
             continue
-        room = min(obj.size) / 2 - 0.001
-        t = min(thickness, room)
-        change: dict[str, float] = {"wall": t}
-        if obj.shape is not ObjectShape.COVER:
-            change["floor"] = t
+        floored = obj.shape is not ObjectShape.COVER
+        bottom = obj.floor_thickness if floored else obj.wall  # a cover's top is as thick as its walls
+        if Capability.GRASPABLE in obj.offers():
+            t = min(thickness, obj.wall)
+            change: dict[str, object] = {"wall": t}
+            if floored:
+                change["floor"] = min(thickness, bottom)
+        else:
+            grow = 2 * (thickness - obj.wall)
+            *across, height = obj.size
+            size = (*(a + grow for a in across), height + thickness - bottom)
+            change = {"wall": thickness, "size": size}
+            if floored:
+                change["floor"] = thickness
         updates[role.value] = obj.model_copy(update=change)
     return scene.model_copy(update={"objects": objects.model_copy(update=updates)}) if updates else scene
 
