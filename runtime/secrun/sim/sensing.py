@@ -53,6 +53,10 @@ from secrun.spec import PAIRS, Contact, RelationValue, Role, Sensor, Thresholds
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
 ROLES: tuple[Role, ...] = (Role.TOOL, Role.OBJ1, Role.OBJ2, Role.PLACE)
 _INDEX = {role: i for i, role in enumerate(ROLES)}
+#: Once a held tool's tip is in a liquid, it counts as in until it is this far out of the volume [m]: a tip
+#: stirring along the surface or the wall would otherwise flick out and in for a single sample, which a
+#: sensor's burst of noise beside it turns into a debounced exit.
+CONTENT_HYSTERESIS = 0.002
 #: Role indices of the six pairs, row order R1..R6.
 PAIR_INDEX = np.array([(_INDEX[a], _INDEX[b]) for a, b in PAIRS])
 
@@ -158,6 +162,7 @@ class Sensing:
         self.visibility = Visibility(model, built.camera, self.objects, hidden_every)
         self._ticks = 0  # sense() calls so far (never reset: it keys the per-tick caches)
         self._push = PushLatch()
+        self._tip_in: dict[int, bool] = {}  # content role -> the tool's tip was in it at the last reading
         self._plan = [self._how(row, int(a), int(b)) for row, (a, b) in enumerate(PAIR_INDEX)]
         # The rows a sensor decides (an absent role's row reads A whatever the sensors say).
         self._decided = [
@@ -353,7 +358,10 @@ class Sensing:
         volume, obj = self.objects[content], self.objects[other]
         assert volume is not None and obj is not None
         if other == 0:
-            return volume.contains(data, self.working_point(data))
+            grow = CONTENT_HYSTERESIS if self._tip_in.get(content, False) else 0.0
+            inside = volume.contains(data, self.working_point(data), grow)
+            self._tip_in[content] = inside
+            return inside
         if obj.kind == "container" and obj.inner_radius is not None:
             local = data.xmat[obj.body].reshape(3, 3).T @ (data.xpos[volume.body] - data.xpos[obj.body])
             return bool(np.hypot(local[0], local[1]) < obj.inner_radius and abs(local[2]) < obj.half_size[2])

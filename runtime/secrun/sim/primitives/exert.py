@@ -42,7 +42,8 @@ DIRECTIONS = {
 MAX_APPROACH = 0.3
 #: Time constant of the force loop [s]: the integrator gain is 1 / (stiffness · this).
 FORCE_TIME_CONSTANT = 0.15
-#: The reference may go at most this far past the contact point into the surface, or back from it [m].
+#: The reference may go at most this far past the contact point into the surface [m]. It never goes back
+#: above it: pulling back on a contact a few ticks old (an impact's spike over the target) lifts the hand off.
 MAX_PRESS_DEPTH = 0.04
 #: Low-pass time constant of the measured wrist force [s] (the weight of each tick's sample follows from
 #: the control tick: 0.3 at 10 ms, 0.51 at 20 ms), so the filter smooths alike at any tick rate.
@@ -144,9 +145,7 @@ class ExertPrimitive(SimPrimitive):
                 return
         self.pressing_time += ctx.dt
         error = self.spec.force - self.force
-        self._depth = float(
-            np.clip(self._depth + self._gain * error * ctx.dt, -MAX_PRESS_DEPTH, MAX_PRESS_DEPTH)
-        )
+        self._depth = float(np.clip(self._depth + self._gain * error * ctx.dt, 0.0, MAX_PRESS_DEPTH))
         motion = self._motion[min(self._tick, len(self._motion) - 1)]
         self._tick += 1
         self._follow(self.contact_point + self._depth * self.direction + motion, rot)
