@@ -12,7 +12,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from secrun.exceptions import SpecError
+from secrun.exceptions import RobotModelError, SpecError
 from secrun.paths import ROBOTS
 from secrun.sim import Controller, Robot, load_scene
 from secrun.sim.primitives.positions import yaw_of
@@ -284,6 +284,18 @@ def test_a_broken_description_is_a_located_error(
 ) -> None:
     with pytest.raises(SpecError, match=expected):
         load_robot_file(_broken(tmp_path, file, old, new))
+
+
+@pytest.mark.parametrize("old", ["body: flange", "excludes: [link_6]"])
+def test_a_mount_on_a_body_the_arm_has_not_is_a_robot_model_error(tmp_path: Path, old: str) -> None:
+    path = _broken(
+        tmp_path,
+        f"{ROBOT_NAMES[0]}/{DESCRIPTION_FILE}",
+        old,
+        old.replace("link_6", "link_9").replace("flange", "flang"),
+    )
+    with pytest.raises(RobotModelError, match="mount names body"):
+        load_scene(robot=load_robot_file(path))
 
 
 def test_a_description_that_disagrees_with_its_joints_is_refused(tmp_path: Path) -> None:

@@ -44,11 +44,15 @@ def compose(spec: mujoco.MjSpec, robot: RobotDescription) -> mujoco.MjSpec:
     if robot.mount is not None:
         assert hand.model is not None
         source = _read_spec(Path(hand.model))
-        robot_names = {b.name for b in spec.bodies}
+        arm_bodies = {b.name for b in spec.bodies}
+        for body in (robot.mount.body, *robot.mount.excludes):
+            if body not in arm_bodies:
+                raise RobotModelError(f"{robot.model_path}: mount names body {body!r}, which the arm has not")
+        if source.body(hand.body) is None:
+            raise RobotModelError(f"{hand.model}: no body {hand.body!r}, the hand's root")
         spec.body(robot.mount.body).add_frame().attach_body(source.body(hand.body), "", "")
         for body in robot.mount.excludes:
-            if body in robot_names:
-                spec.add_exclude(bodyname1=body, bodyname2=hand.body)
+            spec.add_exclude(bodyname1=body, bodyname2=hand.body)
     half = hand.home_opening / 2
     spec.add_key(
         name=HOME_KEY,
