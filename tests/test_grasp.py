@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 from secrun.sim import IK, Controller, Robot, scene_spec, tcp_down
-from secrun.sim.robot import TABLE_TOP_Z, compile_model
+from secrun.sim.assembly import compile_model
+from secrun.sim.robot import TABLE_TOP_Z
 from secrun.spec.robot import HOME_KEY, RobotDescription, load_robot, robot_names
 
 ROBOT_NAMES = robot_names()

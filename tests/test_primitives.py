@@ -12,6 +12,7 @@ import pytest
 from secrun.exceptions import PrimitiveError
 from secrun.paths import ACTIONS, SCENES
 from secrun.sim import IK, Controller, Robot, scene_spec
+from secrun.sim.assembly import compile_model
 from secrun.sim.controller import CONTROL_PERIOD
 from secrun.sim.ik import tcp_down
 from secrun.sim.objects import SceneObject
@@ -28,7 +29,6 @@ from secrun.sim.primitives.cartesian import ANGULAR_LIMITS, LINEAR_LIMITS, Carte
 from secrun.sim.primitives.move import POSITION_TOLERANCE
 from secrun.sim.primitives.positions import yaw_of
 from secrun.sim.primitives.shapes import period_dmp, rollout, template
-from secrun.sim.robot import compile_model
 from secrun.sim.scene import BuiltScene, build_scene, settle
 from secrun.sim.sensing import Sensing
 from secrun.spec import (

@@ -202,7 +202,7 @@ def _build_put_on(**objects: dict) -> BuiltScene:
 
 def test_every_name_of_the_robot_scene_is_reserved_for_objects() -> None:
     from secrun.exceptions import SceneError
-    from secrun.sim.robot import scene_spec
+    from secrun.sim.assembly import scene_spec
 
     spec = scene_spec()
     names = sorted(

@@ -13,7 +13,8 @@ import pytest
 
 from secrun.exceptions import RobotModelError
 from secrun.sim import Robot, load_scene, scene_spec
-from secrun.sim.robot import Kinematics, compile_model, robot_spec
+from secrun.sim.assembly import compile_model, robot_spec
+from secrun.sim.robot import Kinematics
 from secrun.spec.robot import load_robot
 
 LWR = load_robot("kuka_lwr4")

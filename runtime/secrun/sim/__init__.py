@@ -8,9 +8,10 @@ channel: no file appears beside the user's actions, and no line comes between se
 
 import mujoco
 
+from secrun.sim.assembly import load_scene, scene_spec
 from secrun.sim.controller import Controller
 from secrun.sim.ik import IK, tcp_down
-from secrun.sim.robot import TABLE_TOP_Z, JointLimits, Kinematics, Robot, load_scene, scene_spec
+from secrun.sim.robot import TABLE_TOP_Z, JointLimits, Kinematics, Robot
 
 
 def _quiet(message: str) -> None:

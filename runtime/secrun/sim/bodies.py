@@ -19,8 +19,8 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from secrun.sim.assembly import compile_model
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import compile_model
 from secrun.sim.shells import SHELL_SHAPES, open_box, shell, yaw_quat
 from secrun.spec import Role
 from secrun.spec.layout import Placement, half_extents

@@ -13,7 +13,8 @@ import mujoco
 import numpy as np
 
 from secrun.exceptions import PrimitiveError
-from secrun.sim.robot import Robot, compile_model, robot_spec
+from secrun.sim.assembly import compile_model, robot_spec
+from secrun.sim.robot import Robot
 from secrun.spec.robot import Reach
 
 #: Acceptance of a one-shot solve: position [m] and orientation [rad] residuals.

@@ -21,6 +21,7 @@ import numpy as np
 
 from secrun.exceptions import SecrunError
 from secrun.paths import ACTIONS
+from secrun.sim.assembly import compile_model, scene_spec
 from secrun.sim.bodies import (
     CONTENT_GROUP,
     OBJECT_GROUP,
@@ -44,7 +45,7 @@ from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import Robot, compile_model, scene_spec
+from secrun.sim.robot import Robot
 from secrun.sim.scene_checks import check_held_fits, check_names, check_reach, check_roles, mujoco_rejects
 from secrun.spec import Action, Role, load_action
 from secrun.spec.layout import Placement, draw, draw_goal, rest_heights, scaled

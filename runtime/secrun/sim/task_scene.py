@@ -22,6 +22,7 @@ import mujoco
 import numpy as np
 
 from secrun.exceptions import SecrunError
+from secrun.sim.assembly import compile_model, scene_spec
 from secrun.sim.bodies import (
     add_camera,
     add_content,
@@ -37,7 +38,7 @@ from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures, add_fixtures
 from secrun.sim.ik import IK
 from secrun.sim.objects import SceneObject
-from secrun.sim.robot import TABLE_TOP_Z, Robot, compile_model, scene_spec
+from secrun.sim.robot import TABLE_TOP_Z, Robot
 from secrun.sim.scene import BuiltScene, grasp_held_tool, squeeze_held_tool
 from secrun.sim.scene_checks import check_held_fits, check_reach
 from secrun.spec import Action, Role
