@@ -17,7 +17,7 @@ from rich.console import Console
 from rich.table import Table
 
 from secrun.paths import ACTIONS
-from secrun.sim.batch import LocalEngine, plan_batch, run_batch
+from secrun.runs.batch import LocalEngine, plan_batch, run_batch
 
 GOAL = 0.90
 

@@ -40,7 +40,7 @@ from rich.table import Table
 from secrun.fsm import compile_action, execute
 from secrun.paths import ACTIONS
 from secrun.report.trace import TraceWriter
-from secrun.sim.run import default_scene_path, prepare
+from secrun.runs.action import default_scene_path, prepare
 from secrun.sim.world import MujocoWorld
 from secrun.spec import load_action
 from secrun.spec.robot import DEFAULT_ROBOT, robot_names

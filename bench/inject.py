@@ -23,7 +23,7 @@ from rich.console import Console
 from rich.table import Table
 
 from secrun.paths import ACTIONS
-from secrun.sim.faults.coverage import run_case, run_suite
+from secrun.runs.suites import run_case, run_suite
 
 
 def _nominal(path: Path) -> float:

@@ -11,7 +11,7 @@ actions, then decompose and recognise generated chained tasks run in MuJoCo, wit
    put on the bucket, taken down to where it stood or aside, carried aside and back; the box pushed to
    the far or near spot, or poked; the block hidden under the cover and uncovered, carried aside and
    back), on the seed's randomised poses, and run by
-   ``secrun task TASK --seed S --trace`` (``secrun.sim.task.run_task``), two at a time. A task whose step
+   ``secrun task TASK --seed S --trace`` (``secrun.runs.task.run_task``), two at a time. A task whose step
    fails is reported and replaced by another draw.
 3. **Parsing**: each task trace's long chain with label noise (``--noise`` per snapshot), parsed against
    the learnt models and τ; measured against the trace's step records: manipulator estimation rate,

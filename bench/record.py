@@ -27,7 +27,7 @@ from rich.table import Table  # noqa: E402
 from secrun.fsm import compile_action, execute  # noqa: E402
 from secrun.paths import ACTIONS  # noqa: E402
 from secrun.report.video import Recorder  # noqa: E402
-from secrun.sim.run import default_scene_path, prepare  # noqa: E402
+from secrun.runs.action import default_scene_path, prepare  # noqa: E402
 from secrun.spec import load_action  # noqa: E402
 from secrun.spec.scene import load_scene_file  # noqa: E402
 

@@ -28,8 +28,8 @@ from rich.table import Table
 
 from secrun.paths import ACTIONS, TASKS, default_scene_path
 from secrun.report.task_trace import TaskTraceWriter
-from secrun.sim.run import run_in_scene
-from secrun.sim.task import StepHooks, run_task, step_actions_of
+from secrun.runs.action import run_in_scene
+from secrun.runs.task import StepHooks, run_task, step_actions_of
 from secrun.sim.task_scene import TaskWorld
 from secrun.spec import load_scene_file
 from secrun.spec.task import Task, load_task_file

@@ -29,7 +29,7 @@ import numpy as np
 from secrun.exceptions import SpecError
 from secrun.fsm import Hook
 from secrun.paths import ACTIONS
-from secrun.sim.run import run_in_scene
+from secrun.runs.action import run_in_scene
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Action, RelationValue, Sensor, load_action
 from secrun.spec.scene import Camera, Scene, load_scene_file

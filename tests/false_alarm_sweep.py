@@ -22,7 +22,7 @@ from pathlib import Path
 from camera_sphere import DIRECTIONS, FalseAbsent, with_camera
 from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS
-from secrun.sim.run import run_in_scene
+from secrun.runs.action import run_in_scene
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Capability, load_action
 from secrun.spec.scene import ObjectShape, Scene, load_scene_file

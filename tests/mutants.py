@@ -682,9 +682,9 @@ def judge_scenes(indices: range, seed: int = 0) -> Tally:
 
 def judge_tasks(indices: range, seed: int = 0) -> Tally:
     """Each task mutant through ``secrun lint FILE``; when clean, what ``secrun task FILE`` does before its
-    first step runs (:func:`secrun.sim.task.prepare_task_world`: the world built, the randomised variant for
+    first step runs (:func:`secrun.runs.task.prepare_task_world`: the world built, the randomised variant for
     odd indices, settled, and what the file fixes checked)."""
-    from secrun.sim.task import prepare_task_world, step_actions_of
+    from secrun.runs.task import prepare_task_world, step_actions_of
     from secrun.spec.task import load_task_file
 
     def prepare(path: Path, stem: str, rng: Any, tally: Tally) -> None:

@@ -32,6 +32,7 @@ FORBIDDEN_FOR_SPEC = (
 WITHOUT_ALL = {
     "secrun.exceptions": "its errors are the API of `secrun` itself, which re-exports them in its __all__",
     "secrun.paths": "the project's folders, for the CLI and the tests; not a user-facing API",
+    "secrun.runs": "a namespace: its submodules are imported on use, so importing it loads no physics",
     "secrun.report": "a namespace: its submodules are imported on use, so reading a trace skips matplotlib",
 }
 
@@ -97,7 +98,9 @@ def test_errors_are_secrun_errors() -> None:
         # chains for type-similar, so it loads secrun.sec: numpy and the spec layer).
         ("secrun.cli.lint", tuple(m for m in FORBIDDEN_FOR_SPEC if m not in ("secrun.cli", "secrun.sec"))),
         # The simulated world is driven by the fsm layer; reporting and wiring sit below it.
-        ("secrun.sim", ("secrun.report", "secrun.cli")),
+        ("secrun.sim", ("secrun.runs", "secrun.report", "secrun.cli")),
+        # Runs of actions, tasks, batches and suites sit on the world; reports and wiring below them.
+        ("secrun.runs", ("secrun.report", "secrun.cli")),
         ("secrun.report", ("secrun.cli",)),
     ],
 )
@@ -133,7 +136,7 @@ def test_import_secrun_offers_load_compile_run_and_loads_them_on_use() -> None:
     bare, compiled, resolved = result.stdout.splitlines()
     assert bare == "-", f"`import secrun` loads {bare}"
     assert compiled == "pydantic secrun.fsm secrun.spec S5", "loading and compiling loads no physics"
-    assert resolved == "secrun.sim.run True True"
+    assert resolved == "secrun.runs.action True True"
     assert {"load", "compile", "run", "RunResult"} <= set(dir(secrun))
     with pytest.raises(AttributeError, match="no attribute 'nothing'"):
         secrun.nothing  # noqa: B018

@@ -23,8 +23,8 @@ import pytest
 
 from secrun.cli import main, options
 from secrun.paths import ACTIONS, ROOT
-from secrun.sim.batch import DASK_INSTALL, SUCCESS, Episode, LocalEngine, plan_batch, run_batch
-from secrun.sim.run import run_files
+from secrun.runs.action import run_files
+from secrun.runs.batch import DASK_INSTALL, SUCCESS, Episode, LocalEngine, plan_batch, run_batch
 from secrun.spec import Role, load_scene_file
 from secrun.spec.layout import draw
 

@@ -15,7 +15,7 @@ import pytest
 
 from secrun.fsm import FailureKind
 from secrun.paths import ACTIONS
-from secrun.sim.run import run_files
+from secrun.runs.action import run_files
 
 GUIDE = ACTIONS / "README.md"
 

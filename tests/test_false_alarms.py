@@ -19,7 +19,7 @@ import pytest
 
 from secrun.fsm import compile_file
 from secrun.paths import ACTIONS, default_scene_path
-from secrun.sim.run import run_files
+from secrun.runs.action import run_files
 from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, load_scene_file
 from secrun.testing import describe
 

@@ -18,9 +18,9 @@ import pytest
 
 from secrun.fsm import Machine, compile_file
 from secrun.paths import ROOT
-from secrun.sim.faults.profile import profile
+from secrun.runs.action import run_files
+from secrun.runs.suites import profile
 from secrun.sim.robot import TABLE_TOP_Z
-from secrun.sim.run import run_files
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Action, Move, Position, Role, Sensor, load_action
 

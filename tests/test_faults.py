@@ -17,9 +17,9 @@ import pytest
 from secrun.exceptions import FaultError
 from secrun.fsm import EventKind, FailureKind, Hook, compile_file, execute
 from secrun.paths import ACTIONS
+from secrun.runs.action import run_files
 from secrun.sim.faults import FAULTS, Phase, SensedWorld, build_fault, describe_catalogue, inject, parse_fault
 from secrun.sim.fixtures import OBSTACLE_PARKING
-from secrun.sim.run import run_files
 from secrun.spec import RelationValue, Role
 from secrun.testing import ScriptedWorld
 

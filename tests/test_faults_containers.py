@@ -13,7 +13,7 @@ import pytest
 
 from secrun.fsm import Hook
 from secrun.paths import ACTIONS
-from secrun.sim.run import RunResult, run_files
+from secrun.runs.action import RunResult, run_files
 from secrun.spec import RelationValue, Role
 
 A = RelationValue.A

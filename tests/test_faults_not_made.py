@@ -17,10 +17,10 @@ from secrun.exceptions import FaultError, FaultNotMade, SecrunError
 from secrun.fsm import EventKind, FailureKind, compile_file, execute
 from secrun.paths import ACTIONS
 from secrun.report.trace import read_trace
+from secrun.runs.action import run_files
+from secrun.runs.suites import Verdict, judge, run_case
 from secrun.sim.faults import check_made, inject
 from secrun.sim.faults.cells import Case, Expected, Status
-from secrun.sim.faults.coverage import Verdict, judge, run_case
-from secrun.sim.run import run_files
 from secrun.testing import ScriptedWorld, run_action
 
 PUT_ON = ACTIONS / "put_on.yaml"

@@ -21,7 +21,7 @@ from pydantic import ValidationError
 
 from secrun.exceptions import SecrunError
 from secrun.paths import ACTIONS, default_scene_path
-from secrun.sim.run import run_in_scene
+from secrun.runs.action import run_in_scene
 from secrun.sim.scene import build_scene, settle
 from secrun.sim.sensing import ROLES, Sensing
 from secrun.sim.shells import SHELL_SHAPES

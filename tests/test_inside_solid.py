@@ -21,9 +21,9 @@ import pytest
 from secrun.cli import main
 from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS, SCENES, TASKS
+from secrun.runs.action import prepare, run_in_scene
 from secrun.sim import shells
 from secrun.sim.primitives import gripper, move, positions
-from secrun.sim.run import prepare, run_in_scene
 from secrun.sim.scene import build_scene, scene_action
 from secrun.spec import Role, lint_file, load_action, load_scene_file
 from secrun.spec import hand as spec_hand

@@ -19,8 +19,8 @@ import pytest
 from secrun.exceptions import SpecError
 from secrun.fsm import Hook
 from secrun.paths import ACTIONS
+from secrun.runs.action import run_files
 from secrun.sim.controller import Controller
-from secrun.sim.run import run_files
 from secrun.sim.scene import build_scene, settle
 from secrun.sim.sensing import Sensing
 from secrun.spec import RelationValue, Role, Sensor, load_action

@@ -14,7 +14,7 @@ import pytest
 
 from secrun.fsm import FailureKind
 from secrun.paths import ACTIONS
-from secrun.sim.run import default_scene_path, run_files
+from secrun.runs.action import default_scene_path, run_files
 from secrun.spec.robot import robot_names
 
 ACTION_FILES = sorted(ACTIONS.glob("*.yaml"))

@@ -81,7 +81,7 @@ def test_the_run_stops_before_physics(
     def no_physics(*args: object, **kwargs: object) -> None:
         raise AssertionError("the scene was built: the missing goal should have stopped the run before")
 
-    monkeypatch.setattr("secrun.sim.run.build_scene", no_physics)
+    monkeypatch.setattr("secrun.runs.action.build_scene", no_physics)
     assert main([str(ACTIONS / "pick_place.yaml"), "--scene", str(NO_GOAL)]) == 2
     (line,) = capsys.readouterr().err.splitlines()
     assert line.startswith(f"secrun: {NO_GOAL}:3:1: no-goal: the scene defines no goal, but pick_place moves")

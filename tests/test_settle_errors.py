@@ -18,7 +18,7 @@ from secrun.cli import main
 from secrun.exceptions import SpecError
 from secrun.fsm import Hook
 from secrun.paths import ACTIONS, SCENES
-from secrun.sim.run import run_files
+from secrun.runs.action import run_files
 from secrun.sim.scene import BuiltScene, build_scene, scene_action, settle
 from secrun.spec import Role, Thresholds, load_action, load_file, load_scene_file
 

@@ -18,8 +18,8 @@ import pytest
 
 from secrun.fsm import FailureKind, Machine, compile_file, execute
 from secrun.paths import ACTIONS
+from secrun.runs.suites import Verdict, judge, plan, run_case
 from secrun.sim.faults import build_fault, inject
-from secrun.sim.faults.coverage import Verdict, judge, plan, run_case
 from secrun.sim.faults.effects import Diagnosis, SceneFacts, diagnosis, moved_rows
 from secrun.sim.faults.suite import Case, Status
 from secrun.spec import PAIRS, RelationType, RelationValue

@@ -10,9 +10,9 @@ import pytest
 
 from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS, TASKS
+from secrun.runs.task import step_actions_of
 from secrun.sim.controller import Controller
 from secrun.sim.scene import build_scene, grasp_held_tool, settle
-from secrun.sim.task import step_actions_of
 from secrun.sim.task_scene import build_task_world, held_view, settle_task_world, step_view
 from secrun.spec import Role, load_action, load_scene_file
 from secrun.spec.task import load_task_file

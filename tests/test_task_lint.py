@@ -14,7 +14,7 @@ import pytest
 
 from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS, TASKS
-from secrun.sim.task import run_task
+from secrun.runs.task import run_task
 from secrun.spec import RelationValue, Role, lint_file, load_action
 from secrun.spec.library import file_kind, lint_targets
 from secrun.spec.task import load_task_file

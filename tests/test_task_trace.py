@@ -13,9 +13,9 @@ import pytest
 
 from secrun.paths import SCHEMAS, TASKS
 from secrun.report.task_trace import TaskTraceWriter
+from secrun.runs.task import TaskResult, run_task
 from secrun.sec import observed_chain, read_samples, trace_bindings
 from secrun.sec.pair import Pair
-from secrun.sim.task import TaskResult, run_task
 from secrun.sim.task_scene import TaskWorld
 from secrun.spec.task import load_task_file
 

@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 from secrun.paths import TASKS
+from secrun.runs.task import run_task, run_task_file, step_actions_of
 from secrun.sim.contact_sensors import PADS
-from secrun.sim.task import run_task, run_task_file, step_actions_of
 from secrun.sim.task_scene import build_task_world, step_view
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Role, lint_file

@@ -14,7 +14,7 @@ import pytest
 
 from secrun.fsm import Event, EventKind, FailureKind, Misplacement, compile_file, execute
 from secrun.paths import ROOT
-from secrun.sim.run import run_files
+from secrun.runs.action import run_files
 from secrun.spec import Role, Ungrasp, load_action
 from secrun.testing import ScriptedWorld
 

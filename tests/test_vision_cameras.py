@@ -22,9 +22,9 @@ import camera_sphere
 from camera_sphere import DIRECTIONS, FAST_DIRECTIONS, Direction, carries_over, scene_label, scenes
 from secrun.paths import SCENES, TASKS
 from secrun.report.task_trace import TaskTraceWriter
+from secrun.runs.task import run_task
 from secrun.sim.scene import build_scene, settle
 from secrun.sim.sensing import Sensing
-from secrun.sim.task import run_task
 from secrun.sim.task_scene import TaskWorld
 from secrun.sim.visibility import AROUND, AROUND_DISTANCE, AROUND_ELEVATIONS, ENCLOSE_DEPTH, VISIBLE_FRACTION
 from secrun.spec import RelationValue, Scene, load_action, load_scene_file

@@ -30,12 +30,17 @@ from secrun.exceptions import (
 
 if TYPE_CHECKING:
     from secrun.api import compile, load, run
-    from secrun.sim.run import RunResult
+    from secrun.runs.action import RunResult
 
 __version__ = "0.1.0"
 
 #: The names loaded on first use, and the module each comes from.
-_LAZY = {"load": "secrun.api", "compile": "secrun.api", "run": "secrun.api", "RunResult": "secrun.sim.run"}
+_LAZY = {
+    "load": "secrun.api",
+    "compile": "secrun.api",
+    "run": "secrun.api",
+    "RunResult": "secrun.runs.action",
+}
 
 __all__ = (
     "ChainError",

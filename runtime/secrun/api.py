@@ -22,7 +22,7 @@ from secrun.paths import action_file, default_scene_path
 from secrun.spec import Action, Scene, check_action_file, load_action, load_scene_for
 
 if TYPE_CHECKING:
-    from secrun.sim.run import RunResult
+    from secrun.runs.action import RunResult
 
 __all__ = ("compile", "load", "run")
 
@@ -60,7 +60,7 @@ def run(action: Action | str | Path, scene: Scene | str | Path | None = None, **
         scene: a loaded scene, a scene file, or None for the action file's default scene
             (``scenes/<stem>.yaml`` beside it).
         **options: ``seed``, ``retry``, ``faults`` (``["knock@S3:role=obj2"]``), ``listener``, ``hooks``,
-            ``max_time``, as :func:`secrun.sim.run.run_in_scene` takes them.
+            ``max_time``, as :func:`secrun.runs.action.run_in_scene` takes them.
 
     Returns:
         The :class:`RunResult`: ``outcome`` (success, or the failure with its diagnosis), timings, seed.
@@ -83,6 +83,6 @@ def run(action: Action | str | Path, scene: Scene | str | Path | None = None, **
         scene = default_scene_path(path) if scene is None else scene
     if not isinstance(scene, Scene):
         scene = load_scene_for(scene, model, doc)
-    from secrun.sim.run import run_in_scene  # MuJoCo, Pinocchio and mink: only for a run
+    from secrun.runs.action import run_in_scene  # MuJoCo, Pinocchio and mink: only for a run
 
     return run_in_scene(model, scene, machine=compile_action(model, source=source), **options)

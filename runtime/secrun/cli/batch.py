@@ -36,9 +36,9 @@ from secrun.paths import action_file, default_scene_path
 from secrun.report.output import output_problem
 
 if TYPE_CHECKING:
-    from secrun.sim.batch import Episode
+    from secrun.runs.batch import Episode
 
-#: The engines (secrun.sim.engines.ENGINES), named here so that parsing the options loads no physics.
+#: The engines (secrun.runs.engines.ENGINES), named here so that parsing the options loads no physics.
 ENGINES = ("local", "dask")
 
 
@@ -104,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
     # Imported for a batch only, so that `secrun batch --help` never loads MuJoCo.
     from secrun.report.batch import EpisodeWriter, batch_table, pictured_role, write_success_figure
     from secrun.report.figures import checked_output
-    from secrun.sim.batch import SUCCESS, make_engine, plan_batch, run_batch
+    from secrun.runs.batch import SUCCESS, make_engine, plan_batch, run_batch
     from secrun.spec import load_scene_file
 
     if args.png:

@@ -25,7 +25,7 @@ from secrun.cli import options
 from secrun.spec.library import action_files
 
 if TYPE_CHECKING:
-    from secrun.sim.faults.coverage import Coverage
+    from secrun.runs.suites import Coverage
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -67,8 +67,8 @@ def run(args: argparse.Namespace) -> int:
         not_covered_table,
         plan_table,
     )
+    from secrun.runs.suites import plan, run_suite
     from secrun.sim.faults import describe_catalogue
-    from secrun.sim.faults.coverage import plan, run_suite
 
     # Piped into a log, the tables keep their columns rather than shrinking to 80 characters.
     console = Console(highlight=False, width=None if sys.stdout.isatty() else 160)

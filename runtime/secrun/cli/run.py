@@ -20,8 +20,8 @@ from secrun.cli import options
 from secrun.fsm import Hook
 from secrun.report.live import LiveView, summary_table
 from secrun.report.trace import TraceWriter, run_summary
+from secrun.runs.action import run_in_scene
 from secrun.sim.faults import build_faults
-from secrun.sim.run import run_in_scene
 from secrun.sim.world import MujocoWorld
 from secrun.spec import load_scene_for
 

@@ -27,7 +27,7 @@ from secrun.spec.task_lint import check_task_file
 
 if TYPE_CHECKING:
     from secrun.report.task_trace import TaskTraceWriter
-    from secrun.sim.task import StepHooks
+    from secrun.runs.task import StepHooks
     from secrun.sim.task_scene import TaskWorld
 
 
@@ -58,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
 
     from secrun.report.task_live import TaskLiveView, task_table
     from secrun.report.task_trace import TaskTraceWriter
-    from secrun.sim.task import run_task
+    from secrun.runs.task import run_task
 
     console = Console(highlight=False, soft_wrap=True)
     writers: list[TaskTraceWriter] = []

@@ -1,6 +1,6 @@
 """The lifecycle of one execution, for whatever watches or acts on it: fault injectors, viewers, recorders.
 
-A :class:`Hook` is given to :func:`secrun.fsm.execute` (or ``secrun.sim.run.run_in_scene``); the executor
+A :class:`Hook` is given to :func:`secrun.fsm.execute` (or ``secrun.runs.action.run_in_scene``); the executor
 calls its methods in this order, and every method is a no-op by default, so a hook overrides only what it
 needs (the lifecycle of dm_control's composer and of py_trees' behaviours)::
 

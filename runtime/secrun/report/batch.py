@@ -1,7 +1,7 @@
 """What a batch of randomised episodes leaves (``secrun batch``): the JSONL of its episodes, written as each
 one finishes, its table, and a picture of success over the randomised pose range.
 
-The JSONL file has one line per episode (:meth:`secrun.sim.episode.Episode.as_dict`), in the order they
+The JSONL file has one line per episode (:meth:`secrun.runs.episode.Episode.as_dict`), in the order they
 finished, each whole (:class:`~secrun.report.jsonl.JsonLines`): a batch interrupted at any moment leaves
 a valid file of the episodes done.
 """
@@ -17,7 +17,7 @@ from rich.table import Table
 from secrun.exceptions import SecrunError
 from secrun.report.figures import checked_output, save_figure
 from secrun.report.jsonl import JsonLines
-from secrun.sim.batch import SUCCESS, Batch, Episode
+from secrun.runs.batch import SUCCESS, Batch, Episode
 from secrun.spec import Role
 from secrun.spec.scene import Scene
 

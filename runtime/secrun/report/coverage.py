@@ -9,8 +9,8 @@ from typing import Any
 from rich.table import Table
 from rich.text import Text
 
+from secrun.runs.suites import Coverage, Verdict
 from secrun.sim.faults import TRIGGER_KEYS, describe_catalogue
-from secrun.sim.faults.coverage import Coverage, Verdict
 from secrun.sim.faults.suite import Case, Status
 
 _VERDICT_STYLE = {

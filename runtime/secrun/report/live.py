@@ -13,7 +13,7 @@ from rich.table import Table
 from rich.text import Text
 
 from secrun.fsm import Event, EventKind, Machine
-from secrun.sim.run import RunResult
+from secrun.runs.action import RunResult
 from secrun.spec import pair_label
 
 

@@ -11,7 +11,7 @@ from rich.text import Text
 from secrun.fsm import Hook, Machine, Outcome
 from secrun.fsm.hooks import ListenerHook
 from secrun.report.live import LiveView
-from secrun.sim.task import TaskResult
+from secrun.runs.task import TaskResult
 from secrun.sim.world import MujocoWorld
 from secrun.spec.task import Task
 

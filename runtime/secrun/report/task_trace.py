@@ -15,8 +15,8 @@ from pathlib import Path
 
 from secrun.fsm import Hook, Machine
 from secrun.report.trace import RunLines, TraceFile
+from secrun.runs.task import TaskResult
 from secrun.sec.trace import SNAPSHOT_RATE, TRACE_FORMAT, TRACE_VERSION
-from secrun.sim.task import TaskResult
 from secrun.sim.task_scene import TaskWorld
 from secrun.sim.task_state import TaskSceneReader
 from secrun.sim.world import MujocoWorld

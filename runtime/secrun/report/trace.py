@@ -284,7 +284,7 @@ def trace_error(path: Path) -> Callable[[OSError], TraceError]:
 
 
 def run_summary(result: Any, scene: str | Path | None, seed: int | None) -> dict[str, Any]:
-    """The closing ``summary`` record of a run (a ``secrun.sim.run.RunResult``): what ran, in which scene
+    """The closing ``summary`` record of a run (a ``secrun.runs.action.RunResult``): what ran, in which scene
     and seed, the faults injected (each with its onset and target) and the outcome."""
     return {
         "action": result.world.built.action.name,

@@ -230,7 +230,7 @@ def check_reach(built: BuiltScene, randomised: bool, roles: Collection[Role] | N
 
 def check_solid_positions(built: BuiltScene, randomised: bool) -> None:
     """No position of the scene's action lies inside a solid where the built variant's objects stand: what
-    a run checks before it settles the scene (:func:`secrun.sim.run.prepare`).
+    a run checks before it settles the scene (:func:`secrun.runs.action.prepare`).
 
     The scene file's own layout is checked before anything is built, located at the position in the action
     file (:func:`secrun.spec.load_scene_for`); this is the check of what only the build knows: a randomised

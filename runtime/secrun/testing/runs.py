@@ -17,7 +17,7 @@ from secrun.fsm import Failure, Outcome
 from secrun.testing.locate import find_action, find_scene
 
 if TYPE_CHECKING:
-    from secrun.sim.run import RunResult
+    from secrun.runs.action import RunResult
 
 
 @dataclass(frozen=True)
@@ -25,7 +25,7 @@ class ActionRun:
     """An action run in MuJoCo by :func:`run_action`.
 
     Attributes:
-        result: everything the run left (:class:`secrun.sim.run.RunResult`: outcome, world, faults, times).
+        result: everything the run left (:class:`secrun.runs.action.RunResult`: outcome, world, faults, times).
         trace: the JSONL trace it wrote, or None.
     """
 
@@ -75,7 +75,7 @@ def run_action(
     """
     __tracebackhide__ = True
     from secrun.report.trace import TraceWriter, run_summary
-    from secrun.sim.run import run_files
+    from secrun.runs.action import run_files
 
     action = find_action(action)
     scene = find_scene(scene, action)

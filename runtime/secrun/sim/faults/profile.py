@@ -10,7 +10,6 @@ follows the nominal one exactly up to the fault's onset.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -18,7 +17,6 @@ import numpy as np
 from secrun.fsm import Event, EventKind, Execution, Hook, Outcome
 from secrun.sim.faults.effects import SceneFacts, sense_facts
 from secrun.sim.primitives import held_object
-from secrun.sim.run import run_files
 from secrun.spec import Role
 
 
@@ -52,7 +50,9 @@ class StateTiming:
         return next((t for i, _, t in self.starts if i == index), None)
 
 
-class _Recorder(Hook):
+class ProfileRecorder(Hook):
+    """Records a nominal run's timing as it runs: pass it as a hook, then :meth:`profile` after the run."""
+
     def __init__(self) -> None:
         self.states: dict[int, StateTiming] = {}
         self._ex: Execution | None = None
@@ -139,24 +139,17 @@ class Profile:
         timing = self.states.get(state)
         return timing.duration if timing is not None else 0.0
 
-
-def profile(
-    action_path: str | Path,
-    scene_path: str | Path | None = None,
-    seed: int | None = None,
-    robot: str | None = None,
-) -> Profile:
-    """Runs the action once without faults (by ``robot``; None: the scene's own) and records its timing."""
-    recorder = _Recorder()
-    result = run_files(action_path, scene_path, seed=seed, hooks=[recorder], robot=robot)
-    world = result.world
-    kinds = {role.value: obj.kind for role, obj in world.built.objects.items()}
-    movable = frozenset(
-        role.value
-        for role, obj in world.built.objects.items()
-        if world.built.fixtures is not None and world.built.fixtures.can_pin(obj)
-    )
-    return Profile(recorder.states, result.outcome, kinds, movable, world.dt)
+    @staticmethod
+    def of_run(recorder: ProfileRecorder, world: Any, outcome: Outcome) -> Profile:
+        """The profile ``recorder`` took of a run in ``world`` (a MujocoWorld) that ended in ``outcome``."""
+        built = world.built
+        kinds = {role.value: obj.kind for role, obj in built.objects.items()}
+        movable = frozenset(
+            role.value
+            for role, obj in built.objects.items()
+            if built.fixtures is not None and built.fixtures.can_pin(obj)
+        )
+        return Profile(recorder.states, outcome, kinds, movable, world.dt)
 
 
-__all__ = ("Profile", "StateTiming", "profile")
+__all__ = ("Profile", "ProfileRecorder", "StateTiming")

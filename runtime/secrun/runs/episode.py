@@ -1,9 +1,9 @@
 """One episode of a batch: the task it runs and the plain record it leaves.
 
 Episode k runs the scene's variant drawn by seed S+k, exactly as ``secrun ACTION --scene --seed S+k`` runs
-it (:func:`secrun.sim.run.run_in_scene`), so any episode can be run again alone. Episodes travel as plain
+it (:func:`secrun.runs.action.run_in_scene`), so any episode can be run again alone. Episodes travel as plain
 records (:class:`EpisodeTask` in, :class:`Episode` out: outcome, failure, seed, timings), never live worlds,
-so they run in any process (:mod:`secrun.sim.engines`).
+so they run in any process (:mod:`secrun.runs.engines`).
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import numpy as np
 
 from secrun.exceptions import SecrunError
 from secrun.fsm import Machine, compile_action
-from secrun.sim.run import run_in_scene
+from secrun.runs.action import run_in_scene
 from secrun.spec import Action, check_action_file, load_scene_for
 from secrun.spec.layout import draw
 from secrun.spec.scene import Scene

@@ -142,7 +142,7 @@ def run_task(
     Example::
 
         from secrun.spec.task import load_task_file
-        from secrun.sim.task import run_task
+        from secrun.runs.task import run_task
 
         result = run_task(load_task_file("actions/tasks/tidy_table.yaml"), seed=3)
         result.success                       # every step succeeded

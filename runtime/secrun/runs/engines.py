@@ -3,7 +3,7 @@ the workers of a Dask distributed scheduler (:class:`DaskEngine`, the optional e
 existing one or a ``LocalCluster`` started for the batch.
 
 Each engine starts its workers on entering, before the clock of the batch starts
-(:attr:`secrun.sim.batch.Batch.start_up`), so episodes per second are those of running workers.
+(:attr:`secrun.runs.batch.Batch.start_up`), so episodes per second are those of running workers.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from typing import Any, Protocol
 
 from secrun.exceptions import SecrunError
-from secrun.sim.episode import Episode, EpisodeTask, run_episode
+from secrun.runs.episode import Episode, EpisodeTask, run_episode
 
 __all__ = (
     "DASK_INSTALL",
@@ -60,7 +60,7 @@ def _worker_start() -> None:
     batch keeps what is done and ends the workers itself. The physics stack is imported now, before the
     batch's clock starts."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    import secrun.sim.run  # noqa: F401
+    import secrun.runs.action  # noqa: F401
 
 
 def _ready() -> None:
@@ -169,7 +169,7 @@ class DaskEngine:
 
 def _worker_start_dask() -> None:
     """Imports the physics stack on a Dask worker, before the batch's clock starts."""
-    import secrun.sim.run  # noqa: F401
+    import secrun.runs.action  # noqa: F401
 
 
 @contextlib.contextmanager

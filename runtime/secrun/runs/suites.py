@@ -28,9 +28,9 @@ from typing import Any
 from secrun.exceptions import FaultNotMade, SecrunError
 from secrun.fsm import compile_file
 from secrun.paths import default_scene_path
-from secrun.sim.faults.profile import Profile, profile
+from secrun.runs.action import run_files
+from secrun.sim.faults.profile import Profile, ProfileRecorder
 from secrun.sim.faults.suite import Case, Status, generate
-from secrun.sim.run import run_files
 from secrun.spec import load_action
 
 
@@ -268,6 +268,18 @@ def _runs(
             yield observed
 
 
+def profile(
+    action_path: str | Path,
+    scene_path: str | Path | None = None,
+    seed: int | None = None,
+    robot: str | None = None,
+) -> Profile:
+    """Runs the action once without faults (by ``robot``; None: the scene's own) and records its timing."""
+    recorder = ProfileRecorder()
+    result = run_files(action_path, scene_path, seed=seed, hooks=[recorder], robot=robot)
+    return Profile.of_run(recorder, result.world, result.outcome)
+
+
 def plan(
     action_path: str | Path,
     scene_path: str | Path | None = None,
@@ -339,6 +351,7 @@ __all__ = (
     "Verdict",
     "judge",
     "plan",
+    "profile",
     "run_case",
     "run_suite",
 )

@@ -1,8 +1,8 @@
 """Batches of randomised episodes: one action in N seeded variants of its scene, across processes.
 
 :func:`plan_batch` checks the files and the faults once and makes the episodes' tasks (episode k runs the
-scene's variant of seed S+k, :mod:`secrun.sim.episode`); :func:`run_batch` runs them on an engine
-(:mod:`secrun.sim.engines`: local processes or a Dask scheduler) and gathers them into a :class:`Batch`,
+scene's variant of seed S+k, :mod:`secrun.runs.episode`); :func:`run_batch` runs them on an engine
+(:mod:`secrun.runs.engines`: local processes or a Dask scheduler) and gathers them into a :class:`Batch`,
 whose summary is the batch table. The names of the episode and engine modules are importable from here too.
 """
 
@@ -17,7 +17,7 @@ from typing import Any
 
 from secrun.exceptions import SecrunError
 from secrun.paths import default_scene_path
-from secrun.sim.engines import (
+from secrun.runs.engines import (
     DASK_INSTALL,
     ENGINES,
     DaskEngine,
@@ -26,7 +26,7 @@ from secrun.sim.engines import (
     LocalEngine,
     make_engine,
 )
-from secrun.sim.episode import ERROR, INCOMPLETE, SUCCESS, Episode, EpisodeTask, loaded, run_episode
+from secrun.runs.episode import ERROR, INCOMPLETE, SUCCESS, Episode, EpisodeTask, loaded, run_episode
 from secrun.sim.faults import build_faults
 
 __all__ = (
