@@ -22,7 +22,7 @@ from pathlib import Path
 import pytest
 
 from secrun.cli import main, options
-from secrun.cli.action import RUN_OPTIONS
+from secrun.cli.outputs import RUN_OPTIONS
 from secrun.paths import ACTIONS, ROOT
 from secrun.spec import Action
 from test_cli_run import copy_put_on

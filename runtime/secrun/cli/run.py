@@ -12,11 +12,10 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from rich.console import Console
 
-from secrun.cli import options
+from secrun.cli.outputs import Outputs
 from secrun.fsm import Hook
 from secrun.report.live import LiveView, summary_table
 from secrun.report.trace import TraceWriter, run_summary
@@ -24,10 +23,6 @@ from secrun.runs.action import run_in_scene
 from secrun.sim.faults import build_faults
 from secrun.sim.world import MujocoWorld
 from secrun.spec import load_scene_for
-
-if TYPE_CHECKING:
-    from secrun.report.video import Recorder
-    from secrun.report.viewer import Viewer
 
 
 def run(args: argparse.Namespace) -> int:
@@ -38,24 +33,13 @@ def run(args: argparse.Namespace) -> int:
     scene = load_scene_for(args.scene, action, args.action_doc, args.robot)
     # soft_wrap: live lines stay whole when piped to a log, whatever the terminal width.
     console = Console(highlight=False, soft_wrap=True)
-    writers: list[TraceWriter | Recorder] = []
-    viewers: list[Viewer] = []
+    writers: list[TraceWriter] = []
+    shown = Outputs(args)
 
-    def outputs(world: MujocoWorld) -> list[Hook]:
+    def ready(world: MujocoWorld) -> list[Hook]:
         if args.trace:
             writers.append(TraceWriter(args.trace, world, scene=args.scene, seed=args.seed))
-        if args.record:
-            # Imported only to record, so that a run without a video never loads imageio.
-            from secrun.report.video import Recorder
-
-            fps = args.fps or options.DEFAULT_FPS
-            size = args.size or options.DEFAULT_SIZE
-            writers.append(Recorder(world, args.record, args.machine, fps=fps, size=size))
-        if args.viewer:
-            from secrun.report.viewer import Viewer
-
-            viewers.append(Viewer(world, args.machine))
-        return [*writers, *viewers]
+        return [*writers, *shown.hooks(world, args.machine)]
 
     try:
         result = run_in_scene(
@@ -65,18 +49,17 @@ def run(args: argparse.Namespace) -> int:
             seed=args.seed,
             retry=args.retry,
             listener=LiveView(args.machine, console),
-            on_ready=outputs,
+            on_ready=ready,
             faults=faults,
         )
         for writer in writers:
-            if isinstance(writer, TraceWriter):
-                writer.summary(run_summary(result, args.scene, args.seed))
+            writer.summary(run_summary(result, args.scene, args.seed))
     finally:
         for writer in writers:
             writer.close()
+        shown.finish()
     console.print(summary_table(result, action=str(args.action), scene=str(Path(args.scene))))
-    for viewer in viewers:
-        viewer.close()  # the window stays on the run's end until it is closed
+    shown.close_viewer()  # the window stays on the run's end until it is closed
     if result.outcome.success:
         return 0
     # A script that reads only stderr learns why, in one line.

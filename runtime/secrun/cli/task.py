@@ -3,6 +3,8 @@
     secrun task actions/tasks/tidy_table.yaml          the nominal scene
     secrun task tidy_table --seed 3                    a shipped task by name; the scene's variant 3
         --trace task.jsonl                             one trace of the whole task (docs/trace.md, "Tasks")
+        --inject 2/slip@S3:after=0.2                   a fault in a step, by its number or its action's name
+        --retry N  --viewer  --record task.mp4         as for a single action, over the whole task
 
 The task is linted first (its steps' bindings, the chain from step to step): every error one located line,
 exit 2, before anything is built. Each step prints its transitions as it runs and a report when it ends;
@@ -20,22 +22,26 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from secrun.cli import options
+from secrun.cli import outputs
 from secrun.paths import TASKS, task_file
-from secrun.report.output import output_problem
 from secrun.spec.task_lint import check_task_file
 
 if TYPE_CHECKING:
+    from secrun.fsm import Hook, Machine
     from secrun.report.task_trace import TaskTraceWriter
     from secrun.runs.task import StepHooks
     from secrun.sim.task_scene import TaskWorld
+    from secrun.sim.world import MujocoWorld
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("task", metavar="TASK.yaml", help="the task file, or the name of a shipped task")
-    options.add_scene_seed(parser)
-    options.add_robot(parser)
-    parser.add_argument("--trace", metavar="OUT.jsonl", help="write the whole task's events as JSON lines")
+    outputs.add_arguments(
+        parser,
+        what="task",
+        inject_metavar="STEP/FAULT[@STATE][:k=v,...]",
+        inject_example="2/slip@S3:after=0.2 (the step by its number, or its action's name)",
+    )
 
 
 def _usage_error(message: str) -> int:
@@ -48,18 +54,23 @@ def run(args: argparse.Namespace) -> int:
     if not path.is_file():
         shipped = ", ".join(sorted(p.stem for p in TASKS.glob("*.yaml"))) or "none"
         return _usage_error(f"{path}: no such task file (nor a shipped task: {shipped})")
-    problem = args.trace and output_problem(args.trace, {"the task file": path})
+    problem = outputs.problem(args, {"the task file": path})
     if problem:
-        return _usage_error(f"cannot write the trace {args.trace}: {problem}")
+        return _usage_error(problem)
     # Every error of the task file (its steps' bindings, the chain) at once, before anything is built.
     task = check_task_file(path).run_by(args.robot)
     # Imported only to run, so that a bad task file is refused without loading MuJoCo.
     from rich.console import Console
 
+    from secrun.fsm import compile_action
     from secrun.report.task_live import TaskLiveView, task_table
     from secrun.report.task_trace import TaskTraceWriter
-    from secrun.runs.task import run_task
+    from secrun.runs.task import run_task, step_actions_of, step_faults
 
+    actions = step_actions_of(task)
+    machines = [compile_action(a) for a in actions]
+    # A fault that names no step, or does not exist in its step's action, is bad input found before physics.
+    step_faults(task, args.inject, machines)
     console = Console(highlight=False, soft_wrap=True)
     writers: list[TaskTraceWriter] = []
 
@@ -70,15 +81,30 @@ def run(args: argparse.Namespace) -> int:
         return writers[0].step_hooks
 
     live = TaskLiveView(task, console)
+    shown = outputs.Outputs(args)
+
+    def on_step(index: int, world: MujocoWorld, machine: Machine) -> list[Hook]:
+        return [*live.step_hooks(index, world, machine), *shown.step_hooks(index, world, machine)]
+
     try:
-        result = run_task(task, seed=args.seed, on_step=live.step_hooks, on_ready=trace)
+        result = run_task(
+            task,
+            seed=args.seed,
+            actions=actions,
+            faults=args.inject,
+            retry=args.retry,
+            on_step=on_step,
+            on_ready=trace,
+        )
         for writer in writers:
             writer.summary(result)
     finally:
         for writer in writers:
             writer.close()
-    shown = os.path.relpath(path) if Path(path).resolve().is_relative_to(Path.cwd()) else str(path)
-    console.print(task_table(result, task=shown))
+        shown.finish()
+    shown_path = os.path.relpath(path) if Path(path).resolve().is_relative_to(Path.cwd()) else str(path)
+    console.print(task_table(result, task=shown_path))
+    shown.close_viewer()  # the window stays on the task's end until it is closed
     failed = result.failed
     if failed is None:
         return 0

@@ -98,7 +98,11 @@ class TaskTraceWriter(TraceFile):
                 "action": result.task.name,
                 "scene": self._task_file,
                 "seed": self._seed,
-                "faults": [],
+                "faults": [
+                    {"step": s.index, "fault": f.label, "onset": f.onset, "target": f.target}
+                    for s in result.steps
+                    for f in s.faults
+                ],
                 "success": result.success,
                 "state": last.outcome.state if last else None,
                 "failure": failed.outcome.failure.as_dict() if failed and failed.outcome.failure else None,

@@ -100,7 +100,9 @@ class Recorder(Hook):
         self.world = world
         self.status = RunStatus(machine)
         self.frames = 0
-        self._execution: Execution | None = None
+        # Frames are timed on the sim clock from the settled world, so the steps of a task, each with its
+        # own execution clock, make one film (:meth:`follow`).
+        self._origin = float(world.data.time)
         # The last frame rendered waits for the next before it is written: the run's last frame then shows
         # how it ended (the END event comes after the last tick).
         self._pending: tuple[np.ndarray, list[str]] | None = None
@@ -113,10 +115,16 @@ class Recorder(Hook):
 
     # -- the lifecycle ---------------------------------------------------------------------------------
 
+    def follow(self, world: MujocoWorld, machine: Machine) -> Recorder:
+        """The recorder of the next step of a task, in ``world`` (the same model and data, its roles bound
+        anew) running ``machine``: the film goes on."""
+        self.world, self.status = world, RunStatus(machine)
+        return self
+
     def on_start(self, execution: Execution) -> None:
-        self._execution = execution
         self.status.on_start(execution)
-        self._frame()
+        if self.frames == 0:
+            self._frame()
 
     def on_state(self, index: int, name: str, attempt: int) -> None:
         self.status.on_state(index, name, attempt)
@@ -126,9 +134,8 @@ class Recorder(Hook):
 
     def after_tick(self) -> None:
         self.status.after_tick()
-        execution = self._execution
         # A tick's time is a sum of 20 ms steps: a rounding error short of a frame's time counts as on it.
-        if execution is not None and execution.time + 1e-9 >= self.frames / self.fps:
+        if float(self.world.data.time) - self._origin + 1e-9 >= self.frames / self.fps:
             self._frame()
 
     def on_end(self, outcome: Outcome) -> None:

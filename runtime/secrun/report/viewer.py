@@ -140,7 +140,16 @@ class Viewer(Hook):
         self.world, self.realtime = world, realtime
         self.status = RunStatus(machine)
         self.pacing = Pacing()
+        self._earlier = 0.0  # sim time of the steps before this one, in a task [s]
         self._handle = (open_window or _open)(world.model, world.data, self.pacing.key)
+
+    def follow(self, world: MujocoWorld, machine: Machine) -> Viewer:
+        """The viewer of the next step of a task, in ``world`` (the same model and data, its roles bound
+        anew) running ``machine``: the same window, paced on from where the step before ended."""
+        self._earlier += self.status.time
+        self.world, self.status = world, RunStatus(machine)
+        self.pacing.ended = False
+        return self
 
     def on_start(self, execution: Execution) -> None:
         self.status.on_start(execution)
@@ -160,7 +169,7 @@ class Viewer(Hook):
     def after_tick(self) -> None:
         self.status.after_tick()
         if self.realtime and self._handle.is_running():
-            time.sleep(self.pacing.delay(self.status.time))
+            time.sleep(self.pacing.delay(self._earlier + self.status.time))
         self._show()
 
     def on_end(self, outcome: Outcome) -> None:

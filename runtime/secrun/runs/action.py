@@ -1,4 +1,5 @@
-"""Run one action in one scene: build (randomised by a seed), settle, execute, time it.
+"""Run one action in one scene: build (randomised by a seed), settle, execute as a session of one step
+(:mod:`secrun.runs.session`), time it.
 
 This is the whole of ``secrun ACTION.yaml --scene`` below the command line, so tests, benchmarks and batch
 runs call exactly what the CLI calls.
@@ -13,9 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-from secrun.fsm import Hook, Listener, ListenerHook, Machine, Outcome, compile_action, execute
+from secrun.fsm import Hook, Listener, ListenerHook, Machine, Outcome, compile_action
 from secrun.paths import default_scene_path
-from secrun.sim.faults import Fault, FaultSpec, build_faults, check_made, inject
+from secrun.runs.session import Step, run_steps
+from secrun.sim.faults import Fault, FaultSpec, build_faults
 from secrun.sim.scene import BuiltScene, build_scene
 from secrun.sim.scene_checks import check_solid_positions
 from secrun.sim.world import MujocoWorld
@@ -113,19 +115,20 @@ def run_in_scene(
     began = time.perf_counter()
     world = prepare(action, scene, seed)
     ready = time.perf_counter()
-    # Bound before on_ready: a fault the scene cannot make is refused before a trace or video begins.
-    run_world, bound = inject(world, built_faults, machine, seed=0 if seed is None else seed)
-    extra = on_ready(world) if on_ready is not None else None
-    lifecycle: list[Hook] = []
-    if isinstance(extra, Sequence):
-        lifecycle += extra
-    elif extra is not None:
-        lifecycle.append(extra if isinstance(extra, Hook) else ListenerHook(extra))
-    lifecycle += [*hooks, *bound]
-    # A fault not made at its onset raises out of execute; the world, built for this run, goes with it.
-    outcome = execute(machine, run_world, listener=listener, hooks=lifecycle, retry=retry, max_time=max_time)
-    check_made(bound)
-    return RunResult(outcome, world, time.perf_counter() - ready, ready - began, seed, bound)
+
+    def watch(index: int, settled: MujocoWorld, machine: Machine) -> list[Hook]:
+        extra = on_ready(settled) if on_ready is not None else None
+        first: list[Hook] = []
+        if isinstance(extra, Sequence):
+            first += extra
+        elif extra is not None:
+            first.append(extra if isinstance(extra, Hook) else ListenerHook(extra))
+        return [*first, *hooks]
+
+    step = Step(machine, lambda: world, 0 if seed is None else seed, built_faults, retry)
+    # A fault not made at its onset raises out of the session; the world, built for this run, goes with it.
+    (ran,) = run_steps([step], watchers=[watch], listener=listener, max_time=max_time)
+    return RunResult(ran.outcome, world, ran.wall_time, ready - began, seed, ran.faults)
 
 
 def run_files(

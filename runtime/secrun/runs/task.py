@@ -1,4 +1,5 @@
-"""Run a task: its steps one after another in one MuJoCo world, the roles bound anew for each step.
+"""Run a task: its steps one after another in one MuJoCo world, the roles bound anew for each step, as one
+session (:mod:`secrun.runs.session`, the run of a single action too).
 
 The world (:mod:`secrun.sim.task_scene`) is built once and settled once; then each step's machine runs in
 a :class:`~secrun.sim.world.MujocoWorld` over that step's view of it, with the controller of the step
@@ -16,45 +17,17 @@ from pathlib import Path
 
 import numpy as np
 
-from secrun.fsm import Hook, Machine, Outcome, compile_action, execute
+from secrun.exceptions import FaultError
+from secrun.fsm import Listener, Machine, compile_action
+from secrun.runs.session import Step, StepHooks, StepResult, run_steps
 from secrun.sim.controller import Controller
+from secrun.sim.faults import Fault, build_faults
 from secrun.sim.task_scene import TaskWorld, build_task_world, settle_task_world, step_view
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Action, load_action
 from secrun.spec.inside_solid import task_problems
 from secrun.spec.task import Task, load_task_file
 from secrun.spec.task_lint import action_path
-
-#: Called as each step is about to run, with its index, its world and its machine; returns the hooks that
-#: watch it (a live view, the task's trace).
-StepHooks = Callable[[int, MujocoWorld, Machine], Sequence[Hook]]
-
-
-@dataclass(frozen=True)
-class StepResult:
-    """One step that ran.
-
-    Attributes:
-        index: the step's 0-based index in the task. action: the action's name.
-        bindings: role -> object name, for the roles the action uses.
-        outcome: the executor's outcome (its times are since the step began).
-        start, end: sim time of the step's start and end since the task's first step began [s].
-        wall_time: wall-clock seconds of the step's execution [s].
-        world: the step's world (its sensing and primitives), for inspection after the run.
-    """
-
-    index: int
-    action: str
-    bindings: dict[str, str]
-    outcome: Outcome
-    start: float
-    end: float
-    wall_time: float
-    world: MujocoWorld
-
-    @property
-    def success(self) -> bool:
-        return self.outcome.success
 
 
 @dataclass(frozen=True)
@@ -127,17 +100,60 @@ def prepare_task_world(
     return world, controller
 
 
+def step_faults(task: Task, faults: Sequence[str], machines: Sequence[Machine]) -> list[list[Fault]]:
+    """Each step's faults, from faults written ``STEP/FAULT``: the step by its number (1-based) or by its
+    action's name where only one step runs it, e.g. ``2/slip@S3:after=0.2``, ``put_on/knock@S2:role=obj2``.
+
+    Raises:
+        FaultError: a fault that names no step, a step the task has not, or a fault that does not exist in
+            that step's action (the valid ones listed).
+    """
+    per_step: list[list[Fault]] = [[] for _ in task.steps]
+    names = [step.action for step in task.steps]
+    for text in faults:
+        head, slash, fault = text.partition("/")
+        head = head.strip()
+        if not slash or not fault.strip():
+            example = text.strip() or "slip@S3"
+            raise FaultError(
+                f"fault {text!r}: a task's fault names its step, STEP/FAULT, e.g. 2/{example} or "
+                f"{names[0]}/{example} (steps: {_steps_text(names)})"
+            )
+        if head.isdigit():
+            index = int(head) - 1
+            if not 0 <= index < len(names):
+                raise FaultError(f"fault {text!r}: the task has steps 1 to {len(names)}, not {head}")
+        else:
+            matches = [i for i, name in enumerate(names) if name == head]
+            if len(matches) != 1:
+                why = "no step runs" if not matches else f"steps {', '.join(str(i + 1) for i in matches)} run"
+                raise FaultError(
+                    f"fault {text!r}: {why} {head!r}; name the step by its number ({_steps_text(names)})"
+                )
+            index = matches[0]
+        per_step[index] += build_faults([fault.strip()], machines[index])
+    return per_step
+
+
+def _steps_text(names: Sequence[str]) -> str:
+    return ", ".join(f"{i + 1} {name}" for i, name in enumerate(names))
+
+
 def run_task(
     task: Task,
     *,
     seed: int | None = None,
     actions: Sequence[Action] | None = None,
+    faults: Sequence[str] = (),
+    retry: int | None = None,
+    listener: Listener | None = None,
     on_step: StepHooks | None = None,
     on_ready: Callable[[TaskWorld], StepHooks | None] | None = None,
     max_time: float | None = None,
 ) -> TaskResult:
     """Build the task's world (the variant ``seed`` draws, or the nominal one), settle it, and run its steps
-    in order; a step that fails ends the task (a failure is a value, not an exception).
+    in order as one session (:mod:`secrun.runs.session`); a step that fails ends the task (a failure is a
+    value, not an exception).
 
     Example::
 
@@ -150,11 +166,17 @@ def run_task(
         [s.action for s in result.steps]     # ['put_on', 'take_down', 'push', ...]
         result.failed                        # None, or the StepResult that failed (its outcome.failure)
 
+        run_task(task, faults=["2/slip@S3:after=0.2"])   # the second step's cup slips
+
     Args:
         task: the loaded task (:func:`secrun.spec.task.load_task_file`; lint it first with
             :func:`secrun.spec.task_lint.lint_task` to find a chain that cannot follow on).
         seed: draws the scene's randomised variant and seeds each step's run; None runs the nominal scene.
         actions: the action of each step (default: loaded from the steps' names).
+        faults: faults to inject, each naming its step (:func:`step_faults`), checked before anything is
+            built.
+        retry: re-runs of a state after a postcondition failure, in every step (default: each action's).
+        listener: gets every event of every step.
         on_step: called before each step runs; the hooks it returns watch that step.
         on_ready: called with the settled world before the first step; the step hooks it returns (a
             trace of the task, :meth:`secrun.report.task_trace.TaskTraceWriter.step_hooks`) watch every
@@ -168,40 +190,35 @@ def run_task(
     Raises:
         SpecError: the task cannot be built, does not come to rest, or a step's goal or an object where the
             scene puts it is out of reach (located in the task file), before any step runs.
+        FaultError: a fault that names no step of the task, or does not exist in its step's action.
+        FaultNotMade: a fault its step cannot make (see :func:`secrun.runs.session.run_steps`).
     """
     actions = list(actions) if actions is not None else step_actions_of(task)
     machines = [compile_action(a) for a in actions]
+    per_step = step_faults(task, faults, machines)
     began = time.perf_counter()
     world, controller = prepare_task_world(
         task, actions, np.random.default_rng(seed) if seed is not None else None
     )
     setup = time.perf_counter() - began
     watchers = [f for f in (on_step, on_ready(world) if on_ready is not None else None) if f is not None]
-    origin = float(world.data.time)
-    steps: list[StepResult] = []
-    for index, (action, machine) in enumerate(zip(actions, machines, strict=True)):
-        view = step_view(world, index, action, reach=())  # the goal again; the objects: above
-        step_world = MujocoWorld(view, seed=(0 if seed is None else seed) + index, controller=controller)
-        hooks = [hook for watch in watchers for hook in watch(index, step_world, machine)]
-        start = float(world.data.time) - origin
-        ran = time.perf_counter()
-        outcome = execute(machine, step_world, hooks=hooks, max_time=max_time)
-        bindings = {role.value: obj.name for role, obj in view.objects.items()}
-        steps.append(
-            StepResult(
-                index,
-                action.name,
-                bindings,
-                outcome,
-                start,
-                float(world.data.time) - origin,
-                time.perf_counter() - ran,
-                step_world,
-            )
-        )
-        if not outcome.success:
-            break
-    return TaskResult(task, seed, tuple(steps), world, setup)
+    base = 0 if seed is None else seed
+
+    def step_world(index: int, action: Action) -> Callable[[], MujocoWorld]:
+        def make() -> MujocoWorld:
+            view = step_view(world, index, action, reach=())  # the goal again; the objects: above
+            return MujocoWorld(view, seed=base + index, controller=controller)
+
+        return make
+
+    steps = [
+        Step(machine, step_world(index, action), base + index, per_step[index], retry)
+        for index, (action, machine) in enumerate(zip(actions, machines, strict=True))
+    ]
+    ran = run_steps(
+        steps, watchers=watchers, listener=listener, max_time=max_time, origin=float(world.data.time)
+    )
+    return TaskResult(task, seed, tuple(ran), world, setup)
 
 
 def run_task_file(path: str | Path, **kwargs: object) -> TaskResult:
@@ -209,4 +226,12 @@ def run_task_file(path: str | Path, **kwargs: object) -> TaskResult:
     return run_task(load_task_file(path), **kwargs)  # type: ignore[arg-type]
 
 
-__all__ = ("StepHooks", "StepResult", "TaskResult", "run_task", "run_task_file", "step_actions_of")
+__all__ = (
+    "StepHooks",
+    "StepResult",
+    "TaskResult",
+    "run_task",
+    "run_task_file",
+    "step_actions_of",
+    "step_faults",
+)
