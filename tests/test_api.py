@@ -96,7 +96,10 @@ def test_errors_are_secrun_errors() -> None:
         ("secrun.sec", tuple(m for m in FORBIDDEN_FOR_SPEC if m != "secrun.sec")),
         # `secrun lint` runs in pre-commit hooks: it must not pay for loading the physics stack (it compares
         # chains for type-similar, so it loads secrun.sec: numpy and the spec layer).
-        ("secrun.cli.lint", tuple(m for m in FORBIDDEN_FOR_SPEC if m not in ("secrun.cli", "secrun.sec"))),
+        (
+            "secrun.cli.commands.lint",
+            tuple(m for m in FORBIDDEN_FOR_SPEC if m not in ("secrun.cli", "secrun.sec")),
+        ),
         # The simulated world is driven by the fsm layer; reporting and wiring sit below it.
         ("secrun.sim", ("secrun.runs", "secrun.report", "secrun.cli")),
         # Runs of actions, tasks, batches and suites sit on the world; reports and wiring below them.

@@ -260,3 +260,42 @@ def test_a_picture_of_a_scene_that_randomises_no_pose_is_refused_before_the_batc
         == f"secrun batch: error: --png {png}: the scene randomises no object's x or y: no range to draw\n"
     )
     assert not png.exists()
+
+
+def test_a_batch_runs_a_task_each_episode_as_secrun_task_runs_its_seed(tmp_path: Path) -> None:
+    # A task's episodes: the fault names its step, each episode ends in that step, and its record says
+    # which step, the failure's rows and when the fault set in.
+    out = tmp_path / "episodes.jsonl"
+    args = ["batch", "cup_round_trip", "--n", "2", "--jobs", "2", "--retry", "0", "--out", str(out)]
+    done = subprocess.run(
+        [SECRUN, *args, "--inject", "take_down/slip@S3:after=0.2", "--json"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
+    assert done.returncode == 1, done.stderr
+    summary = json.loads(done.stdout)["summary"]
+    assert summary["action"] == "cup_round_trip" and summary["episodes"] == 2
+    episodes = _episodes(out)
+    assert sorted(e["seed"] for e in episodes) == [0, 1]
+    for episode in episodes:
+        assert episode["outcome"] == "unexpected_change" and episode["step"] == 1 and episode["state"] == "S3"
+        assert episode["rows"] and episode["onset"] > 0
+        assert set(episode["offsets"]) == {"cup", "bucket"}, "a task's offsets are by object name"
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--scene", PUT_ON], "is a task; its scene is in the task file"),
+        (["--inject", "slip@S3"], "a task's fault names its step, STEP/FAULT"),
+        (["--png", "success.png"], "the picture is of an action's scene"),
+    ],
+)
+def test_a_task_batch_refuses_what_a_task_cannot_take(
+    args: list[str], message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["batch", "cup_round_trip", "--n", "2", *args]) == 2
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and message in err, err

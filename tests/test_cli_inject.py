@@ -174,3 +174,17 @@ def test_the_readme_shows_what_a_fault_not_made_prints(capsys: pytest.CaptureFix
     assert argv[0] == "secrun"
     assert main(argv[1:]) == 2
     assert capsys.readouterr().err.splitlines() == [shown]
+
+
+def test_the_suite_runs_on_a_dask_cluster_as_on_local_processes(capsys: pytest.CaptureFixture[str]) -> None:
+    # Its cases are episodes: the same engines as a batch's run them, to the same verdicts.
+    pytest.importorskip("distributed")
+    verdicts = {}
+    for engine in ("local", "dask"):
+        assert main(["inject", str(POKE), "--all", "--json", "--jobs", "2", "--engine", engine]) == 0
+        (report,) = json.loads(capsys.readouterr().out)
+        verdicts[engine] = [(c["fault"], c["verdict"], c["observed"]) for c in report["cases"]]
+    local, dask = verdicts["local"], verdicts["dask"]
+    assert [v[:2] for v in local] == [v[:2] for v in dask]
+    strip = [{k: v for k, v in (o or {}).items() if k != "wall"} for _, _, o in local]
+    assert strip == [{k: v for k, v in (o or {}).items() if k != "wall"} for _, _, o in dask]

@@ -202,3 +202,28 @@ def test_without_an_offscreen_backend_it_is_one_line_and_no_scene_is_built(tmp_p
     assert lines[0].endswith("MUJOCO_GL=glfw is set; unset it to try egl and osmesa")
     assert done.stdout == "", "nothing ran"
     assert not video.exists()
+
+
+def test_a_task_is_one_film_over_its_steps(tmp_path: Path) -> None:
+    # One recorder handed from step to step: its frames are timed on the task's clock, so the film has a
+    # frame at the start and every 1/fps s after, to the last step's end, with no step's start repeated.
+    video, trace = tmp_path / "task.mp4", tmp_path / "task.jsonl"
+    fps = 2
+    done = _secrun(
+        "task",
+        "cup_round_trip",
+        "--record",
+        str(video),
+        "--fps",
+        str(fps),
+        "--size",
+        "96x64",
+        "--trace",
+        str(trace),
+    )
+    assert done.returncode == 0, done.stderr
+    ends = [r for r in map(json.loads, trace.read_text().splitlines()) if r["event"] == "end"]
+    assert len(ends) == 3, "three steps"
+    frames, size = _mp4(video)
+    assert frames == math.floor(float(ends[-1]["t"]) * fps + 1e-9) + 1
+    assert size == (96, 64)

@@ -193,3 +193,22 @@ def test_a_display_that_does_not_answer_is_one_line_too() -> None:
         "secrun: cannot open the viewer: GLFW cannot start (no usable display)"
     ]
     assert done.stdout == "", "the run did not start"
+
+
+def test_the_window_follows_a_task_from_step_to_step(machine) -> None:  # noqa: ANN001
+    # A task's steps share one window: each step's text is its own machine's, and the pacing goes on from
+    # the sim time the steps before took (not from 0 again, which would race through the next step).
+    def user(window: _Window) -> None:
+        if viewer.pacing.ended and viewer.status.machine is second:
+            window.close()
+
+    second = compile_action(load_action(ACTIONS / "take_down.yaml"))
+    viewer, window = _viewer(machine, user)
+    first = execute(machine, ScriptedWorld.nominal(machine), hooks=[viewer])
+    assert viewer.pacing.ended
+    follow = viewer.follow(SimpleNamespace(model=None, data=None), second)
+    assert follow is viewer and not viewer.pacing.ended, "the next step runs"
+    assert viewer._earlier == pytest.approx(first.time, abs=0.05)
+    assert execute(second, ScriptedWorld.nominal(second), hooks=[viewer]).success
+    viewer.close()
+    assert "take_down" in window.texts[-1] and not window.running

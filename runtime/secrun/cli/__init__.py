@@ -15,22 +15,11 @@ import sys
 from collections.abc import Sequence
 from typing import Any, NoReturn
 
+from secrun.cli import commands
 from secrun.exceptions import SecrunError
 
-#: Subcommand name -> the module under secrun.cli that implements it (``add_arguments``, ``run``).
-COMMANDS: dict[str, str] = {
-    "lint": "lint",
-    "graph": "graph",
-    "inject": "inject",
-    "plot": "plot",
-    "compare": "compare",
-    "library": "library",
-    "learn": "learn",
-    "init": "init",
-    "batch": "batch",
-    "task": "task",
-    "parse": "parse",
-}
+#: The subcommands, one file each in :mod:`secrun.cli.commands`.
+COMMANDS: tuple[str, ...] = commands.NAMES
 
 #: The module behind ``secrun ACTION.yaml ...``.
 ACTION_COMMAND = "action"
@@ -84,8 +73,7 @@ def _end_of_options(args: list[str]) -> int:
 
 def build_parser(command: str | None) -> argparse.ArgumentParser:
     """The parser of one subcommand (None: the ``secrun ACTION.yaml`` form)."""
-    name = COMMANDS.get(command, ACTION_COMMAND) if command else ACTION_COMMAND
-    module = importlib.import_module(f"secrun.cli.{name}")
+    module = commands.command(command) if command else importlib.import_module(f"secrun.cli.{ACTION_COMMAND}")
     prog = f"secrun {command}" if command else "secrun"
     parser = _Parser(
         prog=prog, description=module.__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -131,18 +119,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _usage() -> str:
-    return (
-        "usage: secrun ACTION.yaml [--scene [SCENE]] [options]     show the machine, or run it in MuJoCo\n"
-        "       secrun lint PATH... [--strict] [--format json]     check action and scene files\n"
-        "       secrun graph ACTION.yaml -o FILE.svg|.png|.dot     draw the machine and its SEC\n"
-        "       secrun inject ACTION.yaml... [--all] | --list      failure injection: the generated suite\n"
-        "       secrun plot TRACE.jsonl -o FILE.png|.svg           the chain against what was observed\n"
-        "       secrun compare A B [--roles | --free]              how alike two chains are (files, traces)\n"
-        "       secrun library DIR [-o heatmap.png]                the similarity matrix of a folder\n"
-        "       secrun learn TRACE_OR_ACTION... [--library DIR]    grow a library memory (seed 000)\n"
-        "       secrun init DIR                                    copy the shipped actions out to edit\n"
-        "       secrun batch ACTION.yaml --n N [--jobs J]          randomised episodes: success statistics\n"
-        "       secrun task TASK.yaml [--seed N] [--trace OUT]     run a chained task, step by step\n"
-        "       secrun parse TRACE.jsonl [--library DIR]           decompose and recognise (seed 001)\n"
-        "run `secrun COMMAND --help` for a command's options"
-    )
+    lines = [
+        "usage: secrun ACTION.yaml [--scene [SCENE]] [options]     show the machine, or run it in MuJoCo",
+        *(f"       {line}" for line in commands.usage_lines()),
+        "run `secrun COMMAND --help` for a command's options",
+    ]
+    return "\n".join(lines)

@@ -69,6 +69,22 @@ probability = number_in("a probability", 0.0, 1.0)
 percentage = number_in("a percentage", 0.0, 100.0)
 
 
+#: The engines (secrun.runs.engines.ENGINES), named here so that parsing the options loads no physics.
+ENGINES = ("local", "dask")
+
+
+def add_engine(parser: argparse.ArgumentParser, *, what: str) -> None:
+    """``--jobs N``, ``--engine local|dask``, ``--address ADDR``: where ``what`` (episodes, cases) run."""
+    parser.add_argument(
+        "--jobs",
+        type=jobs,
+        default=1,
+        help=f"worker processes, {JOBS_RANGE[0]} to {JOBS_RANGE[1]} (default 1)",
+    )
+    parser.add_argument("--engine", choices=ENGINES, default="local", help=f"where {what} run")
+    parser.add_argument("--address", metavar="ADDR", help="the Dask scheduler (default: start a local one)")
+
+
 def add_robot(parser: argparse.ArgumentParser) -> None:
     """``--robot NAME``: run by this robot instead of the one the scene names (every command that runs)."""
     names = robot_names()

@@ -1,4 +1,5 @@
-"""Batches of randomised episodes: one action in N seeded variants of its scene, across processes.
+"""Batches of randomised episodes: one action (or a task) in N seeded variants of its scene, across
+processes.
 
 :func:`plan_batch` checks the files and the faults once and makes the episodes' tasks (episode k runs the
 scene's variant of seed S+k, :mod:`secrun.runs.episode`); :func:`run_batch` runs them on an engine
@@ -16,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from secrun.exceptions import SecrunError
+from secrun.fsm import compile_action
 from secrun.paths import default_scene_path
 from secrun.runs.engines import (
     DASK_INSTALL,
@@ -26,8 +28,21 @@ from secrun.runs.engines import (
     LocalEngine,
     make_engine,
 )
-from secrun.runs.episode import ERROR, INCOMPLETE, SUCCESS, Episode, EpisodeTask, loaded, run_episode
+from secrun.runs.episode import (
+    ERROR,
+    INCOMPLETE,
+    SUCCESS,
+    TASK,
+    Episode,
+    EpisodeTask,
+    loaded,
+    loaded_task_file,
+    run_episode,
+)
+from secrun.runs.task import step_faults
 from secrun.sim.faults import build_faults
+from secrun.spec.library import file_kind
+from secrun.spec.source import load_file
 
 __all__ = (
     "DASK_INSTALL",
@@ -61,7 +76,8 @@ def plan_batch(
     robot: str | None = None,
 ) -> list[EpisodeTask]:
     """The batch's episodes, once the action, the scene and the faults are found good (in this process,
-    before any worker starts).
+    before any worker starts); ``action_path`` may be a task file (then no ``scene_path``: the task holds
+    its scene, and each fault names its step, ``2/slip@S3``).
 
     Raises:
         SpecError: the action or the scene file is bad. FaultError: a fault that does not exist.
@@ -73,6 +89,16 @@ def plan_batch(
         )
     # Absolute: a worker of a remote scheduler runs in a folder of its own.
     action_path = str(Path(action_path).resolve())
+    if file_kind(action_path, load_file(action_path).data) == TASK:
+        if scene_path is not None:
+            raise SecrunError(f"{action_path}: a task holds its own scene; give no scene with it")
+        task, actions = loaded_task_file(action_path, robot)
+        # A fault that names no step, or does not exist in its step's action, is bad input found here.
+        step_faults(task, faults, [compile_action(a) for a in actions])
+        return [
+            EpisodeTask(k, action_path, action_path, seed + k, tuple(faults), retry, robot, TASK)
+            for k in range(n)
+        ]
     scene = str(Path(scene_path if scene_path is not None else default_scene_path(action_path)).resolve())
     _, _, machine = loaded(action_path, scene, robot)
     build_faults(faults, machine)  # a misspelt fault is bad input, found before any worker starts

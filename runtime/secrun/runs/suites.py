@@ -10,25 +10,24 @@ there, see :class:`~secrun.exceptions.FaultNotMade`) is **not made**, with the r
 physical case (an obstacle or a stall that clears when the state is retried, an object nudged and still
 within reach) runs again with ``retry``, and counts as **recovered** when the action then succeeds. (A
 retry re-runs the outputs: for a sensor that missed a change that did happen, that can undo it, so sensor
-faults are not retried.) Results travel as plain records, so cases can run in other processes (``jobs``).
+faults are not retried.) Each case is an episode (:mod:`secrun.runs.episode`) run on an engine
+(:mod:`secrun.runs.engines`), as a batch's are: in local processes (``jobs``) or on a Dask scheduler.
 """
 
 from __future__ import annotations
 
-import multiprocessing
 import statistics
-import time
-from collections.abc import Callable, Iterable
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
 from pathlib import Path
 from typing import Any
 
-from secrun.exceptions import FaultNotMade, SecrunError
 from secrun.fsm import compile_file
 from secrun.paths import default_scene_path
 from secrun.runs.action import run_files
+from secrun.runs.engines import Engine, LocalEngine
+from secrun.runs.episode import ERROR, INCOMPLETE, SUCCESS, Episode, EpisodeTask, run_episode
 from secrun.sim.faults.profile import Profile, ProfileRecorder
 from secrun.sim.faults.suite import Case, Status, generate
 from secrun.spec import load_action
@@ -68,6 +67,42 @@ class Observed:
             "not_made": self.not_made,
         }
 
+    @staticmethod
+    def of(episode: Episode) -> Observed:
+        """What the episode that ran a case did."""
+        wall = episode.wall_time + episode.setup_time
+        if episode.not_made:
+            return Observed(
+                False, None, episode.state, (), episode.sim_time, None, "", wall, episode.not_made
+            )
+        if episode.outcome == ERROR:
+            return Observed(False, "error", "", (), 0.0, None, episode.sentence, wall)
+        kind = None if episode.outcome in (SUCCESS, INCOMPLETE) else episode.outcome
+        return Observed(
+            episode.success,
+            kind,
+            episode.state,
+            episode.rows,
+            episode.sim_time,
+            episode.onset,
+            episode.sentence,
+            wall,
+        )
+
+
+def case_episode(
+    index: int,
+    action_path: str,
+    scene_path: str | None,
+    seed: int | None,
+    fault: str,
+    retry: int = 0,
+    robot: str | None = None,
+) -> EpisodeTask:
+    """The episode that runs ``fault`` (none: "") in the action's scene, by ``robot`` (None: its own)."""
+    scene = str(scene_path if scene_path is not None else default_scene_path(action_path))
+    return EpisodeTask(index, str(action_path), scene, seed, (fault,) if fault else (), retry, robot)
+
 
 def run_case(
     action_path: str,
@@ -77,29 +112,9 @@ def run_case(
     retry: int = 0,
     robot: str | None = None,
 ) -> Observed:
-    """Runs ``fault`` in the action's scene (by ``robot``; None: its own) and says what happened (an error
-    is a record too)."""
-    began = time.perf_counter()
-    try:
-        faults = [fault] if fault else []
-        result = run_files(action_path, scene_path, seed=seed, faults=faults, retry=retry, robot=robot)
-    except FaultNotMade as err:
-        wall = time.perf_counter() - began
-        return Observed(False, None, err.state or "", (), err.time or 0.0, None, "", wall, err.reason)
-    except SecrunError as err:
-        return Observed(False, "error", "", (), 0.0, None, str(err), time.perf_counter() - began)
-    failure = result.outcome.failure
-    onsets = [f.onset for f in result.faults if f.onset is not None]
-    return Observed(
-        result.outcome.success,
-        failure.kind.value if failure else None,
-        result.outcome.state,
-        tuple(m.row for m in failure.mismatches) if failure else (),
-        result.outcome.time,
-        min(onsets) if onsets else None,
-        failure.sentence if failure else "",
-        result.wall_time + result.setup_time,
-    )
+    """Runs ``fault`` in the action's scene (by ``robot``; None: its own), in this process, and says what
+    happened (an error is a record too)."""
+    return Observed.of(run_episode(case_episode(0, action_path, scene_path, seed, fault, retry, robot)))
 
 
 class Verdict(str, Enum):
@@ -239,33 +254,19 @@ class Coverage:
 Progress = Callable[[int, int, str], None]
 
 
-Work = tuple[str, str | None, int | None, str, int, str | None]
-
-
-def _work(args: Work) -> Observed:
-    return run_case(*args)
-
-
-def _runs(
-    jobs: int,
-    work: list[Work],
-    progress: Progress | None,
-    done: int,
-    total: int,
-) -> Iterable[Observed]:
-    if jobs <= 1:
-        for i, args in enumerate(work):
-            observed = _work(args)
+def _runs(engine: Engine, work: list[EpisodeTask], progress: Progress | None) -> list[Observed]:
+    """Runs the cases' episodes on ``engine``; what each did, in the order of ``work``."""
+    observed: dict[int, Observed] = {}
+    with engine:
+        for episode in engine.episodes(work):
+            observed[episode.index] = Observed.of(episode)
             if progress is not None:
-                progress(done + i + 1, total, args[3])
-            yield observed
-        return
-    # spawn: a fresh interpreter per worker, whatever the caller's threads (MuJoCo is not fork-aware).
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
-        for i, observed in enumerate(pool.map(_work, work, chunksize=1)):
-            if progress is not None:
-                progress(done + i + 1, total, work[i][3])
-            yield observed
+                progress(
+                    len(observed),
+                    len(work),
+                    work[episode.index].faults[0] if work[episode.index].faults else "",
+                )
+    return [observed[task.index] for task in work]
 
 
 def profile(
@@ -301,14 +302,18 @@ def run_suite(
     recovery: bool = True,
     progress: Progress | None = None,
     robot: str | None = None,
+    engine: Engine | None = None,
 ) -> Coverage:
     """Generates the action's suite and runs it (see the module docstring).
 
     Args:
         action_path: the action file. scene_path: its scene (default: the action's default scene).
         seed: the scene's randomised variant (None: the nominal scene).
-        jobs: processes to run cases in. recovery: also run the transient cases with retries.
+        jobs: local processes to run cases in (when no ``engine`` is given). recovery: also run the
+            transient cases with retries.
         progress: called after every run. robot: run by this robot (None: the one the scene names).
+        engine: where the cases run (:mod:`secrun.runs.engines`, as a batch's episodes; default: ``jobs``
+            local processes).
     """
     action_path = str(action_path)
     scene = str(scene_path if scene_path is not None else default_scene_path(action_path))
@@ -329,10 +334,13 @@ def run_suite(
     runnable = [c for c in cases if c.status is not Status.INAPPLICABLE]
     retry = max(1, compile_file(action_path).retry)
     again = [c for c in runnable if recovery and c.recovery is not None]
-    work: list[Work] = [(action_path, scene, seed, c.fault, 0, robot) for c in runnable]
-    work += [(action_path, scene, seed, c.recovery or "", retry, robot) for c in again]
-    total = len(work)
-    observed = list(_runs(jobs, work, progress, 0, total)) if outcome.success else []
+    faults = [(c.fault, 0) for c in runnable] + [(c.recovery or "", retry) for c in again]
+    work = [
+        case_episode(k, action_path, scene, seed, fault, tries, robot)
+        for k, (fault, tries) in enumerate(faults)
+    ]
+    engine = engine if engine is not None else LocalEngine(jobs)
+    observed = _runs(engine, work, progress) if outcome.success else []
     by_case = dict(zip((id(c) for c in runnable), observed[: len(runnable)], strict=False))
     recovered = dict(zip((id(c) for c in again), observed[len(runnable) :], strict=False))
     for case in cases:
@@ -349,6 +357,7 @@ __all__ = (
     "Observed",
     "Progress",
     "Verdict",
+    "case_episode",
     "judge",
     "plan",
     "profile",

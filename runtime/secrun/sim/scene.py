@@ -13,6 +13,8 @@ and :mod:`secrun.sim.bodies` (how objects enter the MjSpec, and why their contac
 
 from __future__ import annotations
 
+import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -21,36 +23,20 @@ import numpy as np
 
 from secrun.exceptions import SecrunError
 from secrun.paths import ACTIONS
-from secrun.sim.assembly import compile_model, scene_spec
-from secrun.sim.bodies import (
-    CONTENT_GROUP,
-    OBJECT_GROUP,
-    add_camera,
-    add_content,
-    add_held_tool,
-    add_object,
-    home_tcp,
-    place_robot,
-    prepare_table,
-    scene_object,
-)
-from secrun.sim.contact_sensors import (
-    CONTACT_SENSOR,
-    ContactPair,
-    add_contact_sensors,
-    contact_pairs,
-    contact_sensor_addresses,
-)
+from secrun.sim.assembly import scene_spec
+from secrun.sim.bodies import CONTENT_GROUP, OBJECT_GROUP
+from secrun.sim.contact_sensors import CONTACT_SENSOR, ContactPair, contact_pairs
 from secrun.sim.controller import Controller
-from secrun.sim.fixtures import Fixtures, add_fixtures
+from secrun.sim.fixtures import Fixtures
 from secrun.sim.ik import IK
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import Robot
 from secrun.sim.scene_checks import check_held_fits, check_names, check_reach, check_roles, mujoco_rejects
+from secrun.sim.world_model import Part, build_world_model
 from secrun.spec import Action, Role, load_action
 from secrun.spec.layout import Placement, draw, draw_goal, rest_heights, scaled
-from secrun.spec.robot import HOME_KEY, RobotDescription, load_robot
-from secrun.spec.scene import BUILTIN_SHAPES, ObjectShape, ObjectSpec, Scene
+from secrun.spec.robot import RobotDescription, load_robot
+from secrun.spec.scene import ObjectShape, ObjectSpec, Scene
 
 
 @dataclass
@@ -129,59 +115,40 @@ def build_scene(
     sizes = {role: scaled(spec_, placements.get(role)) for role, spec_ in bound.items()}
     rests = rest_heights(scene, sizes, placements)
     check_held_fits(scene, bound, sizes, description)
-    with mujoco_rejects(scene):
-        place_robot(spec, scene, description)
-        table = prepare_table(spec)
-        tcp = home_tcp(spec, description) if any(s.held for s in bound.values()) else None
-        for role, obj in bound.items():
-            if obj.shape in BUILTIN_SHAPES or obj.shape is ObjectShape.CONTENT:
-                continue
-            with mujoco_rejects(scene, role):
-                if obj.held:
-                    assert tcp is not None
-                    add_held_tool(spec, obj, sizes[role], tcp)
-                else:
-                    add_object(spec, obj, sizes[role], placements[role], rests[role])
-        for role, obj in bound.items():
-            if obj.shape is ObjectShape.CONTENT:
-                assert obj.inside is not None
-                with mujoco_rejects(scene, role):
-                    add_content(spec, obj, bound[obj.inside], sizes[obj.inside])
-        camera_name = add_camera(spec, scene, description)
-        sensed = _role_contact_pairs(bound, description)
-        add_contact_sensors(spec, sensed)
-        movable = [
-            obj.name
-            for obj in bound.values()
-            if obj.shape not in BUILTIN_SHAPES and obj.shape is not ObjectShape.CONTENT and not obj.fixed
-        ]
-        add_fixtures(spec, movable, description)
-        model = compile_model(spec)
-    data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key(HOME_KEY).id)
-    robot = Robot(model, description)
-    objects = {
-        role: scene_object(model, role, obj, sizes[role], table, description) for role, obj in bound.items()
+    parts = {
+        role: Part(role.value, obj, sizes[role], placements.get(role), rests.get(role, 0.0), obj.held)
+        for role, obj in bound.items()
     }
-    opening = robot.opening(data)
+    for role, obj in bound.items():
+        if obj.shape is ObjectShape.CONTENT and obj.inside is not None:
+            parts[role] = dataclasses.replace(parts[role], container=parts[obj.inside])
+    world = build_world_model(
+        scene,
+        description,
+        spec,
+        list(parts.values()),
+        _role_contact_pairs(bound, description),
+        lambda key: mujoco_rejects(scene, Role(key) if key is not None else None),
+        role=Role,
+    )
     built = BuiltScene(
         scene,
         action,
         spec,
-        model,
-        data,
-        robot,
-        IK(robot),
-        objects,
+        world.model,
+        world.data,
+        world.robot,
+        world.ik,
+        {Role(key): obj for key, obj in world.objects.items()},
         goal,
-        mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera_name),
+        world.camera,
         placements,
-        opening,
-        contact_sensor_addresses(model, sensed),
-        Fixtures.of(model, data),
+        world.robot.opening(world.data),
+        world.contact_sensors,
+        world.fixtures,
     )
     squeeze_held_tool(built)
-    mujoco.mj_forward(model, data)
+    mujoco.mj_forward(built.model, built.data)
     check_reach(built, randomised=rng is not None)
     return built
 
@@ -200,24 +167,37 @@ def squeeze_held_tool(built: BuiltScene) -> None:
     built.data.ctrl[built.robot.gripper_ctrl] = 0.0
 
 
-def settle(built: BuiltScene, controller: Controller | None = None, duration: float = 0.5) -> Controller:
+def settle(
+    built: BuiltScene,
+    controller: Controller | None = None,
+    duration: float = 0.5,
+    *,
+    movers: Mapping[str, SceneObject] | None = None,
+) -> Controller:
     """Let the scene come to rest at ``home`` (the gripper squeezing a held tool), and check that it did.
+
+    The one settle of every world: a single action's scene, and a task's world (its objects by name,
+    :func:`secrun.sim.task_scene.settle_task_world`).
 
     Args:
         built: a freshly built scene.
         controller: the controller to hold home with (default: a new one on ``built.data``).
         duration: simulated time to settle [s].
+        movers: the objects that must come to rest, by their key under the file's ``objects`` (default:
+            the scene's objects by role); a problem is located there.
 
     Returns:
         The controller, holding ``home`` with ``gripper_opening`` commanded.
 
     Raises:
-        SpecError: located at the scene file's entry of the object at fault: MuJoCo warned while settling
+        SpecError: located at the file's entry of the object at fault: MuJoCo warned while settling
             (``mujoco-warning``: unstable contacts), a held tool is not gripped by both pads
             (``loose-grip``), or an object still moves at the end (``unstable-object``: it does not rest on
             anything). SceneError for a scene built in code.
     """
     robot, model, data = built.robot, built.model, built.data
+    if movers is None:
+        movers = {role.value: obj for role, obj in built.objects.items()}
     if controller is None:
         controller = Controller(robot, data)
     controller.set_reference(robot.home, label="settle")
@@ -225,24 +205,24 @@ def settle(built: BuiltScene, controller: Controller | None = None, duration: fl
     controller.run(duration)
     warned = mujoco_warnings(built)
     if warned:
-        raise unstable(built, warned, "while the scene settled")
+        raise unstable(built, warned, "while the scene settled", movers)
     tool = built.held_tool()
     if tool is not None:
         grasp_held_tool(built, controller, duration=0.0)
     moving = []
-    for role, obj in built.objects.items():
+    for key, obj in movers.items():
         if obj.kind in (ObjectShape.HAND.value, ObjectShape.TABLE.value, ObjectShape.CONTENT.value):
             continue
         speed = float(np.linalg.norm(_body_velocity(model, data, obj.body)))
         if speed > 0.01:
-            moving.append((role, obj, speed))
+            moving.append((key, obj, speed))
     if moving:
-        (role, obj, speed), others = moving[0], moving[1:]
-        also = "".join(f"; {o.name} ({r.value}) moves too, at {v:.3f} m/s" for r, o, v in others)
+        (key, obj, speed), others = moving[0], moving[1:]
+        also = "".join(f"; {o.name} ({k}) moves too, at {v:.3f} m/s" for k, o, v in others)
         raise built.scene.error(
-            ("objects", role.value),
+            ("objects", key),
             "unstable-object",
-            f"objects.{role.value}: {obj.name} still moves at {speed:.3f} m/s after settling for {duration} s"
+            f"objects.{key}: {obj.name} still moves at {speed:.3f} m/s after settling for {duration} s"
             f"{also}: it does not come to rest where the scene puts it; check its pose (pos, rests_on), size "
             "and mass",
         )
@@ -260,12 +240,20 @@ def mujoco_warnings(built: BuiltScene) -> list[tuple[str, mujoco.MjWarningStat]]
     return [(name, stat) for name, stat in pairs if stat.number]
 
 
-def unstable(built: BuiltScene, warned: list[tuple[str, mujoco.MjWarningStat]], when: str) -> SecrunError:
+def unstable(
+    built: BuiltScene,
+    warned: list[tuple[str, mujoco.MjWarningStat]],
+    when: str,
+    movers: Mapping[str, SceneObject] | None = None,
+) -> SecrunError:
     """The located ``mujoco-warning`` error: at the object whose joint MuJoCo named, else at ``objects``.
 
     Args:
         built: the scene. warned: :func:`mujoco_warnings`. when: ``while the scene settled``, ``at 3.20 s``.
+        movers: the objects it may name, by their key under ``objects`` (default: the scene's, by role).
     """
+    if movers is None:
+        movers = {role.value: obj for role, obj in built.objects.items()}
     model = built.model
     bodies = []
     for name, stat in warned:
@@ -274,9 +262,7 @@ def unstable(built: BuiltScene, warned: list[tuple[str, mujoco.MjWarningStat]], 
         elif name in _QPOS_WARNINGS and 0 <= stat.lastinfo < model.nq:
             joint = max(j for j in range(model.njnt) if model.jnt_qposadr[j] <= stat.lastinfo)
             bodies.append(int(model.jnt_bodyid[joint]))
-    culprit = next(
-        ((role, obj) for body in bodies for role, obj in built.objects.items() if obj.body == body), None
-    )
+    culprit = next(((key, obj) for body in bodies for key, obj in movers.items() if obj.body == body), None)
     names = ", ".join(name for name, _ in warned)
     if culprit is None:
         return built.scene.error(
@@ -287,11 +273,11 @@ def unstable(built: BuiltScene, warned: list[tuple[str, mujoco.MjWarningStat]], 
             "contacts",
             key=True,
         )
-    role, obj = culprit
+    key, obj = culprit
     return built.scene.error(
-        ("objects", role.value),
+        ("objects", key),
         "mujoco-warning",
-        f"objects.{role.value}: MuJoCo warned {when} ({names}), at {obj.name}: its contacts "
+        f"objects.{key}: MuJoCo warned {when} ({names}), at {obj.name}: its contacts "
         "are unstable; check that it overlaps nothing and is not too small or light for its contacts",
     )
 

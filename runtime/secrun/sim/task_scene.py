@@ -14,36 +14,28 @@ the open pads at home and gripped as the world settles, by the single-action sce
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
-from collections.abc import Collection
+from collections.abc import Collection, Iterator
 from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
 
 from secrun.exceptions import SecrunError
-from secrun.sim.assembly import compile_model, scene_spec
-from secrun.sim.bodies import (
-    add_camera,
-    add_content,
-    add_held_tool,
-    add_object,
-    home_tcp,
-    place_robot,
-    prepare_table,
-    scene_object,
-)
-from secrun.sim.contact_sensors import PADS, add_contact_sensors, contact_pairs, contact_sensor_addresses
+from secrun.sim.assembly import scene_spec
+from secrun.sim.contact_sensors import PADS, contact_pairs
 from secrun.sim.controller import Controller
-from secrun.sim.fixtures import Fixtures, add_fixtures
+from secrun.sim.fixtures import Fixtures
 from secrun.sim.ik import IK
 from secrun.sim.objects import SceneObject
 from secrun.sim.robot import TABLE_TOP_Z, Robot
-from secrun.sim.scene import BuiltScene, grasp_held_tool, squeeze_held_tool
+from secrun.sim.scene import BuiltScene, settle, squeeze_held_tool
 from secrun.sim.scene_checks import check_held_fits, check_reach
+from secrun.sim.world_model import Part, build_world_model
 from secrun.spec import Action, Role
 from secrun.spec.layout import Placement, draw_task, scaled, task_rest_heights
-from secrun.spec.robot import HOME_KEY, load_robot
+from secrun.spec.robot import load_robot
 from secrun.spec.scene import ObjectShape, ObjectSpec
 from secrun.spec.task import HAND, Task
 from secrun.spec.task_scenes import step_scene, world_scene
@@ -98,64 +90,65 @@ def build_task_world(task: Task, rng: np.random.Generator | None = None) -> Task
     held = task.held()
     if held is not None:
         check_held_fits(scene, {Role.TOOL: specs[held]}, {Role.TOOL: sizes[held]}, description)
-    place_robot(spec, scene, description)
-    table = prepare_table(spec)
     rests = task_rest_heights(task, specs, sizes, placements)
-    try:
-        for name, obj in specs.items():
-            if name in placements:
-                add_object(spec, obj, sizes[name], placements[name], rests[name])
-            elif name == held:
-                add_held_tool(spec, obj, sizes[name], home_tcp(spec, description))
-        for name, entry in task.scene.objects.items():
-            if entry.shape is ObjectShape.CONTENT:
-                add_content(spec, specs[name], specs[entry.inside], sizes[entry.inside])
-        camera = add_camera(spec, scene, description)
-        # Every pair of the task's objects, and each pad x object.
-        sensed = contact_pairs(specs, str, HAND, description.gripper)
-        add_contact_sensors(spec, sensed)
-        add_fixtures(spec, [n for n in placements if not specs[n].fixed], description)
-        model = compile_model(spec)
-    except ValueError as err:
-        if isinstance(err, SecrunError):
-            raise
-        raise task.error(("scene", "objects"), "cannot-build", f"MuJoCo refuses the scene: {err}") from err
-    data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key(HOME_KEY).id)
-    robot = Robot(model, description)
-    objects = {
-        name: scene_object(model, Role.OBJ1, s, sizes[name], table, description) for name, s in specs.items()
+    parts = {
+        name: Part(name, obj, sizes[name], placements.get(name), rests.get(name, 0.0), name == held)
+        for name, obj in specs.items()
     }
-    sensors = contact_sensor_addresses(model, sensed)
+    for name, entry in task.scene.objects.items():
+        if entry.shape is ObjectShape.CONTENT and entry.inside is not None:
+            parts[name] = dataclasses.replace(parts[name], container=parts[entry.inside])
+    # Every pair of the task's objects, and each pad x object.
+    sensed = contact_pairs(specs, str, HAND, description.gripper)
+    rejects = lambda key: _rejects(task, key)  # noqa: E731
+    built = build_world_model(scene, description, spec, list(parts.values()), sensed, rejects)
     world = TaskWorld(
         task,
         spec,
-        model,
-        data,
-        robot,
-        IK(robot),
-        mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera),
-        objects,
+        built.model,
+        built.data,
+        built.robot,
+        built.ik,
+        built.camera,
+        built.objects,
         specs,
         placements,
-        sensors,
-        Fixtures.of(model, data),
+        built.contact_sensors,
+        built.fixtures,
         rng is not None,
     )
     view = held_view(world)
     if view is not None:
         squeeze_held_tool(view)
-    mujoco.mj_forward(model, data)
+    mujoco.mj_forward(world.model, world.data)
     return world
+
+
+@contextlib.contextmanager
+def _rejects(task: Task, key: str | None = None) -> Iterator[None]:
+    """What MuJoCo refuses while the world is built, located at the task file's objects."""
+    try:
+        yield
+    except SecrunError:
+        raise
+    except ValueError as err:
+        raise task.error(("scene", "objects"), "cannot-build", f"MuJoCo refuses the scene: {err}") from err
 
 
 def held_view(world: TaskWorld) -> BuiltScene | None:
     """The world as a scene whose one role is the held tool, for the single-action scene's grip code
     (:func:`~secrun.sim.scene.squeeze_held_tool`, :func:`~secrun.sim.scene.grasp_held_tool`), its problems
     located at the tool's object; None when the hand holds nothing."""
+    return _world_view(world) if world.task.held() is not None else None
+
+
+def _world_view(world: TaskWorld) -> BuiltScene:
+    """The world as a scene file sees it before any step: no role bound but the held tool (if any), its
+    problems located in the task file's ``scene``."""
     held = world.task.held()
-    if held is None:
-        return None
+    objects = (
+        {Role.TOOL: dataclasses.replace(world.objects[held], role=Role.TOOL)} if held is not None else {}
+    )
     return BuiltScene(
         world_scene(world.task),
         None,
@@ -164,47 +157,24 @@ def held_view(world: TaskWorld) -> BuiltScene | None:
         world.data,
         world.robot,
         world.ik,
-        {Role.TOOL: dataclasses.replace(world.objects[held], role=Role.TOOL)},
+        objects,
         None,
         world.camera,
-        gripper_opening=0.0,
+        gripper_opening=0.0 if held is not None else world.robot.opening(world.data),
     )
 
 
 def settle_task_world(world: TaskWorld, duration: float = 0.5) -> Controller:
-    """Let the world come to rest at ``home``, the gripper open (or squeezing a held tool); check that it did.
+    """Let the world come to rest at ``home``, the gripper open (or squeezing a held tool), and check that
+    it did, by the settle of every world (:func:`secrun.sim.scene.settle`), each placed object checked.
 
     Raises:
-        SpecError: located at the task file's object: MuJoCo warned (``mujoco-warning``), the pads do not
-            grip the held tool (``loose-grip``), or an object still moves (``unstable-object``).
+        SpecError: located at the task file's object: MuJoCo warned (``mujoco-warning``, at the object whose
+            joint it names), the pads do not grip the held tool (``loose-grip``), or an object still moves
+            (``unstable-object``).
     """
-    view = held_view(world)
-    controller = Controller(world.robot, world.data)
-    controller.set_reference(world.robot.home, label="settle")
-    controller.set_gripper(view.gripper_opening if view is not None else world.robot.opening(world.data))
-    controller.run(duration)
-    if any(stat.number for stat in world.data.warning):
-        raise world.task.error(
-            ("scene", "objects"),
-            "mujoco-warning",
-            "MuJoCo warned while the scene settled: check that no object overlaps another or the robot",
-        )
-    if view is not None:
-        grasp_held_tool(view, controller, duration=0.0)
-    velocity = np.zeros(6)
-    for name, obj in world.objects.items():
-        if name not in world.placements:
-            continue
-        mujoco.mj_objectVelocity(world.model, world.data, mujoco.mjtObj.mjOBJ_BODY, obj.body, velocity, 0)
-        speed = float(np.linalg.norm(velocity[3:]))
-        if speed > 0.01:
-            raise world.task.error(
-                ("scene", "objects", name),
-                "unstable-object",
-                f"objects.{name}: still moves at {speed:.3f} m/s after settling for {duration} s: it does "
-                "not come to rest where the task puts it; check its pose, size and mass",
-            )
-    return controller
+    movers = {name: world.objects[name] for name in world.placements}
+    return settle(_world_view(world), duration=duration, movers=movers)
 
 
 def step_view(

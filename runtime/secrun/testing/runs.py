@@ -25,7 +25,8 @@ class ActionRun:
     """An action run in MuJoCo by :func:`run_action`.
 
     Attributes:
-        result: everything the run left (:class:`secrun.runs.action.RunResult`: outcome, world, faults, times).
+        result: everything the run left (:class:`secrun.runs.action.RunResult`: outcome, world, faults,
+            times).
         trace: the JSONL trace it wrote, or None.
     """
 

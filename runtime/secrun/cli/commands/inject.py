@@ -4,6 +4,7 @@
     secrun inject ACTION.yaml...                  the suite generated from each action's matrix (the plan)
     secrun inject ACTION.yaml... --all            run it: coverage table, latency, recovery
         --jobs N  --scene SCENE  --seed N  --json  --cases
+        --engine dask [--address tcp://HOST:8786]  the cases on a Dask scheduler, as `secrun batch` runs
 
 ACTION may be a folder (every action in it). Exit 0 when every detectable case that could be made is
 detected and correctly attributed and no undetectable case raises an alarm, 1 otherwise (with one line on
@@ -28,6 +29,11 @@ if TYPE_CHECKING:
     from secrun.runs.suites import Coverage
 
 
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun inject ACTION.yaml... [--all] | --list      failure injection: the generated suite"
+ORDER = 3
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("actions", nargs="*", metavar="ACTION", help="action files or folders")
     parser.add_argument("--list", action="store_true", help="list the faults and their parameters")
@@ -39,12 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=None,
         help=f"the scene's randomised variant, {options.SEED_RANGE[0]} to {options.SEED_RANGE[1]}",
     )
-    parser.add_argument(
-        "--jobs",
-        type=options.jobs,
-        default=1,
-        help=f"processes to run cases in, {options.JOBS_RANGE[0]} to {options.JOBS_RANGE[1]} (default 1)",
-    )
+    options.add_engine(parser, what="the cases")
     options.add_robot(parser)
     parser.add_argument("--json", action="store_true", help="print the results as JSON (for CI)")
     parser.add_argument(
@@ -67,6 +68,7 @@ def run(args: argparse.Namespace) -> int:
         not_covered_table,
         plan_table,
     )
+    from secrun.runs.engines import make_engine
     from secrun.runs.suites import plan, run_suite
     from secrun.sim.faults import describe_catalogue
 
@@ -120,7 +122,12 @@ def run(args: argparse.Namespace) -> int:
                 bar.update(task, completed=done, total=total, description=f"{name}: {fault[:40]}")
 
             suite = run_suite(
-                path, args.scene, seed=args.seed, jobs=args.jobs, progress=advance, robot=args.robot
+                path,
+                args.scene,
+                seed=args.seed,
+                progress=advance,
+                robot=args.robot,
+                engine=make_engine(args.engine, args.jobs, args.address),
             )
             results.append(suite)
             bar.update(task, description=f"{Path(path).stem}: done")

@@ -16,6 +16,10 @@ from pathlib import Path
 from secrun.fsm import compile_file
 from secrun.report.output import output_problem
 
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun graph ACTION.yaml -o FILE.svg|.png|.dot     draw the machine and its SEC"
+ORDER = 2
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("action", metavar="ACTION.yaml", help="the action file")

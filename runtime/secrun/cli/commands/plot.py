@@ -19,6 +19,10 @@ import argparse
 import sys
 from pathlib import Path
 
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun plot TRACE.jsonl -o FILE.png|.svg           the chain against what was observed"
+ORDER = 4
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("trace", metavar="TRACE.jsonl", help="the run's trace (secrun ... --trace)")

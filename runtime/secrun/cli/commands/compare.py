@@ -22,6 +22,10 @@ from secrun.report.similarity import print_comparison
 from secrun.sec import RowMatch, similarity
 from secrun.sec.files import load_chain
 
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun compare A B [--roles | --free]              how alike two chains are (files, traces)"
+ORDER = 5
+
 
 def add_variant(parser: argparse.ArgumentParser, *, either: str) -> None:
     """``--roles`` and ``--free`` (read them with :func:`variant`); ``either``: what neither means."""

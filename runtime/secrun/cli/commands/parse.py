@@ -23,6 +23,10 @@ import sys
 from secrun.cli import options
 from secrun.exceptions import SecrunError
 
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun parse TRACE.jsonl [--library DIR]           decompose and recognise (seed 001)"
+ORDER = 11
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(

@@ -23,6 +23,10 @@ from secrun.sec import TYPE_SIMILAR
 from secrun.sec.encoder import encode_file
 from secrun.sec.memory import Memory
 
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun learn TRACE_OR_ACTION... [--library DIR]    grow a library memory (seed 000)"
+ORDER = 7
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(

@@ -34,6 +34,11 @@ if TYPE_CHECKING:
     from secrun.sim.world import MujocoWorld
 
 
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun task TASK.yaml [--seed N] [--inject F]      run a chained task, step by step"
+ORDER = 10
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("task", metavar="TASK.yaml", help="the task file, or the name of a shipped task")
     outputs.add_arguments(

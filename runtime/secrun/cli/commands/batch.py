@@ -1,14 +1,17 @@
-"""Run an action in N randomised variants of its scene, across processes, and count how it fares.
+"""Run an action (or a task) in N randomised variants of its scene, across processes, and count how it fares.
 
     secrun batch ACTION.yaml --n 200 --jobs 2                episodes with seeds 0..199, 2 local processes
+    secrun batch tasks/tidy_table.yaml --n 20                a task: its scene is in the task file
         --scene SCENE  --seed S                              episode k runs the variant of seed S+k
-        --inject knock@S3:role=obj2                          a fault in every episode (repeatable)
+        --inject knock@S3:role=obj2                          a fault in every episode (repeatable; a
+                                                             task's names its step: 2/slip@S3)
         --out episodes.jsonl  --png success.png  --json      one line per episode; the picture; JSON
         --engine dask [--address tcp://HOST:8786]            on a Dask scheduler (pip install 'secrun[dask]')
 
 A progress bar on stderr, then a table: episodes, success and each failure kind (count and %), median sim
 and wall time per episode, real-time factor, episodes per second. Episode k is ``secrun ACTION.yaml --scene
-SCENE --seed S+k``, run again alone. Ctrl-C keeps the episodes done: --out has one whole line for each.
+SCENE --seed S+k`` (a task's ``secrun task TASK --seed S+k``), run again alone. Ctrl-C keeps the episodes
+done: --out has one whole line for each.
 
 Exit 0 every episode succeeded, 1 some failed (one line on stderr with the counts), 2 bad input or usage.
 """
@@ -21,6 +24,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+import yaml
 from rich.console import Console
 from rich.progress import (
     BarColumn,
@@ -32,18 +36,25 @@ from rich.progress import (
 )
 
 from secrun.cli import options
-from secrun.paths import action_file, default_scene_path
+from secrun.paths import action_file, default_scene_path, task_file
 from secrun.report.output import output_problem
+from secrun.spec.library import file_kind
 
 if TYPE_CHECKING:
     from secrun.runs.batch import Episode
 
-#: The engines (secrun.runs.engines.ENGINES), named here so that parsing the options loads no physics.
-ENGINES = ("local", "dask")
+
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun batch ACTION|TASK --n N [--jobs J]          randomised episodes: success statistics"
+ORDER = 9
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("action", metavar="ACTION", help="the action file, or a shipped action's name")
+    parser.add_argument(
+        "action",
+        metavar="ACTION|TASK",
+        help="the action file or a shipped action's name; or a task file or a shipped task's name",
+    )
     parser.add_argument(
         "--scene", metavar="SCENE", help="the scene (default: scenes/<action stem>.yaml beside the action)"
     )
@@ -52,12 +63,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=options.episodes,
         required=True,
         help=f"episodes, {options.EPISODES_RANGE[0]} to {options.EPISODES_RANGE[1]}",
-    )
-    parser.add_argument(
-        "--jobs",
-        type=options.jobs,
-        default=1,
-        help=f"worker processes, {options.JOBS_RANGE[0]} to {options.JOBS_RANGE[1]} (default 1)",
     )
     parser.add_argument(
         "--seed",
@@ -71,14 +76,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="append",
         default=[],
         metavar="FAULT[@STATE][:k=v,...]",
-        help="inject a fault into every episode (repeatable; `secrun inject --list` lists them)",
+        help="inject a fault into every episode, a task's naming its step (2/slip@S3) (repeatable; "
+        "`secrun inject --list` lists them)",
+    )
+    parser.add_argument(
+        "--retry",
+        type=options.retry,
+        default=None,
+        help=f"re-runs of a state after a postcondition failure, {options.RETRY_RANGE[0]} to "
+        f"{options.RETRY_RANGE[1]} (default: the action's own)",
     )
     options.add_robot(parser)
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
     parser.add_argument("--out", metavar="EPISODES.jsonl", help="write each episode as a JSON line")
     parser.add_argument("--png", metavar="SUCCESS.png|svg", help="draw success over the randomised poses")
-    parser.add_argument("--engine", choices=ENGINES, default="local", help="where episodes run")
-    parser.add_argument("--address", metavar="ADDR", help="the Dask scheduler (default: start a local one)")
+    options.add_engine(parser, what="episodes")
 
 
 def _usage(message: str) -> int:
@@ -86,14 +98,38 @@ def _usage(message: str) -> int:
     return 2
 
 
+def _work_file(name: str) -> tuple[Path, bool]:
+    """The file a batch runs and whether it is a task: an action's path or name, else a task's."""
+
+    action = action_file(name)
+    if action.is_file():
+        return action, file_kind(action, _top_level(action)) == "task"
+    task = task_file(name)
+    return task, task.is_file()
+
+
+def _top_level(path: Path) -> object:
+    """The file's top-level YAML value, or None when it is not YAML (then the folder decides its kind)."""
+    try:
+        return yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        return None
+
+
 def run(args: argparse.Namespace) -> int:
-    action = action_file(args.action)
+    action, is_task = _work_file(args.action)
     if not action.is_file():
-        return _usage(f"{action}: no such action file")
-    scene = Path(args.scene) if args.scene is not None else default_scene_path(action)
+        return _usage(f"{action}: no such action or task file")
+    if is_task and args.scene is not None:
+        return _usage(f"--scene {args.scene}: {action} is a task; its scene is in the task file")
+    if is_task and args.png:
+        return _usage(
+            f"--png {args.png}: the picture is of an action's scene; a task's episodes are in --out"
+        )
+    scene = action if is_task else Path(args.scene) if args.scene is not None else default_scene_path(action)
     if not scene.is_file():
         return _usage(f"--scene {scene}: no such scene file")
-    inputs = {"the action file": action, "the scene file": scene}
+    inputs = {"the task file" if is_task else "the action file": action, "the scene file": scene}
     outputs = {"--out": args.out, "--png": args.png}
     for option, out in outputs.items():
         problem = out and output_problem(out, inputs)
@@ -113,10 +149,11 @@ def run(args: argparse.Namespace) -> int:
             return _usage(f"--png {args.png}: the scene randomises no object's x or y: no range to draw")
     tasks = plan_batch(
         action,
-        scene,
+        None if is_task else scene,
         n=args.n,
         seed=args.seed,
         faults=args.inject,
+        retry=args.retry,
         max_seed=options.SEED_RANGE[1],
         robot=args.robot,
     )

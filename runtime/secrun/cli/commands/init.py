@@ -14,6 +14,10 @@ import argparse
 
 from secrun.spec.library import copy_library
 
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun init DIR                                    copy the shipped actions out to edit"
+ORDER = 8
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("folder", metavar="DIR", help="a new or empty folder to copy the library into")

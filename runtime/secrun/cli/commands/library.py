@@ -16,11 +16,16 @@ import argparse
 import sys
 from pathlib import Path
 
-from secrun.cli.compare import add_variant, variant
+from secrun.cli.commands.compare import add_variant, variant
 from secrun.report.output import output_problem
 from secrun.report.similarity import print_library
 from secrun.sec import RowMatch, similarity_matrix
 from secrun.sec.files import library_chains
+
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun library DIR [-o heatmap.png]                the similarity matrix of a folder"
+ORDER = 6
+
 
 #: The heatmap's formats (as secrun.report.heatmap has them, without loading matplotlib to check).
 FORMATS = (".png", ".svg")

@@ -18,6 +18,11 @@ import sys
 from secrun.sec.lint import lint_files
 from secrun.spec.library import lint_targets
 
+#: This command's line of ``secrun --help``, and where it stands among them.
+USAGE = "secrun lint PATH... [--strict] [--format json]     check action and scene files"
+ORDER = 1
+
+
 UNREADABLE = "unreadable"
 
 
