@@ -91,6 +91,9 @@ def test_errors_are_secrun_errors() -> None:
     ("module", "forbidden"),
     [
         ("secrun.spec", FORBIDDEN_FOR_SPEC),
+        # The spec layer imports every primitive file for its model; a file's behaviour reaches the
+        # simulation only when it runs (secrun.spec.primitive.lazy_import).
+        ("secrun.primitives", FORBIDDEN_FOR_SPEC),
         # The chains are values: numpy and the spec layer, no machine, no physics (docs/design.md §2).
         ("secrun.sec", tuple(m for m in FORBIDDEN_FOR_SPEC if m != "secrun.sec")),
         # `secrun lint` runs in pre-commit hooks: it must not pay for loading the physics stack (it compares

@@ -21,8 +21,9 @@ import pytest
 from secrun.cli import main
 from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS, SCENES, TASKS
+from secrun.primitives import ungrasp
 from secrun.sim import shells
-from secrun.sim.primitives import gripper, move, positions
+from secrun.sim.primitives import positions
 from secrun.sim.run import prepare, run_in_scene
 from secrun.sim.scene import build_scene, scene_action
 from secrun.spec import Role, lint_file, load_action, load_scene_file
@@ -209,7 +210,7 @@ def test_the_walk_and_the_primitives_share_one_grasp_policy() -> None:
     the robot's description, checked against each model in tests/robots)."""
     assert positions.GRASP_DEPTH is spec_hand.GRASP_DEPTH
     assert positions.GRASP_CLEARANCE is spec_hand.GRASP_CLEARANCE
-    assert gripper.RELEASE_MARGIN is spec_hand.RELEASE_MARGIN
+    assert ungrasp.RELEASE_MARGIN is spec_hand.RELEASE_MARGIN
 
 
 # --- the walk foresees where the running primitives go --------------------------------------------------
@@ -219,7 +220,7 @@ def _runtime_targets(path: Path, monkeypatch: pytest.MonkeyPatch) -> list[tuple[
     """Each move's position and where the running primitive sends the working point (the TCP, or a held
     tool's tip), in the order the run resolves them, over a run of the shipped action in its scene."""
     seen: list[tuple[str, np.ndarray]] = []
-    resolve = move.resolve
+    resolve = positions.resolve
 
     def recording(position: object, ctx: positions.PrimitiveContext, label: str = "move") -> positions.Target:
         target = resolve(position, ctx, label)  # type: ignore[arg-type]
@@ -228,7 +229,8 @@ def _runtime_targets(path: Path, monkeypatch: pytest.MonkeyPatch) -> list[tuple[
         seen.append((target.what, target.pos + tip))
         return target
 
-    monkeypatch.setattr(move, "resolve", recording)
+    # The move primitive looks ``resolve`` up in the positions module on each call (it imports it lazily).
+    monkeypatch.setattr(positions, "resolve", recording)
     scene = load_scene_file(path)
     result = run_in_scene(scene_action(scene), scene)
     assert result.outcome.success, result.outcome.failure

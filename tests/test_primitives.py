@@ -11,6 +11,7 @@ import pytest
 
 from secrun.exceptions import PrimitiveError
 from secrun.paths import ACTIONS, SCENES
+from secrun.primitives.move import POSITION_TOLERANCE
 from secrun.sim import IK, Controller, Robot, scene_spec
 from secrun.sim.assembly import compile_model
 from secrun.sim.controller import CONTROL_PERIOD
@@ -26,7 +27,6 @@ from secrun.sim.primitives import (
     run_primitives,
 )
 from secrun.sim.primitives.cartesian import ANGULAR_LIMITS, LINEAR_LIMITS, CartesianLine
-from secrun.sim.primitives.move import POSITION_TOLERANCE
 from secrun.sim.primitives.positions import yaw_of
 from secrun.sim.primitives.shapes import period_dmp, rollout, template
 from secrun.sim.scene import BuiltScene, build_scene, settle

@@ -169,11 +169,14 @@ def _locate(
         choices = ctx.get("expected", "")
         return doc.error(path, "bad-value", f"{where}: {value!r} is not one of {choices}")
     if kind == "unknown_primitive":
+        # Imported here: the primitive files import the spec layer, which this module is part of.
+        from secrun.spec.primitives import BARE_NAMES, PRIMITIVE_NAMES
+
         return doc.error(
             path,
             "unknown-primitive",
-            f"{where}: {_short(value)} is not a primitive; valid: move, exert, open, close, grasp, "
-            "ungrasp (written as a bare name, or a one-key mapping such as {move: above_obj1})",
+            f"{where}: {_short(value)} is not a primitive; valid: {', '.join(PRIMITIVE_NAMES)} (written as a "
+            f"one-key mapping such as {{move: above_obj1}}, or, for {', '.join(BARE_NAMES)}, a bare name)",
         )
     if kind == "string_pattern_mismatch":
         pattern = str(ctx.get("pattern", ""))

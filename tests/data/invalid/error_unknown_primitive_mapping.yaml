@@ -1,4 +1,4 @@
-# expect: unknown-primitive 27:8 is not a primitive; valid: move, exert
+# expect: unknown-primitive 27:8 is not a primitive; valid: close, exert, grasp
 # fault: a mapping whose key is not a primitive
 name: error_unknown_primitive_mapping
 description: A valid action with one fault.

@@ -1,37 +1,30 @@
-"""The simulated primitives of seed 002 (move, exert, open, close, grasp, ungrasp), one per file.
+"""The simulated primitives: each primitive file's behaviour (secrun.primitives), on the MuJoCo world.
 
-:func:`build` turns a spec primitive into a running :class:`SimPrimitive`; :func:`run_primitives` runs a list
-of them on the controller's tick loop.
+:func:`build` turns a spec primitive into its running behaviour; :func:`run_primitives` runs a list of
+them on the controller's tick loop. The modules here are what the behaviours share: their context, the
+Cartesian and joint references, targets, shapes, transit and arrival.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from typing import Any
-
+from secrun.primitives.close import ClosePrimitive
+from secrun.primitives.exert import ExertPrimitive
+from secrun.primitives.grasp import GraspPrimitive
+from secrun.primitives.move import MovePrimitive
+from secrun.primitives.open import OpenPrimitive
+from secrun.primitives.ungrasp import UngraspPrimitive
 from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
-from secrun.sim.primitives.exert import ExertPrimitive
-from secrun.sim.primitives.gripper import ClosePrimitive, GraspPrimitive, OpenPrimitive, UngraspPrimitive
-from secrun.sim.primitives.move import MovePrimitive
 from secrun.sim.primitives.positions import Target, held_object, held_tool, resolve
 from secrun.sim.primitives.runner import run_primitives
-from secrun.spec import PRIMITIVE_NAMES, Primitive
+from secrun.spec.primitives import MODELS, Primitive
 
-#: The running class of each spec primitive kind.
-PRIMITIVES: dict[str, Callable[[Any, PrimitiveContext], SimPrimitive]] = {
-    "move": MovePrimitive,
-    "exert": ExertPrimitive,
-    "open": OpenPrimitive,
-    "close": ClosePrimitive,
-    "grasp": GraspPrimitive,
-    "ungrasp": UngraspPrimitive,
-}
-assert tuple(PRIMITIVES) == PRIMITIVE_NAMES, "every spec primitive needs a simulated one"
+#: The running class of each primitive kind (every registered primitive has one).
+PRIMITIVES: dict[str, type[SimPrimitive]] = {kind: model.behaviour for kind, model in MODELS.items()}
 
 
 def build(primitive: Primitive, ctx: PrimitiveContext) -> SimPrimitive:
-    """The simulated primitive that runs ``primitive`` (a spec Move, Exert, Open, Close, Grasp or Ungrasp)."""
-    return PRIMITIVES[primitive.kind](primitive, ctx)
+    """The running behaviour of ``primitive`` (any registered primitive's model)."""
+    return PRIMITIVES[primitive.kind](primitive, ctx)  # type: ignore[call-arg]
 
 
 __all__ = (

@@ -1,4 +1,4 @@
-"""The lifecycle every simulated primitive shares (``start``, ``step``, ``done``, ``stop``).
+"""What every simulated primitive is given (:class:`PrimitiveContext`), and the lifecycle it shares.
 
 The MuJoCo world (sim/world.py) builds one :class:`SimPrimitive` per spec primitive of a state's output
 list, runs them in order, and on every control tick calls ``step`` on the running one before it steps
@@ -7,7 +7,6 @@ the physics. A primitive never steps physics itself: it only sets references for
 
 from __future__ import annotations
 
-from abc import ABC, abstractmethod
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
@@ -17,6 +16,7 @@ import numpy as np
 
 from secrun.sim.objects import SceneObject
 from secrun.spec import Action, Position, Role, Thresholds
+from secrun.spec.primitive import Behaviour
 
 if TYPE_CHECKING:
     from secrun.sim.scene import BuiltScene
@@ -87,32 +87,6 @@ class PrimitiveContext:
         )
 
 
-class SimPrimitive(ABC):
-    """One running primitive. Lifecycle: ``start()`` once, ``step()`` each control tick until ``done``,
-    ``stop()`` when it ends or is interrupted. Hooks are no-ops by default except ``step``. A primitive
-    that is done without having done its part says why in :attr:`shortfall`."""
-
-    #: The spec primitive's label, e.g. ``move(above_obj1)``: what traces and failures name.
-    label: str = ""
-    #: Why it ended without doing its part, a clause that follows its label (``could not open the hand:
-    #: ...``), or "" (it did its part, or has not ended). The world then runs none of the state's later
-    #: outputs: they would build on what did not happen.
-    shortfall: str = ""
-
-    def __init__(self, ctx: PrimitiveContext) -> None:
-        self.ctx = ctx
-
-    def start(self) -> None:  # noqa: B027 (a hook, a no-op by default)
-        """Called once before the first step; resolve targets here and raise PrimitiveError early."""
-
-    @abstractmethod
-    def step(self) -> None:
-        """Advance the primitive by one control period (set controller references)."""
-
-    @property
-    @abstractmethod
-    def done(self) -> bool:
-        """True once the primitive has finished."""
-
-    def stop(self) -> None:  # noqa: B027 (a hook, a no-op by default)
-        """Called once when the primitive ends or is interrupted."""
+#: The lifecycle every behaviour shares; defined in the spec layer so that a primitive file, which holds
+#: its model and its behaviour, imports without the simulation (secrun.spec.primitive).
+SimPrimitive = Behaviour

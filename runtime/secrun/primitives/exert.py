@@ -1,5 +1,8 @@
 """``exert(f, P)``: parallel force/position control with a guarded approach (seed 002 §II-B.3).
 
+One file, as every primitive: the file model :class:`Exert` (``{exert: {force: 10, direction: down}}``)
+and its behaviour :class:`ExertPrimitive`, registered together.
+
 Phases:
 
 1. *Guarded approach*: the Cartesian reference moves along the force direction at ``approach_speed`` until
@@ -19,14 +22,62 @@ the weight of the gripper and of whatever it holds).
 
 from __future__ import annotations
 
+from enum import Enum
+from typing import TYPE_CHECKING, ClassVar
+
 import numpy as np
+from pydantic import Field
 
 from secrun.exceptions import PrimitiveError
-from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
-from secrun.sim.primitives.positions import held_object
-from secrun.sim.primitives.shapes import motion_offsets
-from secrun.sim.primitives.tracking import JointReference
-from secrun.spec import Direction, Exert
+from secrun.primitives.move import Shape
+from secrun.spec.base import Model
+from secrun.spec.primitive import Behaviour, PrimitiveModel, lazy_import, register
+
+if TYPE_CHECKING:
+    from secrun.sim.primitives import positions, shapes, tracking
+    from secrun.sim.primitives.base import PrimitiveContext
+else:
+    positions = lazy_import("secrun.sim.primitives.positions")
+    shapes = lazy_import("secrun.sim.primitives.shapes")
+    tracking = lazy_import("secrun.sim.primitives.tracking")
+
+
+class Direction(str, Enum):
+    """A direction in world axes (or toward the scene's goal)."""
+
+    DOWN = "down"
+    UP = "up"
+    PLUS_X = "+x"
+    MINUS_X = "-x"
+    PLUS_Y = "+y"
+    MINUS_Y = "-y"
+    TOWARD_GOAL = "toward_goal"
+
+
+class Motion(Model):
+    """The motion an ``exert`` performs in the directions free of force control."""
+
+    shape: Shape = Shape.LINE
+    amplitude: float = Field(0.0, ge=0.0, le=0.3, description="size of the shape [m]")
+    repetitions: int = Field(1, ge=1, le=50)
+    weights: tuple[tuple[float, ...], tuple[float, ...], tuple[float, ...]] | None = None
+
+
+class Exert(PrimitiveModel):
+    """``exert(f_des, P)``: parallel force/position control with a guarded approach."""
+
+    kind: ClassVar[str] = "exert"
+    force: float = Field(gt=0.0, le=60.0, description="desired contact force [N]")
+    direction: Direction = Field(Direction.DOWN, description="the force-controlled direction")
+    duration: float = Field(1.0, gt=0.0, le=60.0, description="time spent exerting once in contact [s]")
+    motion: Motion | None = Field(None, description="motion in the free directions while exerting")
+    approach_speed: float = Field(0.02, gt=0.0, le=0.1, description="guarded approach speed [m/s]")
+
+    @property
+    def label(self) -> str:
+        motion = f", {self.motion.shape.value}" if self.motion and self.motion.shape is not Shape.LINE else ""
+        return f"exert({self.force:g} N {self.direction.value}{motion})"
+
 
 #: Unit vectors of the world directions.
 DIRECTIONS = {
@@ -50,7 +101,8 @@ MAX_PRESS_DEPTH = 0.04
 FORCE_FILTER_TIME = 0.028
 
 
-class ExertPrimitive(SimPrimitive):
+@register(Exert)
+class ExertPrimitive(Behaviour):
     """A running ``exert``.
 
     Attributes:
@@ -70,7 +122,7 @@ class ExertPrimitive(SimPrimitive):
         self.contact_point: np.ndarray | None = None
         self.pressing_time = 0.0
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
-        self._reference: JointReference | None = None
+        self._reference: tracking.JointReference | None = None
         self._depth = 0.0
         self._gain = 0.0
         self._travel = 0.0
@@ -87,7 +139,7 @@ class ExertPrimitive(SimPrimitive):
             PrimitiveError: ``toward_goal`` in a scene with no goal.
         """
         ctx = self.ctx
-        self._reference = JointReference(ctx, self.label)
+        self._reference = tracking.JointReference(ctx, self.label)
         pos, rot = self._reference.tcp_pose()
         self.reference = (pos, rot)
         if self.spec.direction is Direction.TOWARD_GOAL:
@@ -97,11 +149,11 @@ class ExertPrimitive(SimPrimitive):
             self.direction = np.append(push / max(float(np.linalg.norm(push)), 1e-9), 0.0)
         else:
             self.direction = np.array(DIRECTIONS[self.spec.direction])
-        held = held_object(ctx)
+        held = positions.held_object(ctx)
         self._empty_hand = held is None
         self._payload = float(ctx.model.body_subtreemass[held.body]) if held is not None else 0.0
         if self.spec.motion is not None:
-            offsets = motion_offsets(self.spec.motion, self.spec.duration, ctx.dt)
+            offsets = shapes.motion_offsets(self.spec.motion, self.spec.duration, ctx.dt)
             # Only the free directions move: the force direction is the integrator's.
             self._motion = offsets - np.outer(offsets @ self.direction, self.direction)
         self._alpha = 1.0 - float(np.exp(-ctx.dt / FORCE_FILTER_TIME))

@@ -1,14 +1,19 @@
 """``move(p, P)``: the working point to a position along a straight line or a shaped, repeated path.
 
+One file, as every primitive: the file model :class:`Move` (``{move: above_obj1}``, ``{move: {over: obj1,
+height: 0.1}}``, ``{move: {to: stir_point, shape: circle, repetitions: 3}}``) and its behaviour
+:class:`MovePrimitive`, registered together.
+
 Design, for cost (the runtime must stay within 1.5× bare ``mj_step``; bench/control_loop.py): the whole
 Cartesian reference is planned at start, one sample per control tick (20 ms); differential IK (mink, with
 joint position and velocity limits) solves it at waypoints every 80 ms and the joint reference of the
 impedance controller is interpolated between them (:mod:`secrun.sim.primitives.tracking`). After the path,
 IK runs only until the reference has converged on the target; a settled reference costs no QP at all.
 
-- ``shape: line``: a jerk-limited straight line from ruckig (:class:`CartesianLine`), orientation
-  interpolated; with ``transit: clear`` (the default) up, across and down instead when the straight line
-  would sweep through something (:mod:`secrun.sim.primitives.transit`), one jerk-limited line per leg.
+- ``shape: line``: a jerk-limited straight line from ruckig (:mod:`secrun.sim.primitives.cartesian`),
+  orientation interpolated; with ``transit: clear`` (the default) up, across and down instead when the
+  straight line would sweep through something (:mod:`secrun.sim.primitives.transit`), one jerk-limited
+  line per leg.
 - ``shape: circle | saw | chop | dmp``: a jerk-limited line to the shape's start point, then the shape's path
   from a DMP (:mod:`secrun.sim.primitives.shapes`) repeated N times, each repetition lasting T.
 
@@ -29,18 +34,109 @@ farther than its placement tolerance from the goal.
 
 from __future__ import annotations
 
+from enum import Enum
+from typing import TYPE_CHECKING, Any, ClassVar
+
 import numpy as np
+from pydantic import Field, model_validator
 
 from secrun.exceptions import PrimitiveError
-from secrun.sim.objects import SceneObject
-from secrun.sim.primitives.arrival import ARRIVAL_TOLERANCE, horizontal_distance, placement_tolerance
-from secrun.sim.primitives.base import PrimitiveContext, SimPrimitive
-from secrun.sim.primitives.cartesian import CartesianLine, rotation_vector
-from secrun.sim.primitives.positions import Target, held_object, held_tool, resolve
-from secrun.sim.primitives.shapes import shape_path
-from secrun.sim.primitives.tracking import CartesianPath, JointReference, PathFollower
-from secrun.sim.primitives.transit import waypoints
-from secrun.spec import Move, Position, Role, Shape, Transit
+from secrun.spec.positions import RELATIONS, Position
+from secrun.spec.primitive import Behaviour, PrimitiveModel, lazy_import, register
+from secrun.spec.vocabulary import Role
+
+if TYPE_CHECKING:
+    from secrun.sim.objects import SceneObject
+    from secrun.sim.primitives import arrival, cartesian, positions, shapes, tracking, transit
+    from secrun.sim.primitives.base import PrimitiveContext
+    from secrun.sim.primitives.positions import Target
+else:
+    arrival = lazy_import("secrun.sim.primitives.arrival")
+    cartesian = lazy_import("secrun.sim.primitives.cartesian")
+    positions = lazy_import("secrun.sim.primitives.positions")
+    shapes = lazy_import("secrun.sim.primitives.shapes")
+    tracking = lazy_import("secrun.sim.primitives.tracking")
+    transit = lazy_import("secrun.sim.primitives.transit")
+
+
+class Shape(str, Enum):
+    """The trajectory shape W of a move (seed 002: the DMP's kernel weights encode it)."""
+
+    LINE = "line"
+    """Straight, jerk-limited line to the target (ruckig)."""
+    CIRCLE = "circle"
+    """A horizontal circle of ``amplitude`` radius around the target, start = end (stirring)."""
+    SAW = "saw"
+    """Back and forth along world x by ``amplitude``, start = end (a cutting stroke)."""
+    CHOP = "chop"
+    """Down by ``amplitude`` and back up, start = end (a chopping stroke)."""
+    DMP = "dmp"
+    """A DMP with explicit kernel ``weights``, start = end."""
+
+
+#: Shapes whose start and end coincide, so they can repeat (seed 002: N > 1 only then).
+CLOSED_SHAPES = (Shape.CIRCLE, Shape.SAW, Shape.CHOP, Shape.DMP)
+
+
+class Transit(str, Enum):
+    """How a move gets from where the hand is to its target."""
+
+    CLEAR = "clear"
+    """Straight when nothing stands near the straight line; else up to a height that clears what stands in
+    the way (and what the hand holds), across, and straight down onto the target."""
+    DIRECT = "direct"
+    """The straight line, whatever stands beside it."""
+
+
+class Move(PrimitiveModel):
+    """``move(p_des, P)``: the TCP to a position along a trajectory with parameters P = (W, T, N)."""
+
+    kind: ClassVar[str] = "move"
+    to: str | Position = Field(
+        description="a position name (from `positions:` or `home`) or an inline position"
+    )
+    shape: Shape = Field(Shape.LINE, description="trajectory shape W")
+    duration: float | None = Field(None, gt=0.0, le=120.0, description="T: duration of one repetition [s]")
+    repetitions: int = Field(1, ge=1, le=50, description="N: how often the shape is repeated")
+    amplitude: float | None = Field(
+        None,
+        gt=0.0,
+        le=0.3,
+        description="size of the shape [m] (circle radius, stroke length); "
+        "a circle defaults to the container's inner radius minus a margin",
+    )
+    weights: tuple[tuple[float, ...], tuple[float, ...], tuple[float, ...]] | None = Field(
+        None, description="shape dmp only: kernel weights, one row per world axis x, y, z"
+    )
+    speed: float | None = Field(None, gt=0.0, le=1.0, description="maximum TCP speed [m/s]")
+    transit: Transit = Field(
+        Transit.CLEAR,
+        description="clear: over what stands in the way (up, across, down) when the straight line would "
+        "sweep through it; direct: the straight line",
+    )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _inline_position(cls, data: Any) -> Any:
+        # `{move: {over: obj1, height: 0.1}}` is shorthand for `{move: {to: {over: obj1, height: 0.1}}}`.
+        if isinstance(data, str):
+            return {"to": data}
+        if isinstance(data, dict) and "to" not in data and any(k in data for k in RELATIONS):
+            return {"to": data}
+        return data
+
+    @classmethod
+    def written_as(cls) -> Any:
+        return str | cls | Position
+
+    @property
+    def label(self) -> str:
+        target = self.to if isinstance(self.to, str) else self.to.describe()
+        extra = "" if self.shape is Shape.LINE else f", {self.shape.value}"
+        if self.repetitions > 1:
+            extra += f" x{self.repetitions}"
+        return f"move({target}{extra})"
+
 
 #: The anchors that are roles (not the goal point).
 ROLES = {role.value for role in Role}
@@ -61,10 +157,13 @@ PUTTING_DOWN = ("onto", "covering", "inside")
 
 def pose_error(pos: np.ndarray, rot: np.ndarray, target: Target) -> tuple[float, float]:
     """Position [m] and rotation angle [rad] between a pose and a target."""
-    return float(np.linalg.norm(pos - target.pos)), float(np.linalg.norm(rotation_vector(rot.T @ target.rot)))
+    return float(np.linalg.norm(pos - target.pos)), float(
+        np.linalg.norm(cartesian.rotation_vector(rot.T @ target.rot))
+    )
 
 
-class MovePrimitive(SimPrimitive):
+@register(Move)
+class MovePrimitive(Behaviour):
     """A running ``move``.
 
     Attributes:
@@ -80,8 +179,8 @@ class MovePrimitive(SimPrimitive):
         self.label = spec.label
         self.target: Target | None = None
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
-        self._reference: JointReference | None = None
-        self._path: PathFollower | None = None
+        self._reference: tracking.JointReference | None = None
+        self._path: tracking.PathFollower | None = None
         self._settle = 0.0
         self._converged = False
         self._done = False
@@ -99,32 +198,32 @@ class MovePrimitive(SimPrimitive):
             PrimitiveError: unknown position, unbound role, or an unreachable target (named, with residual).
         """
         ctx = self.ctx
-        target = resolve(self.spec.to, ctx, self.label)
-        held = held_object(ctx)
+        target = positions.resolve(self.spec.to, ctx, self.label)
+        held = positions.held_object(ctx)
         self._held = held is not None
         self._payload = float(ctx.model.body_subtreemass[held.body]) if held is not None else 0.0
-        self.carried = held if held is not None and held is not held_tool(ctx) else None
+        self.carried = held if held is not None and held is not positions.held_tool(ctx) else None
         if self.carried is not None:
             tcp_pos, tcp_rot = ctx.robot.tcp_pose(ctx.data)
             self._offset = tcp_rot.T @ (self.carried.position(ctx.data) - tcp_pos)
         self.pushed = self._push_to_goal()
-        self._reference = JointReference(ctx, self.label)
+        self._reference = tracking.JointReference(ctx, self.label)
         self._check_reachable(target.pos, target.rot, target.what)
         start_pos, start_rot = self._reference.tcp_pose()
         if self.spec.shape is Shape.LINE:
             path = self._legs(start_pos, start_rot, target.pos, target.rot, target)
             self.target = target
         else:
-            points = shape_path(self.spec, target, ctx)
+            points = shapes.shape_path(self.spec, target, ctx)
             for k in np.linspace(0, len(points) - 1, SHAPE_CHECKS).astype(int):
                 self._check_reachable(
                     points[k], target.rot, f"{target.what}, {self.spec.shape.value} point {k}"
                 )
             lead_in = self._legs(start_pos, start_rot, points[0], target.rot, target)
-            shape = CartesianPath(points, np.broadcast_to(target.rot, (len(points), 3, 3)))
+            shape = tracking.CartesianPath(points, np.broadcast_to(target.rot, (len(points), 3, 3)))
             path = lead_in.then(shape)
-            self.target = Target(points[-1].copy(), target.rot, target.what, target.anchor)
-        self._path = PathFollower(self._reference, path) if len(path) else None
+            self.target = positions.Target(points[-1].copy(), target.rot, target.what, target.anchor)
+        self._path = tracking.PathFollower(self._reference, path) if len(path) else None
         self.reference = (start_pos, start_rot)
 
     def _legs(
@@ -134,7 +233,7 @@ class MovePrimitive(SimPrimitive):
         goal: np.ndarray,
         goal_rot: np.ndarray,
         target: Target,
-    ) -> CartesianPath:
+    ) -> tracking.CartesianPath:
         """The reference from the start to ``goal``: one straight line, or (``transit: clear``) the legs
         over what stands in the way; the hand turns on the leg across (or the only leg)."""
         points = [start_pos, goal]
@@ -147,19 +246,23 @@ class MovePrimitive(SimPrimitive):
                 if toward is not None and toward.value in ROLES
                 else None
             )
-            points = waypoints(self.ctx, start_pos, goal, target.anchor, inside=inside, toward=pushed_to)
+            points = transit.waypoints(
+                self.ctx, start_pos, goal, target.anchor, inside=inside, toward=pushed_to
+            )
             try:
                 for point in points[1:-1]:
                     self._check_reachable(point, goal_rot, f"{target.what}, passing over at {point[2]:.3f} m")
             except PrimitiveError:
                 points = [start_pos, goal]  # the clearance height is out of reach: straight, as asked of old
         turn = max(range(len(points) - 1), key=lambda i: np.linalg.norm(points[i + 1][:2] - points[i][:2]))
-        path: CartesianPath | None = None
+        path: tracking.CartesianPath | None = None
         rot = start_rot
         for i in range(len(points) - 1):
             end_rot = goal_rot if i >= turn else rot
-            leg = CartesianPath(
-                *CartesianLine(points[i], rot, points[i + 1], end_rot, self.ctx.dt, self.spec.speed).samples()
+            leg = tracking.CartesianPath(
+                *cartesian.CartesianLine(
+                    points[i], rot, points[i + 1], end_rot, self.ctx.dt, self.spec.speed
+                ).samples()
             )
             if i == len(points) - 2 and points[i + 1][2] < points[i][2] and self._puts_down():
                 self._guard_from = len(path) if path is not None else 0
@@ -190,9 +293,9 @@ class MovePrimitive(SimPrimitive):
         assert self.target is not None
         if self.pushed is not None:
             obj, goal = self.pushed
-            away = horizontal_distance(obj.position(self.ctx.data), goal)
-            if away > placement_tolerance(obj):
-                within = placement_tolerance(obj) * 100
+            away = arrival.horizontal_distance(obj.position(self.ctx.data), goal)
+            if away > arrival.placement_tolerance(obj):
+                within = arrival.placement_tolerance(obj) * 100
                 return (
                     f"left the {obj.name.replace('_', ' ')} {away * 100:.1f} cm from the goal "
                     f"(within {within:.1f} cm counts): the push did not bring it there"
@@ -200,7 +303,7 @@ class MovePrimitive(SimPrimitive):
         destination = self.destination()
         if guarded and self.carried is not None and destination is not None:
             above = float(self.carried.position(self.ctx.data)[2] - destination[2])
-            if above > ARRIVAL_TOLERANCE:
+            if above > arrival.ARRIVAL_TOLERANCE:
                 push = float(self.ctx.robot.environment_force(self.ctx.data, self._payload)[2])
                 return (
                     f"stopped with the {self.carried.name.replace('_', ' ')} {above * 100:.1f} cm above "
@@ -211,7 +314,7 @@ class MovePrimitive(SimPrimitive):
         if guarded:
             return ""
         away, _ = pose_error(*self.ctx.robot.tcp_pose(self.ctx.data), self.target)
-        if away > ARRIVAL_TOLERANCE:
+        if away > arrival.ARRIVAL_TOLERANCE:
             return (
                 f"stopped {away * 100:.1f} cm from its target {self.target.what}: the arm did not get there "
                 f"in {SETTLE_TIMEOUT:g} s after its reference did"
