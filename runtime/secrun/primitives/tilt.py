@@ -91,8 +91,10 @@ class Tilt(PrimitiveModel):
 
     @property
     def label(self) -> str:
-        about = f"toward {self.toward.value}" if self.toward is not None else f"about {self.axis.value}"  # type: ignore[union-attr]
-        return f"tilt({self.angle:g} deg {about})"
+        if self.axis is not None:
+            return f"tilt({self.angle:g} deg about {self.axis.value})"
+        assert self.toward is not None  # exactly one of the two (_one_axis)
+        return f"tilt({self.angle:g} deg toward {self.toward.value})"
 
 
 #: The tilt is done when the measured TCP is this close to its final pose: position [m], angle [rad].
@@ -104,7 +106,7 @@ REFERENCE_TOLERANCE = 2e-4
 SETTLE_TIMEOUT = 1.0
 #: How many poses along the turn are checked with a full IK solve before motion.
 REACH_CHECKS = 10
-#: The held object fell short of the turn when its own rotation differs from the hand's by more than this.
+#: The held object fell short of the turn when it turned this much more or less than the hand [rad].
 TURN_TOLERANCE = np.radians(10.0)
 #: ``toward`` needs the target this far from the pivot, horizontally [m], to have a direction.
 MIN_REACH = 0.01
