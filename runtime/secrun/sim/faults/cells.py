@@ -1,8 +1,9 @@
 """The pieces a failure-injection suite is made of (:mod:`secrun.sim.faults.suite` generates it): a case,
 its predicted diagnosis and its status; the action's chain as the generators read it (which row is the
-hand's, what it holds in a state, what a state approaches); and one cell of the chain, which collects the
-cases that test it.
-"""
+hand's, what it holds in a state, what a state approaches); one cell of the chain, which collects the
+cases that test it; and what several faults read of a cell alike (a state too short for a fault in it,
+the object a constant cell's faults act on, an expected change's mover, target and approach, a shift's
+effect)."""
 
 from __future__ import annotations
 
@@ -16,6 +17,9 @@ from secrun.sim.faults.profile import Profile
 from secrun.spec import PAIRS, Action, RelationType, RelationValue, Role, Sensor, pair_label
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
+#: A state must last this long [s] for a fault in its middle to act and be seen within it (a vision change
+#: registers within a ray period, 0.1 s, plus the debounce; a knock takes a tick or two to lift an object).
+MIN_STATE = 0.5
 
 
 class Status(str, Enum):
@@ -134,6 +138,14 @@ class ChainView:
                 return PAIRS[row][1].value
         return None
 
+    def changing(self, row: int) -> list[int]:
+        """The states from which ``row`` changes to the next column."""
+        return [i for i in range(self.machine.last) if self.col(i, row) is not self.col(i + 1, row)]
+
+    def steady(self, row: int) -> list[int]:
+        """The states from which ``row`` holds into the next column."""
+        return [i for i in range(self.machine.last) if self.col(i, row) is self.col(i + 1, row)]
+
     def tool_row(self, role: str) -> int:
         return next(r for r, (a, b) in enumerate(PAIRS) if a is Role.TOOL and b.value == role)
 
@@ -235,4 +247,137 @@ class Cell:
         )
 
 
-__all__ = ("Case", "Cell", "ChainView", "Expected", "Status")
+def too_short(chain: ChainView, state: int) -> str:
+    """Why a fault in the middle of ``state`` could not be seen within it, or "" when it can."""
+    duration, name = chain.profile.duration(state), chain.state(state)
+    if duration >= MIN_STATE:
+        return ""
+    if state == chain.machine.last:
+        return f"the run ends {duration:.2f} s after reaching {name}: no time for a fault in it"
+    return (
+        f"{name} lasts {duration:.2f} s here: too short for a fault in its middle to be seen within it "
+        "(a vision change takes up to 0.16 s to register)"
+    )
+
+
+@dataclass(frozen=True)
+class Constant:
+    """A constant cell as the faults that break it read it (:func:`constant_target`).
+
+    Attributes:
+        value: the row's value. a, b: its pair's roles. objects: those of them that are objects (not the
+        tool or the place). target: the first movable one, acted on. other: the pair's other role.
+        after: halfway through the state [s], when the fault acts.
+    """
+
+    value: RelationValue
+    a: str
+    b: str
+    objects: list[str]
+    target: str
+    other: str
+    after: float
+
+
+def constant_target(cell: Cell, kind: str) -> Constant | None:
+    """What ``kind`` acts on in a constant cell; None, the case skipped with why, when nothing can be."""
+    chain, row = cell.chain, cell.row
+    assert row is not None
+    short = too_short(chain, cell.state)
+    if short:
+        cell.skip(kind, short)
+        return None
+    a, b = (r.value for r in PAIRS[row])
+    objects = [r for r in (a, b) if r not in ("tool", "place")]
+    targets = [r for r in objects if chain.movable(r)]
+    if not targets:
+        what = " and ".join(objects) or "the robot and the place"
+        # One reason for both faults that act on a constant cell's object (knock, remove).
+        cell.skip(kind, f"{pair_label(row)} is between {what}: nothing here can be knocked or removed")
+        return None
+    target = targets[0]
+    after = round(chain.profile.duration(cell.state) / 2, 3)
+    return Constant(chain.col(cell.state, row), a, b, objects, target, b if target == a else a, after)
+
+
+@dataclass(frozen=True)
+class Change:
+    """An expected change as the faults that stop it read it (:meth:`of`).
+
+    Attributes:
+        before, after: the row's values in the state and the next. a, b: its pair's roles.
+        held: what the hand holds through the state, or None. approach: the index of the motion during
+        which the change happens, or None. words: the change in words (``tool-obj1 N→T``).
+        mover, target: what moves (the tool, or what it holds) and what it moves to; None when neither.
+    """
+
+    before: RelationValue
+    after: RelationValue
+    a: str
+    b: str
+    held: str | None
+    approach: int | None
+    words: str
+    mover: str | None
+    target: str | None
+
+    @property
+    def arrival(self) -> bool:
+        return self.before is N and self.after is T
+
+    @property
+    def hiding(self) -> bool:
+        return self.after is A and self.before is not A
+
+    @staticmethod
+    def of(cell: Cell) -> Change:
+        chain, state, row = cell.chain, cell.state, cell.row
+        assert row is not None
+        before, after = chain.col(state, row), chain.col(state + 1, row)
+        a, b = (r.value for r in PAIRS[row])
+        held = chain.held(state)
+        if a == "tool":
+            mover, target = "tool", b
+        elif held in (a, b):
+            mover, target = held, b if held == a else a
+        else:
+            mover, target = None, None
+        words = f"{pair_label(row)} {before.value}→{after.value}"
+        return Change(before, after, a, b, held, chain.approach(state), words, mover, target)
+
+
+def shift_case(
+    cell: Cell,
+    kind: str,
+    fault: str,
+    role: str,
+    at: int | None,
+    default: Expected,
+    reason: str,
+    recovery: str | None = None,
+) -> None:
+    """A case of a fault that shifts ``role``'s stack (as primitive ``at`` starts, None: as the state is
+    entered): ``default`` predicted (``recovery`` its transient form) unless the shift breaks a relation
+    the chain watches; then what it breaks, which no retry undoes."""
+    broken = cell.chain.shifted(cell.state, role, at)
+    if broken is None:
+        cell.case(kind, fault, default, reason, recovery=recovery)
+        return
+    found, changes = broken
+    expected = cell.expects(found.kind, found.rows[0], found.rows[1:])
+    cell.case(kind, fault, expected, f"{reason}, and that changes {changes}")
+
+
+__all__ = (
+    "MIN_STATE",
+    "Case",
+    "Cell",
+    "ChainView",
+    "Change",
+    "Constant",
+    "Expected",
+    "Status",
+    "constant_target",
+    "shift_case",
+    "too_short",
+)

@@ -46,16 +46,23 @@ from __future__ import annotations
 import math
 
 from secrun.fsm import FailureKind, Machine
-from secrun.sim.faults.cells import Case, Cell, ChainView, Expected, Status
+from secrun.sim.faults.cells import (
+    MIN_STATE,
+    Case,
+    Cell,
+    ChainView,
+    Change,
+    Expected,
+    Status,
+    constant_target,
+    shift_case,
+)
 from secrun.sim.faults.hand_cases import hand_stall_case, slip_in_pads_case
 from secrun.sim.faults.profile import Profile
 from secrun.spec import PAIRS, Action, Move, RelationValue, Role, Sensor, pair_label
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
-#: A state must last this long [s] for a fault in its middle to act and be seen within it (a vision change
-#: registers within a ray period, 0.1 s, plus the debounce; a knock takes a tick or two to lift an object).
-MIN_STATE = 0.5
-#: ... and this long for a flicker from its start to pass the debounce within it [s].
+#: A state must last this long for a flicker from its start to pass the debounce within it [s].
 MIN_FLICKER_STATE = 0.3
 #: The share of wrong samples a detectable flicker has.
 FLICKER_P = 0.9
@@ -63,55 +70,23 @@ FLICKER_P = 0.9
 SLIP_EARLY = 0.1
 
 
-def _shift_case(
-    cell: Cell, kind: str, fault: str, role: str, at: int | None, default: Expected, reason: str
-) -> None:
-    """A case of a fault that shifts ``role``'s stack (as primitive ``at`` starts, None: as the state is
-    entered): ``default`` predicted unless the shift breaks a relation the chain watches."""
-    broken = cell.chain.shifted(cell.state, role, at)
-    if broken is None:
-        transient = fault if kind == "displace" else None  # moved but not out of reach: a retry finds it
-        cell.case(kind, fault, default, reason, recovery=transient)
-        return
-    found, changes = broken
-    expected = cell.expects(found.kind, found.rows[0], found.rows[1:])
-    cell.case(kind, fault, expected, f"{reason}, and that changes {changes}")
-
-
-def _too_short(chain: ChainView, state: int) -> str:
-    """Why a fault in the middle of ``state`` could not be seen within it, or "" when it can."""
-    duration, name = chain.profile.duration(state), chain.state(state)
-    if duration >= MIN_STATE:
-        return ""
-    if state == chain.machine.last:
-        return f"the run ends {duration:.2f} s after reaching {name}: no time for a fault in it"
-    return (
-        f"{name} lasts {duration:.2f} s here: too short for a fault in its middle to be seen within it "
-        "(a vision change takes up to 0.16 s to register)"
-    )
-
-
 def _constant_cases(cell: Cell) -> None:
     chain, row, name = cell.chain, cell.row, cell.name
     assert row is not None
-    value = chain.col(cell.state, row)
-    a, b = (r.value for r in PAIRS[row])
-    after = round(chain.profile.duration(cell.state) / 2, 3)
-    objects = [r for r in (a, b) if r not in ("tool", "place")]
-    targets = [r for r in objects if chain.movable(r)]
+    pair = constant_target(cell, "knock")
+    if pair is None:
+        constant_target(cell, "remove")  # skipped likewise, with the same reason
+        return
+    value, a, b, objects, target, other, after = (
+        pair.value,
+        pair.a,
+        pair.b,
+        pair.objects,
+        pair.target,
+        pair.other,
+        pair.after,
+    )
     expected = cell.expects(FailureKind.CONSTANT_VIOLATION)
-    short = _too_short(chain, cell.state)
-    if short:
-        for kind in ("knock", "remove"):
-            cell.skip(kind, short)
-        return
-    if not targets:
-        what = " and ".join(objects) or "the robot and the place"
-        for kind in ("knock", "remove"):
-            cell.skip(kind, f"{pair_label(row)} is between {what}: nothing here can be knocked or removed")
-        return
-    target = targets[0]
-    other = b if target == a else a
 
     contents = [r for r in (a, b) if chain.profile.kinds.get(r) == "content"]
     pressed = [r for r in objects if chain.pressed(cell.state, r)]
@@ -164,20 +139,10 @@ def _change_cases(cell: Cell) -> None:
     chain, state, row, name = cell.chain, cell.state, cell.row, cell.name
     assert row is not None
     outputs = chain.machine.outputs[state]
-    before, after = chain.col(state, row), chain.col(state + 1, row)
-    a, b = (r.value for r in PAIRS[row])
-    held = chain.held(state)
-    approach = chain.approach(state)
+    c = Change.of(cell)
+    before, a, b, held, approach = c.before, c.a, c.b, c.held, c.approach
+    mover, target, change, arrival, hiding = c.mover, c.target, c.words, c.arrival, c.hiding
     post = cell.expects(FailureKind.POSTCONDITION)
-    change = f"{pair_label(row)} {before.value}→{after.value}"
-    arrival = before is N and after is T
-    hiding = after is A and before is not A
-    if a == "tool":
-        mover, target = "tool", b
-    elif held in (a, b):
-        mover, target = held, b if held == a else a
-    else:
-        mover, target = None, None
 
     cell.case(
         "stall",
@@ -195,11 +160,11 @@ def _change_cases(cell: Cell) -> None:
     elif arrival and target not in (None, "place") and chain.movable(target):
         fault = f"displace@{name}:role={target},at={approach}"
         why = f"the {target} moved out of the way as {outputs[approach].label} begins"
-        _shift_case(cell, "displace", fault, target, approach, post, why)
+        shift_case(cell, "displace", fault, target, approach, post, why, recovery=fault)
     elif hiding and held is not None and hidden is not None and chain.movable(hidden):
         fault = f"displace@{name}:role={hidden},at={approach}"
         why = f"the {hidden} moved from under the {held} as it comes down"
-        _shift_case(cell, "displace", fault, hidden, approach, post, why)
+        shift_case(cell, "displace", fault, hidden, approach, post, why, recovery=fault)
     elif hiding:
         cell.skip("displace", f"{change}: nothing here can be moved out of hiding")
     elif arrival and target == "place":
@@ -284,7 +249,7 @@ def _reach_case(cell: Cell) -> None:
             continue  # held or pushed: moving it away is not making a target unreachable
         why = f"the {role} moved out of reach as {name} begins: {primitive.label} cannot be planned"
         fault = f"unreachable@{name}:role={role}"
-        _shift_case(cell, "unreachable", fault, role, None, cell.expects(FailureKind.PRIMITIVE), why)
+        shift_case(cell, "unreachable", fault, role, None, cell.expects(FailureKind.PRIMITIVE), why)
         return
 
 
@@ -305,8 +270,7 @@ def _sensor_cases(chain: ChainView, row: int) -> None:
                     f"{label} is dont_care: the chain does not watch it",
                 )
         return
-    changing = [i for i in range(m.last) if chain.col(i, row) is not chain.col(i + 1, row)]
-    steady = [i for i in range(m.last) if chain.col(i, row) is chain.col(i + 1, row)]
+    changing, steady = chain.changing(row), chain.steady(row)
     if not changing:
         for kind in ("stuck", "delay"):
             first.unseen(
