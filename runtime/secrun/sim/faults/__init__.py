@@ -15,7 +15,8 @@ Physical faults act on the MuJoCo simulation itself (:mod:`~secrun.sim.faults.ph
 Sensor faults act on one relation row and wrap any world (:mod:`~secrun.sim.faults.sensor`): ``flicker``,
 ``stuck``, ``delay``. Perturbations the chain must tolerate (:mod:`~secrun.sim.faults.perturb`): ``noise``,
 ``mass``, ``friction``. How each is written: :mod:`~secrun.sim.faults.syntax`; triggered and timed:
-:mod:`~secrun.sim.faults.base`.
+:mod:`~secrun.sim.faults.base`. Each fault's file also makes its cases of the suite generated from an
+action's matrix (:mod:`~secrun.sim.faults.suite`, :mod:`~secrun.sim.faults.generators`).
 
 Use::
 
@@ -49,7 +50,8 @@ from secrun.sim.faults.syntax import (
     parse_fault,
 )
 
-# The modules above register their faults on import; naming them here keeps the imports deliberate.
+# The modules above register their faults, and the suite's generators of their cases, on import (a fault is
+# one file: its class and its cases); naming them here keeps the imports deliberate.
 _CATALOGUE = (block, displace, knock, perturb, remove, sensor, slip, stall, unreachable)
 
 

@@ -19,6 +19,11 @@ What cannot be made is refused: before the run, a pin on what cannot be pinned (
 fixed object) or a scene without the obstacle; at onset (the run stops there, saying why), an obstacle
 with no room between the mover and the object, one that would cut into another object, or the scene's one
 obstacle already in the way of another block.
+
+Its cases (:mod:`.suite`), in every expected change: for an arrival, an obstacle between the mover and
+what it approaches (a cover set down over an object: over that object), as the approach begins →
+``postcondition`` in S_i naming the row; for a departure of the held object (lifted off its support), the
+object pinned: the hand lifts without it and loses it → ``unexpected_change`` in S_i on the hand's row.
 """
 
 from __future__ import annotations
@@ -29,12 +34,15 @@ from typing import Literal
 import numpy as np
 
 from secrun.exceptions import FaultError
+from secrun.fsm import FailureKind
 from secrun.sim.faults import stacks
 from secrun.sim.faults.base import CannotApply
+from secrun.sim.faults.cells import Cell, ChainView, Change
+from secrun.sim.faults.generators import CellKind, generates
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
-from secrun.spec import Role
+from secrun.spec import PAIRS, RelationValue, Role
 
 #: The slab's thickness, at most [m]; and its least clearance over the object (above the contact margin).
 THICKNESS = 0.01
@@ -188,4 +196,57 @@ class Block(PhysicalFault):
         return float(2 * self.model.geom_size[top_geom, 1])
 
 
-__all__ = ("COVER_MARGIN", "LEAST_GAP", "MARGIN", "THICKNESS", "Block")
+def _hidden_here(chain: ChainView, state: int, held: str | None) -> list[str]:
+    """The objects that become hidden (A) in the transition out of ``state``, but the one held."""
+    A = RelationValue.A
+    out = []
+    for r, pair in enumerate(PAIRS):
+        if chain.col(state + 1, r) is A and chain.col(state, r) is not A:
+            out += [p.value for p in pair if p.value not in ("tool", "place", held) and p.value not in out]
+    return out
+
+
+@generates(Block, CellKind.CHANGE, order=40)
+def block_case(cell: Cell) -> None:
+    """An obstacle in the way of an arrival; a pin on a held object that must leave its support."""
+    chain, name = cell.chain, cell.name
+    change = Change.of(cell)
+    held, target, approach, a, b = change.held, change.target, change.approach, change.a, change.b
+    covered = _hidden_here(chain, cell.state, held)
+    if change.arrival and target == "place" and held is not None and covered:
+        target = covered[0]  # a cover set down over an object: the obstacle goes on that object
+    if change.arrival and target is not None and approach is not None:
+        fault = f"block@{name}:role={target},at={approach}"
+        cell.case(
+            "block",
+            fault,
+            cell.expects(FailureKind.POSTCONDITION),
+            f"an obstacle between the {change.mover} and the {target}",
+            recovery=f"{fault},lasts=retry",
+        )
+    elif change.hiding:
+        cell.skip(
+            "block",
+            f"{change.words} follows the cover's arrival, which its own block stops; a cover stopped "
+            "above the object may hide it all the same",
+        )
+    elif a == "tool":
+        cell.skip(
+            "block",
+            f"{change.words}: the tool separates by its own motion: nothing in the way or pinned keeps "
+            "them in touch (see stall)",
+        )
+    elif held in (a, b) and change.before in (RelationValue.T, RelationValue.A):
+        assert held is not None
+        hand_row = chain.tool_row(held)
+        cell.case(
+            "block",
+            f"block@{name}:role={held},how=pin",
+            cell.expects(chain.violation(hand_row), hand_row),
+            f"the {held} pinned where it stands: the hand moves on and loses it",
+        )
+    else:
+        cell.skip("block", f"{change.words}: nothing moves that could be blocked")
+
+
+__all__ = ("COVER_MARGIN", "LEAST_GAP", "MARGIN", "THICKNESS", "Block", "block_case")

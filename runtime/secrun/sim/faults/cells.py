@@ -1,13 +1,14 @@
-"""The pieces a failure-injection suite is made of (:mod:`secrun.sim.faults.suite` generates it): a case,
-its predicted diagnosis and its status; the action's chain as the generators read it (which row is the
-hand's, what it holds in a state, what a state approaches); one cell of the chain, which collects the
-cases that test it; and what several faults read of a cell alike (a state too short for a fault in it,
-the object a constant cell's faults act on, an expected change's mover, target and approach, a shift's
-effect)."""
+"""The pieces a failure-injection suite is made of (:mod:`secrun.sim.faults.suite` walks the cells; each
+fault's file makes its cases, :mod:`.generators`): a case, its predicted diagnosis and its status; the
+action's chain as the generators read it (which row is the hand's, what it holds in a state, what a state
+approaches); one cell of the chain, which collects the cases that test it; and what several faults read
+of a cell alike (a state too short for a fault in it, the object a constant cell's faults act on, an
+expected change's mover, target and approach, a shift's effect).
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import Enum
 from typing import Any
 
@@ -203,6 +204,10 @@ class Cell:
     @property
     def name(self) -> str:
         return self.chain.state(self.state)
+
+    def on(self, row: int) -> Cell:
+        """The cell of this state and family on ``row`` (a state's own case chooses its row)."""
+        return replace(self, row=row)
 
     def expects(self, kind: FailureKind, row: int | None = None, others: tuple[int, ...] = ()) -> Expected:
         """The diagnosis ``kind`` in this state, on ``row`` (default: the cell's own) or one of ``others``."""

@@ -10,6 +10,12 @@ far enough that what approaches it misses (its and the mover's half widths plus 
 ``AUTO_DISTANCE``), in the direction with the most room: on the table, within the arm's workspace, clear of
 the other objects and of the tool. A displacement that would put the objects off the table or into
 something else cannot be made (the run stops there, saying so).
+
+Its cases (:mod:`.suite`), in every expected change that is an arrival (the tool reaches X, or the
+carried object arrives on Y) or a cover's hiding: what is approached (or what would be hidden) moves out
+of the way as the approach that makes the change begins → ``postcondition`` in S_i naming the row; unless
+the shift itself breaks a relation the chain watches (the object moved off something that stays, out of a
+fixed box): then what it breaks, as the nominal run's scene at that moment says (:mod:`.effects`).
 """
 
 from __future__ import annotations
@@ -18,7 +24,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from secrun.fsm import FailureKind
 from secrun.sim.faults import stacks
+from secrun.sim.faults.cells import Cell, Change, shift_case
+from secrun.sim.faults.generators import CellKind, generates
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
@@ -99,4 +108,34 @@ class Displace(PhysicalFault):
         return np.append(best - here, 0.0)
 
 
-__all__ = ("AUTO_DIRECTIONS", "AUTO_DISTANCE", "AUTO_MARGIN", "Displace")
+@generates(Displace, CellKind.CHANGE, order=30)
+def displace_case(cell: Cell) -> None:
+    """What the change's motion approaches (or what it would hide) moved out of the way as it begins."""
+    chain, name = cell.chain, cell.name
+    change = Change.of(cell)
+    held, target, approach = change.held, change.target, change.approach
+    post = cell.expects(FailureKind.POSTCONDITION)
+    hidden = None
+    if change.hiding:
+        hidden = next((r for r in (change.a, change.b) if r not in (held, "place", "tool")), None)
+    if approach is None:
+        cell.skip("displace", f"{name} has no motion to displace anything before")
+    elif change.arrival and target not in (None, "place") and chain.movable(target):
+        fault = f"displace@{name}:role={target},at={approach}"
+        label = chain.machine.outputs[cell.state][approach].label
+        why = f"the {target} moved out of the way as {label} begins"
+        # Moved but not out of reach: a retry finds it.
+        shift_case(cell, "displace", fault, target, approach, post, why, recovery=fault)
+    elif change.hiding and held is not None and hidden is not None and chain.movable(hidden):
+        fault = f"displace@{name}:role={hidden},at={approach}"
+        why = f"the {hidden} moved from under the {held} as it comes down"
+        shift_case(cell, "displace", fault, hidden, approach, post, why, recovery=fault)
+    elif change.hiding:
+        cell.skip("displace", f"{change.words}: nothing here can be moved out of hiding")
+    elif change.arrival and target == "place":
+        cell.skip("displace", f"{change.words}: the place cannot be moved")
+    else:
+        cell.skip("displace", f"{change.words} is a separation: it needs nothing to be where it is")
+
+
+__all__ = ("AUTO_DIRECTIONS", "AUTO_DISTANCE", "AUTO_MARGIN", "Displace", "displace_case")

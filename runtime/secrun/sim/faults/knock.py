@@ -7,6 +7,9 @@ box, a cup on a bucket, the soup in a bowl: :mod:`~secrun.sim.faults.stacks`) is
 their contacts, as in a real knock, and counts in the force: the push changes the velocity of the object
 with its load by ``speed``. A liquid is knocked with its container. The table and fixed objects cannot be
 knocked.
+
+Its cases (:mod:`.suite`): in every constant cell whose pair it can separate, the object knocked off what
+it rests on (T), or into the other object (N), halfway through the state → ``constant_violation`` there.
 """
 
 from __future__ import annotations
@@ -17,10 +20,13 @@ from typing import Literal
 import numpy as np
 
 from secrun.exceptions import FaultError
+from secrun.fsm import FailureKind
 from secrun.sim.faults import stacks
+from secrun.sim.faults.cells import Cell, constant_target
+from secrun.sim.faults.generators import CellKind, generates
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
-from secrun.spec import Role
+from secrun.spec import RelationValue, Role, pair_label
 
 #: Unit vectors of the directions a knock can take ("away" is computed from the tool at onset).
 DIRECTIONS = {
@@ -106,4 +112,42 @@ class Knock(PhysicalFault):
         self.data.xfrc_applied[self._obj.body, :3] = 0.0
 
 
-__all__ = ("DIRECTIONS", "Knock")
+@generates(Knock, CellKind.CONSTANT, order=10)
+def knock_case(cell: Cell) -> None:
+    """The object of a constant cell's pair knocked off the other, or into it."""
+    pair = constant_target(cell, "knock")
+    if pair is None:
+        return
+    chain, row, name = cell.chain, cell.row, cell.name
+    assert row is not None
+    target, other, value = pair.target, pair.other, pair.value
+    contents = [r for r in (pair.a, pair.b) if chain.profile.kinds.get(r) == "content"]
+    pressed = [r for r in pair.objects if chain.pressed(cell.state, r)]
+    expected = cell.expects(FailureKind.CONSTANT_VIOLATION)
+    if contents:
+        cell.skip(
+            "knock", f"the {contents[0]} moves with its container: no knock separates them (remove covers it)"
+        )
+    elif pressed:
+        cell.skip(
+            "knock", f"in {name} the tool presses the {pressed[0]} down: no knock lifts it (remove covers it)"
+        )
+    elif value is RelationValue.T:
+        cell.case(
+            "knock",
+            f"knock@{name}:role={target},direction=up,after={pair.after}",
+            expected,
+            f"the {target} knocked up off the {other}",
+        )
+    elif value is RelationValue.N and other not in ("tool", "place"):
+        cell.case(
+            "knock",
+            f"knock@{name}:role={target},direction=toward,toward={other},after={pair.after}",
+            expected,
+            f"the {target} knocked into the {other}",
+        )
+    else:
+        cell.skip("knock", f"{pair_label(row)} is constant {value.value}: no knock makes it change reliably")
+
+
+__all__ = ("DIRECTIONS", "Knock", "knock_case")

@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 
 from secrun.exceptions import FaultError
+from secrun.sim.faults.generators import no_cases
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.spec import Role
@@ -114,6 +115,11 @@ class Friction(_Scale):
 
     def clear(self) -> None:
         self.model.geom_friction[np.array(self._obj.geoms, dtype=int), 0] = self._saved_friction
+
+
+# A perturbation is to be tolerated, not detected: the generated suite, whose cases each predict a
+# diagnosis, has none of it.
+no_cases(Noise, Mass, Friction, why="a perturbation the chain must tolerate: no diagnosis to predict")
 
 
 __all__ = ("Friction", "Mass", "Noise")

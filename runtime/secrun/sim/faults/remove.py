@@ -5,6 +5,9 @@ what it carries goes with it, as it would in a hand that takes it away (a cube i
 bucket, the soup in a bowl: :mod:`~secrun.sim.faults.stacks`). A liquid alone is lifted out of its
 container. When the fault ends (``lasts``), each object is put back where it was, its contacts on again.
 The table, fixed objects and the robot's own hand cannot be taken away.
+
+Its cases (:mod:`.suite`): in every constant cell whose object can be taken away and would then read
+otherwise, that object removed halfway through the state → ``constant_violation`` there.
 """
 
 from __future__ import annotations
@@ -14,11 +17,14 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from secrun.fsm import FailureKind
 from secrun.sim.faults import stacks
+from secrun.sim.faults.cells import Cell, constant_target
+from secrun.sim.faults.generators import CellKind, generates
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
-from secrun.spec import Role
+from secrun.spec import RelationValue, Role, Sensor, pair_label
 
 #: How far a removed liquid is lifted out of its container [m] (out of any camera's view).
 CONTENT_LIFT = 50.0
@@ -102,4 +108,25 @@ class Remove(PhysicalFault):
         mujoco.mj_forward(model, data)
 
 
-__all__ = ("CONTENT_LIFT", "Remove")
+@generates(Remove, CellKind.CONSTANT, order=20)
+def remove_case(cell: Cell) -> None:
+    """The object of a constant cell's pair taken out of the scene, unless the row reads the same then."""
+    pair = constant_target(cell, "remove")
+    if pair is None:
+        return
+    row, value = cell.row, pair.value
+    assert row is not None
+    # Gone, an object reads A to the camera; a contact sensor reads N (not touching) as before.
+    unseen = value is RelationValue.N and cell.chain.machine.sensors[row] is not Sensor.VISION
+    if value is RelationValue.A or unseen:
+        cell.skip("remove", f"{pair_label(row)} reads {value.value} with the {pair.target} gone too")
+        return
+    cell.case(
+        "remove",
+        f"remove@{cell.name}:role={pair.target},after={pair.after}",
+        cell.expects(FailureKind.CONSTANT_VIOLATION),
+        f"the {pair.target} taken out of the scene",
+    )
+
+
+__all__ = ("CONTENT_LIFT", "Remove", "remove_case")

@@ -8,6 +8,11 @@ changes, so the chain sees the same relations; moved off something that stays (a
 box), the relations it had there change, and that is seen first (in S1, at the start, as a
 ``precondition`` failure). A table that does not reach ``distance`` along that line, or a spot there
 taken by something else, cannot make it (refused before the run, or at onset, saying so).
+
+Its case (:mod:`.suite`), in each state whose moves go to a role's object (not one it holds or pushes):
+the first such object moved out of reach as the state begins → ``primitive`` failure in S_i, found before
+any motion; unless the move breaks a relation the chain watches (as ``displace``): then that, which in
+S1, moved before the precondition is checked, is a ``precondition`` failure.
 """
 
 from __future__ import annotations
@@ -17,11 +22,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from secrun.exceptions import FaultError
+from secrun.fsm import FailureKind
 from secrun.sim.faults import stacks
 from secrun.sim.faults.base import CannotApply
+from secrun.sim.faults.cells import Cell, shift_case
+from secrun.sim.faults.generators import CellKind, generates
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
-from secrun.spec import Role
+from secrun.spec import Move, RelationValue, Role
 
 #: How far from the robot base the object goes, horizontally [m] (the stretched arm reaches 0.79 m from
 #: the shoulder, 0.31 m above the base: no top approach reaches a point beyond about 0.75 m).
@@ -86,4 +94,26 @@ class Unreachable(PhysicalFault):
         return f"{stacks.names(self.world, moved)} moved to {distance:.2f} m from the robot base"
 
 
-__all__ = ("EDGE_MARGIN", "OUT_OF_REACH", "Unreachable")
+@generates(Unreachable, CellKind.REACH, order=10)
+def unreachable_case(cell: Cell) -> None:
+    """The first object the state's moves go to, moved out of reach as the state begins."""
+    chain, name = cell.chain, cell.name
+    for primitive in chain.machine.outputs[cell.state]:
+        if not isinstance(primitive, Move):
+            continue
+        target = primitive.to
+        position = chain.action.positions.get(target) if isinstance(target, str) else target
+        if position is None:
+            continue
+        role = position.anchor.value
+        if role not in ("obj1", "obj2") or not chain.movable(role):
+            continue
+        if chain.col(cell.state, chain.tool_row(role)) is RelationValue.T:
+            continue  # held or pushed: moving it away is not making a target unreachable
+        why = f"the {role} moved out of reach as {name} begins: {primitive.label} cannot be planned"
+        fault = f"unreachable@{name}:role={role}"
+        shift_case(cell, "unreachable", fault, role, None, cell.expects(FailureKind.PRIMITIVE), why)
+        return
+
+
+__all__ = ("EDGE_MARGIN", "OUT_OF_REACH", "Unreachable", "unreachable_case")
