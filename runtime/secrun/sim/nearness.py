@@ -199,6 +199,7 @@ class Between:
         self._row_of[self._all] = np.arange(len(self._all))
         self._deep: set[tuple[int, int]] = set()
         self._read: tuple[int, float] | None = None  # the read and sim time of the boxes
+        self._deep_read: tuple[int, float] | None = None  # ... and of ``_deep``
         self._lo = self._hi = np.zeros((0, 3))
         self._fromto = np.zeros(6)
 
@@ -207,6 +208,7 @@ class Between:
         set lies across the gap (:func:`near_with_nothing_between`). ``read``: the caller's count of reads,
         with ``data.time`` the key of the boxes kept."""
         lo, hi = self.boxes(data, read)
+        self._overlaps(data, read)
         ia, ib, rows = self._rows[a], self._rows[b], self._other_rows[a, b]
         return near_with_nothing_between(
             self.model,
@@ -221,15 +223,18 @@ class Between:
 
     def _overlapped(self, a: int, b: int) -> bool:
         """Another object overlaps ``a`` or ``b`` by more than GAP_INSIDE somewhere now (this read's)."""
-        return any((a, c) in self._deep or (b, c) in self._deep for c in self._others[a, b])
+        deep = self._deep
+        return bool(deep) and any((a, c) in deep or (b, c) in deep for c in self._others[a, b])
 
     def through(self, data: mujoco.MjData, a: int, b: int, read: int) -> bool:
         """Objects ``a`` and ``b``, in contact, touch only through another object of the set
         (:func:`touching_through`); looked for only while another object overlaps one of them deeply."""
-        # Cheap first: a third object lies through a contact only where it overlaps one of the two deeply.
-        lo, hi = self.boxes(data, read)
+        # Cheap first: a third object lies through a contact only where it overlaps one of the two deeply,
+        # which the contacts' depths tell; the geoms' boxes only then (most ticks, no overlap is that deep).
+        self._overlaps(data, read)
         if not self._overlapped(a, b):
             return False
+        lo, hi = self.boxes(data, read)
         owner, found = self._owner, slice(0, data.ncon)
         first, second = owner[data.contact.geom1[found]], owner[data.contact.geom2[found]]
         contacts = np.flatnonzero(((first == a) & (second == b)) | ((first == b) & (second == a)))
@@ -248,16 +253,31 @@ class Between:
     def boxes(self, data: mujoco.MjData, read: int) -> Boxes:
         """Every member geom's world box (rows: the members' geoms in order, :meth:`rows`), computed once
         per ``read`` in one pass, afresh when the world stepped in between."""
-        if self._read != (read, float(data.time)):
+        key = (read, data.time)
+        if self._read != key:
             self._lo, self._hi = geom_boxes(self.model, data, self._all)
-            self._read = (read, float(data.time))
-            # The pairs of members that overlap by more than GAP_INSIDE somewhere (a hard landing's).
-            deep = np.flatnonzero(data.contact.dist[: data.ncon] < -GAP_INSIDE)
-            first = self._owner[data.contact.geom1[deep]]
-            second = self._owner[data.contact.geom2[deep]]
-            self._deep = {(int(i), int(j)) for i, j in zip(first, second, strict=True)}
-            self._deep |= {(j, i) for i, j in self._deep}
+            self._read = key
         return self._lo, self._hi
+
+    def _overlaps(self, data: mujoco.MjData, read: int) -> None:
+        """Finds, once per ``read`` (and sim time), the pairs of members that overlap by more than
+        GAP_INSIDE somewhere (a hard landing's), into ``_deep``; kept apart from :meth:`boxes` because a
+        contact that is not through anything needs only this."""
+        key = (read, data.time)
+        if self._deep_read == key:
+            return
+        self._deep_read = key
+        contact = data.contact
+        dist = contact.dist
+        # Resting contacts sink about 0.01 mm: almost every read, no contact is that deep, one test says so.
+        if not dist.size or dist.min() >= -GAP_INSIDE:
+            self._deep = set()
+            return
+        deep = np.flatnonzero(dist < -GAP_INSIDE)
+        first = self._owner[contact.geom1[deep]]
+        second = self._owner[contact.geom2[deep]]
+        self._deep = {(int(i), int(j)) for i, j in zip(first, second, strict=True)}
+        self._deep |= {(j, i) for i, j in self._deep}
 
     def rows(self, member: int) -> np.ndarray:
         """The rows of ``member``'s geoms in :meth:`boxes`."""
@@ -316,6 +336,56 @@ class PairBounds:
         self._reach = self._radius[self._pair_a] + self._radius[self._pair_b]
         if self._place_box is not None:
             self._reach[self._place_rows] = self._radius[self._place_other]
+        # The same test in Python scalars for :meth:`far_rows`: per role with geoms its body and the bound's
+        # centre in the body frame (None when it is the body's origin, as for most objects: no rotation to
+        # apply); per pair row its roles, whether the place's box stands in for the place, and the squared
+        # reach with the margin.
+        self._bounded = [
+            (i, int(self._body[i]), self._centre_local[i].tolist() if self._centre_local[i].any() else None)
+            for i in members
+        ]
+        reach2 = ((self._reach + margin) ** 2).tolist()
+        self._rows = [
+            (int(a), int(b), self._place_box is not None and b == 3, r)
+            for a, b, r in zip(self._pair_a, self._pair_b, reach2, strict=True)
+        ]
+        self._box = tuple(v.tolist() for v in self._place_box) if self._place_box is not None else None
+
+    def far_rows(self, data: mujoco.MjData) -> list[bool]:
+        """Per pair row: surely farther apart than the margin (:meth:`far`'s test, in Python floats: on six
+        pairs of four bodies that is a third of the numpy version's cost). A row with a role without geoms
+        reads True (no nearness to judge)."""
+        xpos, xmat = data.xpos, data.xmat
+        centre: list[tuple[float, float, float] | None] = [None] * 4
+        for i, body, local in self._bounded:
+            x, y, z = xpos[body].tolist()
+            if local is not None:
+                m = xmat[body].tolist()
+                u, v, w = local
+                x += m[0] * u + m[1] * v + m[2] * w
+                y += m[3] * u + m[4] * v + m[5] * w
+                z += m[6] * u + m[7] * v + m[8] * w
+            centre[i] = (x, y, z)
+        out = []
+        for a, b, boxed, reach2 in self._rows:
+            ca = centre[a]
+            if ca is None:
+                out.append(True)
+                continue
+            if boxed:
+                assert self._box is not None
+                (lx, ly, lz), (hx, hy, hz) = self._box
+                dx = max(lx - ca[0], ca[0] - hx, 0.0)
+                dy = max(ly - ca[1], ca[1] - hy, 0.0)
+                dz = max(lz - ca[2], ca[2] - hz, 0.0)
+            else:
+                cb = centre[b]
+                if cb is None:
+                    out.append(True)
+                    continue
+                dx, dy, dz = ca[0] - cb[0], ca[1] - cb[1], ca[2] - cb[2]
+            out.append(dx * dx + dy * dy + dz * dz >= reach2)
+        return out
 
     def far(self, data: mujoco.MjData) -> np.ndarray:
         """Per pair row: surely farther apart than the margin."""

@@ -141,6 +141,23 @@ class Sensing:
             np.array(pad_of, dtype=np.int64),
         )
         self.touch_adr = np.array([self.robot.left_touch_adr, self.robot.right_touch_adr])
+        # What sense() reads of sensordata, in one gather turned into Python floats (a numpy call costs a
+        # microsecond or more whatever it computes, a float comparison a few tens of nanoseconds): the
+        # contact sensors in ``adr`` order, then the two touch sensors. Per row the position of its pair's
+        # sensor (None: no sensor, never in contact), per pad and role the position of its sensor.
+        self._read_adr = np.concatenate((self._found_adr, self.touch_adr)).astype(np.int64)
+        self._touch_at = (len(adr), len(adr) + 1)
+        sensor_of: dict[tuple[int, int], int] = {}
+        pad_of_role: list[list[int | None]] = [[None] * 4, [None] * 4]
+        for k, (first, second) in enumerate(built.contact_sensors):
+            b = _INDEX[second]
+            if first in PADS:
+                pad_of_role[PADS.index(first)][b] = k
+            else:
+                a = _INDEX[Role(first)]
+                sensor_of[a, b] = sensor_of[b, a] = k
+        self._row_sensor = [sensor_of.get((int(a), int(b))) for a, b in PAIR_INDEX]
+        self._pad_sensor = pad_of_role
         self.content = [i for i, obj in enumerate(self.objects) if obj is not None and obj.kind == "content"]
         # Per role: its colliding geoms; and the cheap first test of nearness, which grows the hand's bound by
         # what the fingers can still open.
@@ -182,6 +199,14 @@ class Sensing:
         self._last_seen: list[bool | None] | None = None
         self._vision_rows = [row for row in range(6) if self._seen[row]]
         self._vision_pairs = [(row, a, b) for row, how, a, b in self._decided if self._seen[row]]
+        # Per decided row, as plain ints and flags for the per-tick loop: both roles have geoms (nearness
+        # and "through" may count), and the row reads "inside".
+        self._fast = [
+            (row, how, a, b, a in self._members and b in self._members, self._inside[row])
+            for row, how, a, b in self._decided
+        ]
+        self._far_key: tuple[int, float] | None = None  # the read and sim time of ``_far_rows``
+        self._far_rows: list[bool] = []
 
     def _how(self, row: int, a: int, b: int) -> tuple[_How, int, int]:
         """How row ``row`` (roles ``a``, ``b``) is decided, fixed for the whole run."""
@@ -232,11 +257,17 @@ class Sensing:
     def sense(self, data: mujoco.MjData | None = None) -> tuple[RelationValue, ...]:
         """The six relations R1..R6 now, undebounced (the monitor debounces)."""
         data = self.built.data if data is None else data
-        contact, pad_contact = self.contacts(data)
-        carried = self._carried(pad_contact)
+        read = data.sensordata[self._read_adr].tolist()
+        pads = self._pad_sensor
+        carried = None
+        for role in (1, 2):  # what the hand carries: the role (obj1 or obj2) both pads touch now
+            left, right = pads[0][role], pads[1][role]
+            if left is not None and right is not None and read[left] > 0 and read[right] > 0:
+                carried = role
+                break
         hidden = self.visibility.update(data, carried)
         self._ticks += 1
-        touching = self._touching(data, contact, pad_contact)
+        touching = self._touching(data, read)
         seen = [touching[row] for row in self._vision_rows]
         if seen != self._last_seen and not self.visibility.cast:
             # A vision relation changed: look again at once, so an object that vanished from view reads A
@@ -248,6 +279,47 @@ class Sensing:
             if hidden[a] or hidden[b]:
                 out[row] = A
         return tuple(out)
+
+    def _touching(self, data: mujoco.MjData, read: list[float]) -> list[bool | None]:
+        """Per row, whether its sensor says touching (None for a row whose role is absent), from this tick's
+        sensor ``read`` (the contact sensors, then the touch sensors), in Python scalars."""
+        far: list[bool] | None = None
+        out: list[bool | None] = [None] * 6
+        row_sensor = self._row_sensor
+        between, ticks = self._between, self._ticks
+        for row, how, a, b, solid, inside in self._fast:
+            if how is _How.VISION or how is _How.FORCE:  # vision, or force gated by vision
+                k = row_sensor[row]
+                value = k is not None and read[k] > 0
+                if solid:
+                    if value:  # not through a third object (a floor it passed into for a moment)
+                        value = not between.through(data, a, b, ticks)
+                    else:
+                        if far is None:
+                            far = self._far_list(data)
+                        value = not far[row] and between.near(data, a, b, ticks)
+                if how is _How.FORCE:
+                    value = value and self._pushes(data, b)
+                if value and inside:
+                    holder, held = self.objects[b], self.objects[a]
+                    value = holder is not None and held is not None and holder.holds(data, held)
+            elif how is _How.PADS:
+                force = self.thresholds.touch_force
+                value = False
+                for pad, at in enumerate(self._touch_at):
+                    k = self._pad_sensor[pad][b]
+                    if read[at] > force and k is not None and read[k] > 0:
+                        value = True
+            elif how is _How.CONTACT:
+                k = row_sensor[row]
+                value = k is not None and read[k] > 0
+            elif how is _How.CONTENT:
+                value = self._content_relation(data, a, b)
+            else:  # position
+                obj, margin = self.objects[b], self.thresholds.contact_margin
+                value = obj is not None and obj.contains(data, self.working_point(data), margin)
+            out[row] = value
+        return out
 
     def vision_touching(self, data: mujoco.MjData | None = None) -> np.ndarray:
         """Per role pair R1..R6, touching as vision decides a pair, whatever sensor the action gives its row
@@ -274,48 +346,6 @@ class Sensing:
                 out[row] = self._between.near(data, int(a[row]), int(b[row]), self._ticks)
         return out
 
-    def _carried(self, pad_contact: np.ndarray) -> int | None:
-        """The role (obj1 or obj2) both pads touch now: what the hand carries, or None."""
-        for role in (1, 2):
-            if pad_contact[0, role] and pad_contact[1, role]:
-                return role
-        return None
-
-    def _touching(
-        self, data: mujoco.MjData, contact: np.ndarray, pad_contact: np.ndarray
-    ) -> list[bool | None]:
-        """Per row, whether its sensor says touching (None for a row whose role is absent)."""
-        far: np.ndarray | None = None
-        out: list[bool | None] = [None] * 6
-        members, inside = self._members, self._inside
-        for row, how, a, b in self._decided:
-            if how is _How.VISION or how is _How.FORCE:  # vision, or force gated by vision
-                value = bool(contact[a, b])
-                if a in members and b in members:
-                    if value:  # not through a third object (a floor it passed into for a moment)
-                        value = not self._between.through(data, a, b, self._ticks)
-                    else:
-                        if far is None:
-                            far = self._far(data)
-                        value = not far[row] and self._between.near(data, a, b, self._ticks)
-                if how is _How.FORCE:
-                    value = value and self._pushes(data, b)
-                if value and inside[row]:
-                    holder, held = self.objects[b], self.objects[a]
-                    value = holder is not None and held is not None and holder.holds(data, held)
-            elif how is _How.PADS:
-                touch = data.sensordata[self.touch_adr] > self.thresholds.touch_force
-                value = bool((touch & pad_contact[:, b]).any())
-            elif how is _How.CONTACT:
-                value = bool(contact[a, b])
-            elif how is _How.CONTENT:
-                value = self._content_relation(data, a, b)
-            else:  # position
-                obj, margin = self.objects[b], self.thresholds.contact_margin
-                value = obj is not None and obj.contains(data, self.working_point(data), margin)
-            out[row] = value
-        return out
-
     def contacts(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """Role × role contact matrix (tool, obj1, obj2, place), and pad (left, right) × role contact, from
         the contact sensors."""
@@ -328,7 +358,16 @@ class Sensing:
 
     def _far(self, data: mujoco.MjData) -> np.ndarray:
         """Per pair row: surely farther apart than the margin (:class:`secrun.sim.nearness.PairBounds`)."""
-        return self._bounds.far(data)
+        return np.array(self._far_list(data))
+
+    def _far_list(self, data: mujoco.MjData) -> list[bool]:
+        """:meth:`_far` as a list, once per read: :meth:`vision_touching` right after :meth:`sense` on the
+        same state (a trace's snapshot) reuses it."""
+        key = (self._ticks, data.time)
+        if self._far_key != key:
+            self._far_rows = self._bounds.far_rows(data)
+            self._far_key = key
+        return self._far_rows
 
     def _pushes(self, data: mujoco.MjData, role: int) -> bool:
         """The wrist feels the object (or place) pushing back along the pair axis by more than ``force``."""
