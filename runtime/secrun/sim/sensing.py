@@ -205,8 +205,6 @@ class Sensing:
             (row, how, a, b, a in self._members and b in self._members, self._inside[row])
             for row, how, a, b in self._decided
         ]
-        self._far_key: tuple[int, float] | None = None  # the read and sim time of ``_far_rows``
-        self._far_rows: list[bool] = []
 
     def _how(self, row: int, a: int, b: int) -> tuple[_How, int, int]:
         """How row ``row`` (roles ``a``, ``b``) is decided, fixed for the whole run."""
@@ -296,7 +294,7 @@ class Sensing:
                         value = not between.through(data, a, b, ticks)
                     else:
                         if far is None:
-                            far = self._far_list(data)
+                            far = self._bounds.far_rows(data)
                         value = not far[row] and between.near(data, a, b, ticks)
                 if how is _How.FORCE:
                     value = value and self._pushes(data, b)
@@ -358,16 +356,7 @@ class Sensing:
 
     def _far(self, data: mujoco.MjData) -> np.ndarray:
         """Per pair row: surely farther apart than the margin (:class:`secrun.sim.nearness.PairBounds`)."""
-        return np.array(self._far_list(data))
-
-    def _far_list(self, data: mujoco.MjData) -> list[bool]:
-        """:meth:`_far` as a list, once per read: :meth:`vision_touching` right after :meth:`sense` on the
-        same state (a trace's snapshot) reuses it."""
-        key = (self._ticks, data.time)
-        if self._far_key != key:
-            self._far_rows = self._bounds.far_rows(data)
-            self._far_key = key
-        return self._far_rows
+        return np.array(self._bounds.far_rows(data))
 
     def _pushes(self, data: mujoco.MjData, role: int) -> bool:
         """The wrist feels the object (or place) pushing back along the pair axis by more than ``force``."""
