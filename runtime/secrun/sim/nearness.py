@@ -200,6 +200,8 @@ class Between:
         self._deep: set[tuple[int, int]] = set()
         self._read: tuple[int, float] | None = None  # the read and sim time of the boxes
         self._deep_read: tuple[int, float] | None = None  # ... and of ``_deep``
+        self._member_read: tuple[int, float] | None = None  # ... and of ``_member_box``
+        self._member_box: dict[int, Boxes] = {}
         self._lo = self._hi = np.zeros((0, 3))
         self._fromto = np.zeros(6)
 
@@ -207,6 +209,12 @@ class Between:
         """Objects ``a`` and ``b`` (not in contact) are closer than the margin, and no other object of the
         set lies across the gap (:func:`near_with_nothing_between`). ``read``: the caller's count of reads,
         with ``data.time`` the key of the boxes kept."""
+        # Cheap first: most pairs the bounds test lets through are still farther apart than the margin
+        # geom box by geom box, which the two objects' own boxes tell without everyone else's.
+        (lo_a, hi_a), (lo_b, hi_b) = self._member_boxes(data, read, a), self._member_boxes(data, read, b)
+        gap = np.maximum(lo_b[None] - hi_a[:, None], lo_a[:, None] - hi_b[None]).max(2)
+        if not (gap < self.margin).any():
+            return False
         lo, hi = self.boxes(data, read)
         self._overlaps(data, read)
         ia, ib, rows = self._rows[a], self._rows[b], self._other_rows[a, b]
@@ -258,6 +266,21 @@ class Between:
             self._lo, self._hi = geom_boxes(self.model, data, self._all)
             self._read = key
         return self._lo, self._hi
+
+    def _member_boxes(self, data: mujoco.MjData, read: int, member: int) -> Boxes:
+        """The world boxes of one member's geoms, once per ``read`` (and sim time): the rows of
+        :meth:`boxes` (computed row by row alike), or those rows themselves when it has been computed."""
+        key = (read, data.time)
+        if self._read == key:
+            rows = self._rows[member]
+            return self._lo[rows], self._hi[rows]
+        if self._member_read != key:
+            self._member_read = key
+            self._member_box = {}
+        box = self._member_box.get(member)
+        if box is None:
+            box = self._member_box[member] = geom_boxes(self.model, data, self._members[member])
+        return box
 
     def _overlaps(self, data: mujoco.MjData, read: int) -> None:
         """Finds, once per ``read`` (and sim time), the pairs of members that overlap by more than
