@@ -174,7 +174,6 @@ class Sensing:
         unbound = not any(np.isin(table, g).any() for g in self._members.values())
         margin = self.thresholds.contact_margin
         self._between = Between(model, self._members, margin, table if unbound else None)
-        self._pair_a, self._pair_b = PAIR_INDEX[:, 0].copy(), PAIR_INDEX[:, 1].copy()
         # What the camera sees, checked every hidden_every ticks.
         self.visibility = Visibility(model, built.camera, self.objects, hidden_every)
         self._ticks = 0  # sense() calls so far (never reset: it keys the per-tick caches)
@@ -187,10 +186,9 @@ class Sensing:
         ]
         # The rows vision_touching decides by content, and those between two solids (nearness may count).
         self._content_rows = [row for row, (how, _, _) in enumerate(self._plan) if how is _How.CONTENT]
-        self._solid_rows = np.array(
-            [row for row, (_, a, b) in enumerate(self._plan) if a in self._members and b in self._members],
-            dtype=np.int64,
-        )
+        self._solid_rows = [
+            row for row, (_, a, b) in enumerate(self._plan) if a in self._members and b in self._members
+        ]
         # Only the camera can fail to see: touch, force and proprioception never read an object absent.
         self._seen = [sensor is Sensor.VISION for sensor in sensors]
         # Rows whose T means "the first is inside the second" ([variable, vision, inside]).
@@ -205,6 +203,9 @@ class Sensing:
             (row, how, a, b, a in self._members and b in self._members, self._inside[row])
             for row, how, a, b in self._decided
         ]
+        # ... and for vision_touching: per row its roles, and which roles are there.
+        self._pair_roles = [(int(a), int(b)) for a, b in PAIR_INDEX]
+        self._present = [bool(p) for p in self.present]
 
     def _how(self, row: int, a: int, b: int) -> tuple[_How, int, int]:
         """How row ``row`` (roles ``a``, ``b``) is decided, fixed for the whole run."""
@@ -329,20 +330,27 @@ class Sensing:
         snapshots (:mod:`secrun.sim.scene_state`) read it so, before each tick.
         """
         data = self.built.data if data is None else data
-        contact, _ = self.contacts(data)
-        a, b = self._pair_a, self._pair_b
-        out = contact[a, b] & self.present[a] & self.present[b]
+        found = data.sensordata[self._found_adr].tolist()
+        present, row_sensor = self._present, self._row_sensor
+        out = [
+            k is not None and found[k] > 0 and present[a] and present[b]
+            for k, (a, b) in zip(row_sensor, self._pair_roles, strict=True)
+        ]
         for row in self._content_rows:
-            out[row] = self._content_relation(data, int(a[row]), int(b[row]))
-        touched = out[self._solid_rows]
-        for row in self._solid_rows[touched]:
-            out[row] = not self._between.through(data, int(a[row]), int(b[row]), self._ticks)
-        open_rows = self._solid_rows[~touched]
-        if open_rows.size:
-            far = self._far(data)
-            for row in open_rows[~far[open_rows]]:
-                out[row] = self._between.near(data, int(a[row]), int(b[row]), self._ticks)
-        return out
+            a, b = self._pair_roles[row]
+            out[row] = self._content_relation(data, a, b)
+        far: list[bool] | None = None
+        between, ticks = self._between, self._ticks
+        for row in self._solid_rows:
+            a, b = self._pair_roles[row]
+            if out[row]:
+                out[row] = not between.through(data, a, b, ticks)
+            else:
+                if far is None:
+                    far = self._bounds.far_rows(data)
+                if not far[row]:
+                    out[row] = between.near(data, a, b, ticks)
+        return np.array(out)
 
     def contacts(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """Role × role contact matrix (tool, obj1, obj2, place), and pad (left, right) × role contact, from
@@ -353,10 +361,6 @@ class Sensing:
         pads = np.zeros(8, dtype=bool)
         pads[self._pad_flat] = found[self._pad_of_flat]
         return contact.reshape(4, 4), pads.reshape(2, 4)
-
-    def _far(self, data: mujoco.MjData) -> np.ndarray:
-        """Per pair row: surely farther apart than the margin (:class:`secrun.sim.nearness.PairBounds`)."""
-        return np.array(self._bounds.far_rows(data))
 
     def _pushes(self, data: mujoco.MjData, role: int) -> bool:
         """The wrist feels the object (or place) pushing back along the pair axis by more than ``force``."""
