@@ -29,9 +29,10 @@ more than 0.25 mm (as a floor overlaps what passed into it). Limits: only the cl
 of geoms are looked at, so a gap elsewhere between the same two geoms goes unseen; a solid thinner than
 0.5 mm is not seen between, and one that two objects side by side sink into by more than 0.25 mm is taken
 to lie between them (resting contacts sink 0.01 mm; a 20 kg ball on a light box's 1 mm floor 0.3 mm).
-Cost: world boxes rule out most geom pairs and fillers; ``mj_geomDistance`` runs only for geom pairs whose
-boxes come within the margin; contacts are looked through (and a gap's ends past) only while a third
-object overlaps one of the two by more than 0.25 mm.
+Cost: world boxes rule out most geom pairs and fillers (the two objects' own first, the others' only for a
+gap within the margin); ``mj_geomDistance`` runs only for geom pairs whose boxes come within the margin;
+contacts are looked through (and a gap's ends past) only while a third object overlaps one of the two by
+more than 0.25 mm, which the contacts' depths tell before any box is computed.
 """
 
 from __future__ import annotations

@@ -28,10 +28,13 @@ tool while the working point is inside the volume. Roles the action leaves unuse
 unbound read A.
 
 Cost: touching flags come from MuJoCo contact sensors the scene builder adds (one per role pair and pad ×
-role, evaluated in C inside ``mj_step``), read as one slice of ``sensordata``; no Python loop over
-``data.contact``. Exact distances (``mj_geomDistance``) only for pairs whose bounding boxes come within the
-margin without touching; the ray casts that decide hiddenness (:mod:`secrun.sim.visibility`) run every
-``hidden_every`` ticks.
+role, evaluated in C inside ``mj_step``), read with the touch sensors in one gather of ``sensordata``; no
+Python loop over ``data.contact``. The six rows are then decided on Python floats and bools, not numpy:
+on arrays of four bodies and six pairs a numpy call costs a microsecond or more whatever it computes (and
+far more the first time after a control period of physics has cooled the caches), a float comparison tens
+of nanoseconds. Exact distances (``mj_geomDistance``) only for pairs whose bounding spheres, then geom
+boxes, come within the margin without touching; the ray casts that decide hiddenness
+(:mod:`secrun.sim.visibility`) run every ``hidden_every`` ticks.
 """
 
 from __future__ import annotations
