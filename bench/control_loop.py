@@ -102,9 +102,18 @@ def _replayed(action, scene, ctrls: list[np.ndarray], steps_per_tick: int) -> tu
 
 
 def _instrumented(action, scene, machine) -> dict[str, float]:  # noqa: ANN001
-    """Seconds spent in each part of the loop (wrapping adds a little overhead to each part)."""
+    """Seconds spent in each part of the loop (wrapping adds a little overhead to each part). Parts whose
+    name starts with "of which" are inside the part above them, not beside it."""
     world = prepare(action, scene)
-    spent = {"physics (mj_step)": 0.0, "gravity feed-forward": 0.0, "sensing": 0.0, "primitives": 0.0}
+    spent = {
+        "physics (mj_step)": 0.0,
+        "gravity feed-forward": 0.0,
+        "sensing": 0.0,
+        "  of which ray casts (every 5th tick)": 0.0,
+        "primitives (per tick)": 0.0,
+        "  of which IK steps (mink QP)": 0.0,
+        "primitive starts (planning)": 0.0,
+    }
     ctl = world.controller
 
     def timed(name: str, fn):  # noqa: ANN001, ANN202
@@ -120,19 +129,24 @@ def _instrumented(action, scene, machine) -> dict[str, float]:  # noqa: ANN001
     ctl.step = timed("physics (mj_step)", ctl.step)
     ctl.update = timed("gravity feed-forward", ctl.update)
     world.sensing.sense = timed("sensing", world.sensing.sense)
-    build_running = world._start_next
+    visibility = world.sensing.visibility
+    visibility.recast = timed("  of which ray casts (every 5th tick)", visibility.recast)
+    ik = world.ctx.ik
+    ik.step = timed("  of which IK steps (mink QP)", ik.step)
+    build_running = timed("primitive starts (planning)", world._start_next)
 
     def start_next() -> None:
         build_running()
         prim = world._running
         if prim is not None:
-            prim.step = timed("primitives", prim.step)
+            prim.step = timed("primitives (per tick)", prim.step)
 
     world._start_next = start_next
     began = time.perf_counter()
     execute(machine, world)
     total = time.perf_counter() - began
-    spent["monitor + executor + rest"] = total - sum(spent.values())
+    beside = sum(v for k, v in spent.items() if not k.startswith("  of which"))
+    spent["monitor + executor + rest"] = total - beside
     spent["total"] = total
     return spent
 
