@@ -218,11 +218,14 @@ def settle(
             moving.append((key, obj, speed))
     if moving:
         (key, obj, speed), others = moving[0], moving[1:]
-        also = "".join(f"; {o.name} ({k}) moves too, at {v:.3f} m/s" for k, o, v in others)
+        # An object keyed by its own name (a task's) is not named twice.
+        named = lambda k, o: o.name if k == o.name else f"{o.name} ({k})"  # noqa: E731
+        also = "".join(f"; {named(k, o)} moves too, at {v:.3f} m/s" for k, o, v in others)
+        subject = "" if key == obj.name else f" {obj.name}"
         raise built.scene.error(
             ("objects", key),
             "unstable-object",
-            f"objects.{key}: {obj.name} still moves at {speed:.3f} m/s after settling for {duration} s"
+            f"objects.{key}:{subject} still moves at {speed:.3f} m/s after settling for {duration} s"
             f"{also}: it does not come to rest where the scene puts it; check its pose (pos, rests_on), size "
             "and mass",
         )
