@@ -11,8 +11,8 @@ import pytest
 
 from secrun.cli import main
 from secrun.fsm import compile_file
+from tests.support.data import REPO as ROOT
 
-ROOT = Path(__file__).parents[1]
 ACTIONS = sorted((ROOT / "actions").glob("*.yaml"))
 
 

@@ -12,8 +12,7 @@ from secrun.cli import main
 from secrun.paths import ACTIONS
 from secrun.report.heatmap import heatmap_figure
 from secrun.sec import RowMatch, load_sec, similarity_matrix
-
-INVALID = Path(__file__).parent / "data" / "invalid"
+from tests.support.data import INVALID
 
 
 def _run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:

@@ -2,7 +2,7 @@
 
 Every misuse is a row of :data:`MISUSES`: the command, how it is run (plainly, with stdout closed, read one
 line of, interrupted at a moment), its exit code and what its one line on stderr says. No row may print a
-traceback or "Exception ignored", nor change an input. ``python tests/test_cli_io.py`` prints the table.
+traceback or "Exception ignored", nor change an input. ``python -m tests.cli.test_cli_io`` prints the table.
 """
 
 from __future__ import annotations
@@ -25,11 +25,11 @@ from secrun.cli import main, options
 from secrun.cli.outputs import RUN_OPTIONS
 from secrun.paths import ACTIONS, ROOT
 from secrun.spec import Action
-from test_cli_run import copy_put_on
+from tests.support.data import INVALID
+from tests.support.files import copy_put_on
 
 SECRUN = str(Path(sys.executable).parent / "secrun")
 PUT_ON = ACTIONS / "put_on.yaml"
-INVALID = Path(__file__).parent / "data" / "invalid"
 NOISE = ("Traceback", "Exception ignored", "Error in", "Warning:")
 LINUX = Path("/proc/self/status").is_file()
 

@@ -14,8 +14,8 @@ import pytest
 
 from secrun.paths import ACTIONS, ROOT
 from secrun.spec import lint_file
+from tests.support.data import INVALID
 
-INVALID = Path(__file__).parent / "data" / "invalid"
 FIXTURES = sorted(INVALID.glob("*.y*ml"))
 LOCATED = re.compile(r"^(?P<path>.+?):(?P<line>\d+):(?P<col>\d+): (?P<code>[a-z-]+): (?P<message>.+)$")
 

@@ -1,6 +1,6 @@
 """``secrun parse``: the fragments and their labels beside the ground truth, as text and JSON; bad input
 one located line, exit 2. The traces are written from made-up chained tasks (secrun.sec.chained) in the
-trace format, so no physics runs here (tests/test_docs_parse.py parses a real task's trace)."""
+trace format, so no physics runs here (tests/docs/test_docs_parse.py parses a real task's trace)."""
 
 from __future__ import annotations
 

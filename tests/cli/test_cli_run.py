@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import pytest
@@ -10,22 +9,9 @@ import pytest
 from secrun.cli import main
 from secrun.paths import ACTIONS
 from secrun.report.trace import read_trace
+from tests.support.files import copy_put_on
 
 PUT_ON = ACTIONS / "put_on.yaml"
-
-
-def copy_put_on(folder: Path, scene_edit: tuple[str, str] | None = None) -> Path:
-    """put_on and its default scene in ``folder``, the scene optionally edited (old, new)."""
-    (folder / "scenes").mkdir()
-    action = folder / "put_on.yaml"
-    shutil.copy(PUT_ON, action)
-    scene = (ACTIONS / "scenes" / "put_on.yaml").read_text()
-    if scene_edit is not None:
-        old, new = scene_edit
-        assert old in scene
-        scene = scene.replace(old, new, 1)
-    (folder / "scenes" / "put_on.yaml").write_text(scene)
-    return action
 
 
 def test_put_on_runs_live_and_writes_a_trace(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

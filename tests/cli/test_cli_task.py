@@ -10,9 +10,7 @@ import pytest
 
 from secrun.cli import main
 from secrun.paths import ACTIONS
-
-INVALID_TASKS = Path(__file__).parent / "data" / "invalid_tasks"
-ONTO_THE_BUCKET = Path(__file__).parent / "data" / "failing_tasks" / "onto_the_bucket.yaml"
+from tests.support.data import INVALID_TASKS, ONTO_THE_BUCKET
 
 
 def test_a_shipped_task_by_name_runs_with_a_report_per_step_and_one_trace(

@@ -9,7 +9,6 @@ from __future__ import annotations
 import dataclasses
 import math
 import textwrap
-from pathlib import Path
 
 import pytest
 
@@ -17,8 +16,9 @@ import secrun.testing
 from secrun.fsm import EventKind, FailureKind, Machine, compile_file, execute
 from secrun.spec import RelationValue
 from secrun.testing import ScriptedWorld, column_with, other_value
+from tests.support.data import REPO
 
-ACTIONS = sorted((Path(__file__).parents[1] / "actions").glob("*.yaml"))
+ACTIONS = sorted((REPO / "actions").glob("*.yaml"))
 MACHINES = {path.stem: compile_file(path) for path in ACTIONS}
 #: Slow enough primitives that every scripted fault lands well inside the state it is meant for.
 DURATION = 0.2
@@ -304,7 +304,7 @@ def test_failure_sentence_names_the_slip() -> None:
 def test_the_documented_example_of_secrun_testing_runs(monkeypatch: pytest.MonkeyPatch) -> None:
     doc = secrun.testing.__doc__
     example = doc[doc.index("::\n") + 3 :]
-    monkeypatch.chdir(Path(__file__).parents[1])
+    monkeypatch.chdir(REPO)
     exec(compile(textwrap.dedent(example), "secrun.testing example", "exec"), {})
     for name in secrun.testing.__all__:
         assert getattr(secrun.testing, name) is not None

@@ -14,9 +14,10 @@ import secrun.fsm
 from secrun.exceptions import CompileError
 from secrun.fsm import Machine, check_machine, compile_action, compile_file
 from secrun.spec import Action, RelationType, RelationValue, load_action
+from tests.support.data import REPO
 
-ACTIONS = sorted((Path(__file__).parents[1] / "actions").glob("*.yaml"))
-PUT_ON = Path(__file__).parents[1] / "actions" / "put_on.yaml"
+ACTIONS = sorted((REPO / "actions").glob("*.yaml"))
+PUT_ON = REPO / "actions" / "put_on.yaml"
 
 
 def test_public_names_resolve() -> None:

@@ -2,17 +2,16 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
 
 from secrun.exceptions import SecrunError
 from secrun.fsm import FailureKind, Monitor, compile_file
 from secrun.spec import RelationValue, Sensor
 from secrun.testing import column_with, relations
+from tests.support.data import REPO
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
-PUT_ON = compile_file(Path(__file__).parents[1] / "actions" / "put_on.yaml")
+PUT_ON = compile_file(REPO / "actions" / "put_on.yaml")
 
 
 def test_a_value_counts_after_k_consecutive_samples() -> None:

@@ -26,6 +26,7 @@ from secrun.report.timeline import (
 )
 from secrun.report.trace import read_trace
 from secrun.report.trace_records import read_records
+from tests.support.data import ONTO_THE_BUCKET
 
 PUT_ON = ACTIONS / "put_on.yaml"
 KNOCK = "knock@S3:role=obj2,after=1"
@@ -361,14 +362,11 @@ def test_plot_needs_its_output(knock_trace: Path, capsys: pytest.CaptureFixture[
     assert err.count("\n") == 1 and "-o/--output" in err
 
 
-FAILING_TASK = Path(__file__).parent / "data" / "failing_tasks" / "onto_the_bucket.yaml"
-
-
 @pytest.fixture(scope="module")
 def task_trace(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A task whose first step (pick_place) fails in S3: the trace of a task, whose step 1 never started."""
     path = tmp_path_factory.mktemp("plot") / "task.jsonl"
-    assert main(["task", str(FAILING_TASK), "--trace", str(path)]) == 1
+    assert main(["task", str(ONTO_THE_BUCKET), "--trace", str(path)]) == 1
     return path
 
 

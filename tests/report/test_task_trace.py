@@ -18,10 +18,10 @@ from secrun.sec import observed_chain, read_samples, trace_bindings
 from secrun.sec.pair import Pair
 from secrun.sim.task_scene import TaskWorld
 from secrun.spec.task import load_task_file
+from tests.support.data import ONTO_THE_BUCKET
 
 VALIDATOR = jsonschema.Draft202012Validator(json.loads((SCHEMAS / "trace.schema.json").read_text()))
 TASK = TASKS / "cup_round_trip.yaml"
-ONTO_THE_BUCKET = Path(__file__).parent / "data" / "failing_tasks" / "onto_the_bucket.yaml"
 
 
 def traced(path: Path, task: Path = TASK, seed: int | None = None) -> TaskResult:

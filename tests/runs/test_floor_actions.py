@@ -6,7 +6,7 @@ cannot take (walls as thick as half the width, a cover too small to stand over i
 with the reason, and so is one with which the action cannot end as it should (an object the cover must go
 over does not fit under it; the scene's camera cannot see an object put into it, which vision then reads
 absent). The default suite runs the thinnest floor and wall of each, nominal scene; ``-m slow`` the
-whole sweep, three randomised seeds each; ``python tests/test_floor_actions.py`` prints the table.
+whole sweep, three randomised seeds each; ``python -m tests.runs.test_floor_actions`` prints the table.
 """
 
 from __future__ import annotations

@@ -24,8 +24,9 @@ from secrun.sim.faults.effects import Diagnosis, SceneFacts, diagnosis, moved_ro
 from secrun.sim.faults.suite import Case, Status
 from secrun.spec import PAIRS, RelationType, RelationValue
 from secrun.testing import ScriptedWorld
+from tests.support.data import TAKE_OUT
 
-USER_ACTIONS = Path(__file__).parent / "data" / "take_out"
+USER_ACTIONS = TAKE_OUT.parent
 N, T = RelationValue.N, RelationValue.T
 SHIPPED = sorted(ACTIONS.glob("*.yaml"))
 ACTION_FILES = [*SHIPPED, USER_ACTIONS / "take_out.yaml"]

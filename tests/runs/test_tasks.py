@@ -22,10 +22,10 @@ from secrun.sim.world import MujocoWorld
 from secrun.spec import Role, lint_file
 from secrun.spec.robot import robot_names
 from secrun.spec.task import load_task_file
+from tests.support.data import ONTO_THE_BUCKET
 
 TASK_FILES = sorted(TASKS.glob("*.yaml"))
 ROBOTS = robot_names()
-ONTO_THE_BUCKET = Path(__file__).parent / "data" / "failing_tasks" / "onto_the_bucket.yaml"
 SEEDS = (None, 1)
 SLOW_SEEDS = range(2, 8)
 

@@ -11,7 +11,7 @@ knife's orientation held. Measured here (asserted with margins below):
 | a chop against itself so | ≥ 0.9999 (0.999 made in 0.3 s: 7 samples) |
 | saw against chop | -0.04 |
 | saw made vertical (back and forth along the chop's axis) against chop | -0.19 |
-| cut's sawing segment against chop's strike, from MuJoCo runs (tests/test_encoder.py) | 0.11 |
+| cut's sawing segment against chop's strike, from MuJoCo runs (tests/sec/test_encoder.py) | 0.11 |
 """
 
 from __future__ import annotations

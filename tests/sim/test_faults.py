@@ -3,7 +3,7 @@
 Triggers and sensor faults are tested on scripted worlds (no physics: exact timing); each physical fault in
 MuJoCo, on the state of the simulation it changes (a knocked object leaves the table, a pinned one stays
 put) and on what it leaves behind when it clears (model arrays restored). The diagnosis each produces in
-every action is the generated suite's (tests/test_suite.py).
+every action is the generated suite's (tests/runs/test_suite.py).
 """
 
 from __future__ import annotations
@@ -389,7 +389,7 @@ def test_faults_that_end_with_the_run_are_restored_quietly() -> None:
 
 def test_fault_fixtures_change_no_nominal_run() -> None:
     """The parked obstacle, inactive pins and locks are in every scene: a run without faults is unaffected
-    (every action's nominal and randomised runs in tests/test_run.py succeed with them)."""
+    (every action's nominal and randomised runs in tests/runs/test_run.py succeed with them)."""
     world = run_files(PUT_ON).world
     model = world.model
     assert model.body("secrun_obstacle").mocapid[0] >= 0

@@ -15,9 +15,9 @@ from secrun.fsm import Hook
 from secrun.paths import ACTIONS
 from secrun.runs.action import RunResult, run_files
 from secrun.spec import RelationValue, Role
+from tests.support.data import TAKE_OUT
 
 A = RelationValue.A
-TAKE_OUT = Path(__file__).parent / "data" / "take_out" / "take_out.yaml"
 TAKE_DOWN = ACTIONS / "take_down.yaml"
 STIR = ACTIONS / "stir.yaml"
 PUT_IN = ACTIONS / "put_in.yaml"

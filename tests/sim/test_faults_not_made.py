@@ -3,7 +3,7 @@
 Every way each fault can fail to be made, as the code has them: what the built scene tells is refused when
 the fault is bound, before any physics; what only the onset tells stops the run there, the reason the
 last event; a trigger that never came in a run that succeeded is refused after it. In a generated suite
-such a case counts as "not made". The command line's one line and exit 2: tests/test_cli_inject.py.
+such a case counts as "not made". The command line's one line and exit 2: tests/cli/test_cli_inject.py.
 """
 
 from __future__ import annotations
@@ -22,10 +22,10 @@ from secrun.runs.suites import Verdict, judge, run_case
 from secrun.sim.faults import check_made, inject
 from secrun.sim.faults.cells import Case, Expected, Status
 from secrun.testing import ScriptedWorld, run_action
+from tests.support.data import TAKE_OUT
 
 PUT_ON = ACTIONS / "put_on.yaml"
 TAKE_DOWN = ACTIONS / "take_down.yaml"
-TAKE_OUT = Path(__file__).parent / "data" / "take_out" / "take_out.yaml"
 
 
 def _fixed(folder: Path, action: Path, capabilities: str) -> Path:

@@ -9,7 +9,7 @@ the rest is read (stricter than a run, which reads every 20 ms tick), by the vis
 
 The grid: container kind × thickness × drop height × object shape × mass (the lightest object a scene
 allows, 100 g, the heaviest) × where it lands (the middle of the floor, against a wall). The default
-suite runs its corners; ``-m slow`` runs all of it. ``python tests/test_floors.py`` prints the tables.
+suite runs its corners; ``-m slow`` runs all of it. ``python -m tests.sim.test_floors`` prints the tables.
 """
 
 from __future__ import annotations

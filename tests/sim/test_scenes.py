@@ -22,10 +22,11 @@ from secrun.sim.precondition import check_first_column
 from secrun.sim.scene import BuiltScene, build_scene, scene_action, settle
 from secrun.sim.sensing import Sensing
 from secrun.spec import RelationValue, Role, load_scene_file, schema
+from tests.support.data import INVALID_SCENES
 
 SCENE_FILES = sorted(SCENES.glob("*.yaml"))
 ACTION_FILES = sorted(ACTIONS.glob("*.yaml"))
-INVALID = Path(__file__).parent / "data" / "invalid_scenes"
+INVALID = INVALID_SCENES
 FIXTURES = sorted(INVALID.glob("*.yaml"))
 SEEDS = range(5)
 _EXPECT = re.compile(r"^# expect: (?P<code>[a-z-]+) (?P<line>\d+):(?P<col>\d+) (?P<fragment>.+)$")

@@ -3,7 +3,7 @@ scene file's entry of the object at fault: what MuJoCo or arithmetic refuses, Mu
 settling and during the run), a held tool the pads do not grip, an object that never comes to rest.
 
 The object that never rests is a fixture (tests/data/invalid_scenes/error_unstable_object.yaml, checked by
-tests/test_scenes.py with the others); MuJoCo warnings are set here on the built scene, since a scene file
+tests/sim/test_scenes.py with the others); MuJoCo warnings are set here on the built scene, since a scene file
 that reliably makes MuJoCo warn is a scene MuJoCo would have to mis-simulate.
 """
 
@@ -21,8 +21,9 @@ from secrun.paths import ACTIONS, SCENES
 from secrun.runs.action import run_files
 from secrun.sim.scene import BuiltScene, build_scene, scene_action, settle
 from secrun.spec import Role, Thresholds, load_action, load_file, load_scene_file
+from tests.support.data import INVALID_SCENES
 
-UNSTABLE = Path(__file__).parent / "data" / "invalid_scenes" / "error_unstable_object.yaml"
+UNSTABLE = INVALID_SCENES / "error_unstable_object.yaml"
 
 
 def _built(stem: str) -> BuiltScene:

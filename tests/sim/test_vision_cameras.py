@@ -1,7 +1,7 @@
 """Vision from any camera (actions/README.md §4, "Absent (A)"): A means covered, wherever the camera is.
 
-The scene's camera is placed over a sphere of directions (tests/camera_sphere.py): low, oblique, straight
-above, all round. A carried object passing over or in front of what a vision row sees never makes it
+The scene's camera is placed over a sphere of directions (tests/support/camera_sphere.py): low, oblique,
+straight above, all round. A carried object passing over or in front of what a vision row sees never makes it
 absent; an object the camera cannot see past something static is looked at from around before it is;
 a cover put down over an object hides it from every camera; hide and uncover still read their A's. Each
 absent read is checked against the bodies' boxes (is something standing over it?), not against the rays.
@@ -18,8 +18,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import camera_sphere
-from camera_sphere import DIRECTIONS, FAST_DIRECTIONS, Direction, carries_over, scene_label, scenes
 from secrun.paths import SCENES, TASKS
 from secrun.report.task_trace import TaskTraceWriter
 from secrun.runs.task import run_task
@@ -30,6 +28,15 @@ from secrun.sim.visibility import AROUND, AROUND_DISTANCE, AROUND_ELEVATIONS, EN
 from secrun.spec import RelationValue, Scene, load_action, load_scene_file
 from secrun.spec.scene import Camera
 from secrun.spec.task import load_task_file
+from tests.support import camera_sphere
+from tests.support.camera_sphere import (
+    DIRECTIONS,
+    FAST_DIRECTIONS,
+    Direction,
+    carries_over,
+    scene_label,
+    scenes,
+)
 
 SCENE_PAIRS = scenes()
 CARRYING = [(a, s) for a, s in SCENE_PAIRS if carries_over(load_action(a))]

@@ -1,13 +1,13 @@
 """Fuzzing the loader: whatever the bytes, checking an action or scene file gives located findings, never an
 exception.
 
-The mutations and their vocabulary are tests/mutants.py's (tags, huge and odd numbers, YAML 1.1 booleans,
-unicode line breaks, every key and enum value of the JSON Schemas), driven here by hypothesis: text, value
-and tree mutations of the library's action, scene and task files, and random YAML or bytes. Each is checked as
-`secrun lint` checks it (:func:`secrun.spec.lint_text`), a clean action also compiled as `secrun FILE` does.
-A number written as a boolean or a string anywhere is refused where it stands. A small sweep (tests/mutants.py
-through the command line, scenes and tasks built and settled) runs in CI; ``-m slow`` runs the full one:
-100,000 action mutants, 2,000 scene mutants and 1,000 task mutants.
+The mutations and their vocabulary are tests/support/mutants.py's (tags, huge and odd numbers, YAML 1.1
+booleans, unicode line breaks, every key and enum value of the JSON Schemas), driven here by hypothesis: text,
+value and tree mutations of the library's action, scene and task files, and random YAML or bytes. Each is
+checked as `secrun lint` checks it (:func:`secrun.spec.lint_text`), a clean action also compiled as `secrun
+FILE` does. A number written as a boolean or a string anywhere is refused where it stands. A small sweep
+(tests/support/mutants.py through the command line, scenes and tasks built and settled) runs in CI; ``-m
+slow`` runs the full one: 100,000 action mutants, 2,000 scene mutants and 1,000 task mutants.
 """
 
 from __future__ import annotations
@@ -19,12 +19,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-import mutants
 from secrun.exceptions import SpecError
 from secrun.fsm import compile_action
 from secrun.paths import ACTIONS, SCENES, TASKS
 from secrun.spec import Action, lint_text, load_text, validate
 from secrun.spec.library import file_kind
+from tests.support import mutants
 
 FUZZ = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 FILES = sorted(ACTIONS.glob("*.yaml")) + sorted(SCENES.glob("*.yaml")) + sorted(TASKS.glob("*.yaml"))

@@ -37,8 +37,9 @@ from secrun.spec.task import load_task_file
 from secrun.spec.task_lint import step_actions
 from secrun.spec.validate import validate
 from secrun.spec.working_points import walk
+from tests.support.data import INSIDE_SOLID
 
-DATA = Path(__file__).parent / "data" / "inside_solid"
+DATA = INSIDE_SOLID
 CASES = sorted(DATA.glob("*/scenes/*.yaml"))
 SCENE_FILES = sorted(SCENES.glob("*.yaml"))
 TASK_FILES = sorted(TASKS.glob("*.yaml"))

@@ -22,8 +22,8 @@ from secrun.spec import Action, check_action_file, lint_file, load_action, load_
 from secrun.spec import lint as spec_lint
 from secrun.spec import loading as spec_loading
 from secrun.spec import scene_lint as spec_scene_lint
+from tests.support.data import INVALID
 
-INVALID = Path(__file__).parent / "data" / "invalid"
 #: The file the provoked bug strikes.
 CRASHING = "crashing.yaml"
 

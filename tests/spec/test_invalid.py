@@ -7,37 +7,16 @@ file adds its tests. The fixture's ``name`` is its stem, so the fault is the onl
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 
 from secrun.exceptions import SpecError
-from secrun.paths import ACTIONS
 from secrun.spec import lint_file, load_action
+from tests.support.data import INVALID
+from tests.support.expect import documented_codes, expectation
 
-INVALID = Path(__file__).parent / "data" / "invalid"
 FIXTURES = sorted(INVALID.glob("*.y*ml"))
-_EXPECT = re.compile(rb"^# expect: (?P<code>[a-z-]+) (?P<line>\d+):(?P<col>\d+) (?P<fragment>.+?)\r?$")
-
-
-@dataclass(frozen=True)
-class Expectation:
-    code: str
-    line: int
-    col: int
-    fragment: str
-
-
-def expectation(path: Path) -> Expectation | None:
-    """The expectation in the fixture's first line, or None when it has none."""
-    first = path.read_bytes().split(b"\n", 1)[0]
-    match = _EXPECT.match(first)
-    if match is None:
-        return None
-    return Expectation(
-        match["code"].decode(), int(match["line"]), int(match["col"]), match["fragment"].decode()
-    )
 
 
 def test_at_least_30_distinct_faults() -> None:
@@ -73,20 +52,11 @@ def test_load_action_raises_the_same_located_error(path: Path) -> None:
     assert (info.value.code, info.value.line, info.value.col) == (expected.code, expected.line, expected.col)
 
 
-def documented_codes(*, warnings: bool) -> set[str]:
-    """The codes listed in section 10 of the authoring guide (table rows that start with a code): the
-    errors' tables, or the warnings' (the tables after the **Warnings** heading)."""
-    guide = (ACTIONS / "README.md").read_text()
-    section = guide.split("## 10.", 1)[1].split("\n## ", 1)[0]
-    errors, _, rest = section.partition("**Warnings**")
-    return set(re.findall(r"^\| `([a-z-]+)` \|", rest if warnings else errors, flags=re.MULTILINE))
-
-
 def test_every_documented_code_has_a_fixture() -> None:
     documented = documented_codes(warnings=False)
     assert len(documented) > 30
     covered = {e.code for p in FIXTURES if (e := expectation(p))}
-    # An unreadable file cannot be committed; tests/test_cli_lint.py checks that code. No file should make
-    # secrun fail, so internal-error has no fixture; tests/test_internal_error.py provokes it.
+    # An unreadable file cannot be committed; tests/cli/test_cli_lint.py checks that code. No file should make
+    # secrun fail, so internal-error has no fixture; tests/spec/test_internal_error.py provokes it.
     assert documented - covered - {"unreadable", "internal-error"} == set()
     assert covered - documented == set(), "a code the fixtures produce is missing from actions/README.md"

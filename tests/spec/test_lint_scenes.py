@@ -16,10 +16,11 @@ import pytest
 from secrun.paths import ACTIONS, SCENES
 from secrun.spec import lint_file
 from secrun.spec.library import file_kind, lint_targets
-from test_invalid import expectation
+from tests.support.data import DATA
+from tests.support.expect import expectation
 
 SCENE_FILES = sorted(SCENES.glob("*.yaml"))
-INVALID_SCENES = sorted((Path(__file__).parent / "data" / "invalid_scenes").glob("*.yaml"))
+INVALID_SCENES = sorted((DATA / "invalid_scenes").glob("*.yaml"))
 #: Codes that only the built (MuJoCo) scene can show; lint leaves them to the run.
 NEEDS_PHYSICS = {
     "out-of-reach",

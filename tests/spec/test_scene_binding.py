@@ -27,8 +27,9 @@ from secrun.spec import (
     load_text,
     validate,
 )
+from tests.support.data import INVALID_SCENES
 
-NO_GOAL = Path(__file__).parent / "data" / "invalid_scenes" / "error_no_goal.yaml"
+NO_GOAL = INVALID_SCENES / "error_no_goal.yaml"
 
 
 def _without_goal(stem: str, tmp_path: Path) -> Path:
@@ -95,7 +96,7 @@ def test_the_builder_checks_it_too() -> None:
 
 
 def test_an_unbound_role_names_the_moves_relative_to_it() -> None:
-    scene = load_scene_file(Path(__file__).parent / "data" / "invalid_scenes" / "error_unbound_role.yaml")
+    scene = load_scene_file(INVALID_SCENES / "error_unbound_role.yaml")
     (problem,) = check_binding(scene, load_action(ACTIONS / "put_on.yaml"))
     assert problem.code == "unbound-role"
     assert "put_on moves relative to it: to above_obj2 (states.S3[0]) and onto_obj2 (states.S3[1])" in str(

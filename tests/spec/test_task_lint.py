@@ -19,10 +19,11 @@ from secrun.spec import RelationValue, Role, lint_file, load_action
 from secrun.spec.library import file_kind, lint_targets
 from secrun.spec.task import load_task_file
 from secrun.spec.task_lint import Known, leave, pair, start_values
-from test_invalid import expectation
+from tests.support.data import DATA
+from tests.support.expect import expectation
 
 TASK_FILES = sorted(TASKS.glob("*.yaml"))
-INVALID_TASKS = sorted((Path(__file__).parent / "data" / "invalid_tasks").glob("*.yaml"))
+INVALID_TASKS = sorted((DATA / "invalid_tasks").glob("*.yaml"))
 #: Every code the task lint gives, each with its fixture.
 TASK_CODES = {
     "chain-mismatch",
@@ -107,7 +108,7 @@ def test_a_bad_task_is_bad_input_exit_2() -> None:
 
 def test_loading_a_bad_task_raises_its_located_error() -> None:
     with pytest.raises(SpecError, match=r"error_bad_range\.yaml:8:14: bad-range: "):
-        load_task_file(Path(__file__).parent / "data" / "invalid_tasks" / "error_bad_range.yaml")
+        load_task_file(DATA / "invalid_tasks" / "error_bad_range.yaml")
 
 
 def test_the_chain_is_tracked_by_object_pair_through_the_bindings() -> None:

@@ -21,9 +21,9 @@ from secrun.cli import main
 from secrun.paths import ACTIONS
 from secrun.sec.lint import lint_files
 from secrun.spec import Action, lint_document, load_action, load_text
-from test_invalid import documented_codes, expectation
+from tests.support.data import WARNINGS
+from tests.support.expect import documented_codes, expectation
 
-WARNINGS = Path(__file__).parent / "data" / "warnings"
 FIXTURES = sorted(WARNINGS.glob("*.yaml"))
 
 

@@ -9,11 +9,11 @@ object's top above its top and its bottom below its top (judged from the bodies'
 The scenes are each shipped action's own and those of ``tests/data/vision/`` (sizes the shipped ones do
 not have: a box stacked on a box of its own size, a block filling most of its cover, ...).
 
-The tests (tests/test_vision_cameras.py) run a handful of directions in CI and the whole sphere with
+The tests (tests/sim/test_vision_cameras.py) run a handful of directions in CI and the whole sphere with
 ``-m slow``; the sweep prints the table, one row per direction and one column per scene, each cell the
 false A's counted (``F`` after it when the run failed) over the seeds::
 
-    python tests/camera_sphere.py [--seeds 0] [--only put_on,hide]
+    python -m tests.support.camera_sphere [--seeds 0] [--only put_on,hide]
 """
 
 from __future__ import annotations
@@ -33,11 +33,11 @@ from secrun.runs.action import run_in_scene
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Action, RelationValue, Sensor, load_action
 from secrun.spec.scene import Camera, Scene, load_scene_file
-from test_false_alarms import perturbations
+from tests.support.data import VISION
+from tests.support.perturbations import perturbations
 
-HERE = Path(__file__).parent
 #: Scenes of sizes the shipped ones do not have, each for a shipped action (its ``action:``).
-EXTRA_SCENES = tuple(sorted((HERE / "data" / "vision").glob("*.yaml")))
+EXTRA_SCENES = tuple(sorted(VISION.glob("*.yaml")))
 #: The camera's vertical field of view [deg] (the robot scene's own).
 FOVY = 50.0
 #: How high above the table the cameras look [m].
@@ -184,7 +184,7 @@ class Run:
 def run(action_path: Path, scene_path: Path, direction: Direction, seed: int | None = None) -> Run:
     """One run of the action in the scene with the camera at ``direction``, its false A's counted: the
     nominal scene, or the variant ``seed`` draws with the false-alarm perturbations of that seed
-    (tests/test_false_alarms.py: flicker, pose noise, mass and friction)."""
+    (tests/support/perturbations.py: flicker, pose noise, mass and friction)."""
     action = load_action(action_path)
     faults = perturbations(action_path, seed) if seed is not None else []
     scene = with_camera(load_scene_file(scene_path), direction)

@@ -2,15 +2,15 @@
 containers' walls and floors of any thickness — and not one failure.
 
 Each run is seed S of an action in its default scene (the randomised variant ``--seed S`` draws, with
-tests/test_false_alarms.py's perturbations of that seed: flicker on every watched row, 1 mm of pose
-noise, masses and frictions ±20 %), with the camera at direction ``(7 S) mod 36`` of the camera sphere
-(tests/camera_sphere.py: 5° to 90° elevation, all round) and every wall and floor of the scene's covers,
-containers and open boxes set to thickness ``S mod 7`` of 1, 2, 3, 5, 8, 12 and 20 mm, their insides kept
-(a grasped cover's walls only thinner; see ``with_thickness``): over 36 seeds
-every direction comes once, and every thickness with it several times. Each run must succeed and read no
-false A (an object absent with nothing over it, judged from the bodies). Prints one row per action::
+tests/support/perturbations.py's perturbations of that seed: flicker on every watched row, 1 mm of pose noise,
+masses and frictions ±20 %), with the camera at direction ``(7 S) mod 36`` of the camera sphere
+(tests/support/camera_sphere.py: 5° to 90° elevation, all round) and every wall and floor of the scene's
+covers, containers and open boxes set to thickness ``S mod 7`` of 1, 2, 3, 5, 8, 12 and 20 mm, their insides
+kept (a grasped cover's walls only thinner; see ``with_thickness``): over 36 seeds every direction comes once,
+and every thickness with it several times. Each run must succeed and read no false A (an object absent with
+nothing over it, judged from the bodies). Prints one row per action::
 
-    python tests/false_alarm_sweep.py [--seeds 50] [--only put_in,stir]
+    python -m tests.support.false_alarm_sweep [--seeds 50] [--only put_in,stir]
 """
 
 from __future__ import annotations
@@ -19,14 +19,14 @@ import argparse
 import time
 from pathlib import Path
 
-from camera_sphere import DIRECTIONS, FalseAbsent, with_camera
 from secrun.exceptions import SpecError
 from secrun.paths import ACTIONS
 from secrun.runs.action import run_in_scene
 from secrun.sim.world import MujocoWorld
 from secrun.spec import Capability, load_action
 from secrun.spec.scene import ObjectShape, Scene, load_scene_file
-from test_false_alarms import perturbations
+from tests.support.camera_sphere import DIRECTIONS, FalseAbsent, with_camera
+from tests.support.perturbations import perturbations
 
 #: Wall and floor thicknesses [m], from the least the scenes allow to a thick tray.
 THICKNESSES = (0.001, 0.002, 0.003, 0.005, 0.008, 0.012, 0.020)

@@ -1,10 +1,10 @@
 """Hostile action, scene and task files made from the library's own, and the sweep that counts what secrun
 makes of many of them.
 
-The fuzz tests (tests/test_fuzz.py) drive these mutations with hypothesis; the sweep draws them from seeded
-generators and runs them in 2 processes::
+The fuzz tests (tests/spec/test_fuzz.py) drive these mutations with hypothesis; the sweep draws them from
+seeded generators and runs them in 2 processes::
 
-    python tests/mutants.py --actions 100000 --scenes 2000 --tasks 1000 [--keep DIR]
+    python -m tests.support.mutants --actions 100000 --scenes 2000 --tasks 1000 [--keep DIR]
 
 Each action mutant goes through ``secrun lint FILE`` and, when that is clean, ``secrun FILE`` (the machine
 shown), both in this process through :func:`secrun.cli.main`; each scene mutant through ``secrun lint`` and,

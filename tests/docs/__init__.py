@@ -1,0 +1,1 @@
+"""The README and the guides: what they say secrun does, it does."""

@@ -1,0 +1,1 @@
+"""secrun.fsm: the machine, the monitor, the executor and its verdicts."""

@@ -1,0 +1,1 @@
+"""secrun.report: traces, plots, graphs, recordings and the viewer."""

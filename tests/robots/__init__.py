@@ -1,0 +1,1 @@
+"""robots/: each robot's and hand's description checked against its model."""

@@ -1,0 +1,1 @@
+"""secrun.sec: chains as values, similarity, the encoder, observed chains, parsing, the library memory."""

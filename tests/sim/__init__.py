@@ -1,0 +1,1 @@
+"""secrun.sim: the MuJoCo world (robot, controller, IK, primitives, scenes, sensing) and its faults."""

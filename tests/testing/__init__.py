@@ -1,0 +1,1 @@
+"""secrun.testing: the pytest plugin and helpers for users' tests."""
