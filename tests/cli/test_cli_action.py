@@ -4,24 +4,16 @@ from __future__ import annotations
 
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
 from secrun.cli import main
 from secrun.fsm import compile_file
+from tests.support.cli import secrun_script
 from tests.support.data import REPO as ROOT
 
 ACTIONS = sorted((ROOT / "actions").glob("*.yaml"))
-
-
-def _secrun() -> str:
-    """The console script installed beside this interpreter (the venv's), else the one on PATH."""
-    beside = Path(sys.executable).parent / "secrun"
-    found = str(beside) if beside.is_file() else shutil.which("secrun")
-    assert found, "the secrun console script is not installed"
-    return found
 
 
 def _state_rows(out: str) -> dict[str, list[str]]:
@@ -92,7 +84,7 @@ def test_an_invalid_action_is_a_located_error(tmp_path: Path) -> None:
     bad = tmp_path / "put_on.yaml"
     bad.write_text(before + "obj2-place: T T X T T" + after)
     result = subprocess.run(
-        [_secrun(), str(bad)], capture_output=True, text=True, timeout=120, check=False, cwd=ROOT
+        [secrun_script(), str(bad)], capture_output=True, text=True, timeout=120, check=False, cwd=ROOT
     )
     assert result.returncode == 2, result.stdout + result.stderr
     assert result.stdout == ""

@@ -25,10 +25,10 @@ from secrun.cli import main, options
 from secrun.cli.outputs import RUN_OPTIONS
 from secrun.paths import ACTIONS, ROOT
 from secrun.spec import Action
+from tests.support.cli import SECRUN
 from tests.support.data import INVALID
 from tests.support.files import copy_put_on
 
-SECRUN = str(Path(sys.executable).parent / "secrun")
 PUT_ON = ACTIONS / "put_on.yaml"
 NOISE = ("Traceback", "Exception ignored", "Error in", "Warning:")
 LINUX = Path("/proc/self/status").is_file()

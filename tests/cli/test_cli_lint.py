@@ -6,7 +6,6 @@ import json
 import re
 import shutil
 import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -14,23 +13,16 @@ import pytest
 
 from secrun.paths import ACTIONS, ROOT
 from secrun.spec import lint_file
+from tests.support.cli import secrun_script
 from tests.support.data import INVALID
 
 FIXTURES = sorted(INVALID.glob("*.y*ml"))
 LOCATED = re.compile(r"^(?P<path>.+?):(?P<line>\d+):(?P<col>\d+): (?P<code>[a-z-]+): (?P<message>.+)$")
 
 
-def _secrun() -> str:
-    """The console script installed beside this interpreter (the venv's), else the one on PATH."""
-    beside = Path(sys.executable).parent / "secrun"
-    found = str(beside) if beside.is_file() else shutil.which("secrun")
-    assert found, "the secrun console script is not installed"
-    return found
-
-
 def lint(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [_secrun(), "lint", *args], cwd=cwd, capture_output=True, text=True, timeout=120, check=False
+        [secrun_script(), "lint", *args], cwd=cwd, capture_output=True, text=True, timeout=120, check=False
     )
 
 

@@ -11,7 +11,6 @@ import json
 import math
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import imageio_ffmpeg
@@ -19,22 +18,17 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from secrun.fsm import Event, EventKind, Hook, compile_action, execute
+from secrun.fsm import Event, EventKind, Hook, execute
 from secrun.paths import ACTIONS
 from secrun.report.gl import BACKENDS, RenderError, choose_backend
 from secrun.report.status import RunStatus
 from secrun.report.video import draw_lines
-from secrun.spec import RelationValue, load_action
+from secrun.spec import RelationValue
 from secrun.testing.scripted import ScriptedWorld
+from tests.support.cli import SECRUN
 
-SECRUN = str(Path(sys.executable).parent / "secrun")
 PUT_ON = ACTIONS / "put_on.yaml"
 N, T = RelationValue.N, RelationValue.T
-
-
-@pytest.fixture(scope="module")
-def machine():  # noqa: ANN201
-    return compile_action(load_action(PUT_ON), source=PUT_ON)
 
 
 # -- the backend -------------------------------------------------------------------------------------------

@@ -23,7 +23,7 @@ from secrun.sec import Pair, Sec, load_sec, observed_chain, read_header, read_sa
 from secrun.sec.trace import SNAPSHOT_RATE
 from secrun.spec.scene import load_scene_file
 from secrun.testing import run_action
-from tests.support.traces import traced_run
+from tests.support.traces import ShippedTrace
 
 FAST = ("put_on", "cut", "stir")
 ALL = sorted(p.stem for p in ACTIONS.glob("*.yaml"))
@@ -34,9 +34,8 @@ VALIDATOR = jsonschema.Draft202012Validator(json.loads((SCHEMAS / "trace.schema.
 
 
 @pytest.fixture(scope="module")
-def traces(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
-    folder = tmp_path_factory.mktemp("traces")
-    return {name: traced_run(name, folder) for name in FAST}
+def traces(shipped_trace: ShippedTrace) -> dict[str, Path]:
+    return {name: shipped_trace(name) for name in FAST}
 
 
 def _snapshots(trace: Path) -> list[dict]:
@@ -130,8 +129,8 @@ def test_the_observed_role_chain_of_a_run_is_its_actions_core(name: str, traces:
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ALL)
-def test_every_action_is_observed_as_its_chain(name: str, tmp_path: Path) -> None:
-    trace = traced_run(name, tmp_path, seed=1)
+def test_every_action_is_observed_as_its_chain(name: str, shipped_trace: ShippedTrace) -> None:
+    trace = shipped_trace(name, 1)
     assert all(VALIDATOR.is_valid(r) for r in read_trace(trace))
     _assert_core(name, trace)
 

@@ -5,26 +5,18 @@ from __future__ import annotations
 
 import os
 import subprocess
-import sys
-from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
 
-from secrun.fsm import Hook, compile_action, execute
+from secrun.fsm import Hook, execute
 from secrun.paths import ACTIONS
 from secrun.report.status import RunStatus
 from secrun.report.viewer import KEY_RIGHT, KEY_SPACE, Pacing, Viewer, display_problem, overlay_text
-from secrun.spec import load_action
 from secrun.testing.scripted import ScriptedWorld
+from tests.support.cli import SECRUN
 
-SECRUN = str(Path(sys.executable).parent / "secrun")
 PUT_ON = ACTIONS / "put_on.yaml"
-
-
-@pytest.fixture(scope="module")
-def machine():  # noqa: ANN201
-    return compile_action(load_action(PUT_ON), source=PUT_ON)
 
 
 def test_without_display_or_wayland_there_is_no_window_on_linux() -> None:

@@ -27,8 +27,8 @@ from secrun.runs.action import run_files
 from secrun.runs.batch import DASK_INSTALL, SUCCESS, Episode, LocalEngine, plan_batch, run_batch
 from secrun.spec import Role, load_scene_file
 from secrun.spec.layout import draw
+from tests.support.cli import SECRUN
 
-SECRUN = str(Path(sys.executable).parent / "secrun")
 POKE = str(ACTIONS / "poke.yaml")
 PUT_ON = str(ACTIONS / "put_on.yaml")
 #: The first few seeds of poke, a short action (about 5 s of sim time, a fraction of a second of wall).

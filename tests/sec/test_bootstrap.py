@@ -14,7 +14,7 @@ from secrun.cli import main
 from secrun.paths import ACTIONS
 from secrun.sec.encoder import Encoding, encode_action, encode_trace
 from secrun.sec.memory import INDEX, LibraryError, Memory
-from secrun.testing import run_action
+from tests.support.traces import ShippedTrace
 
 CUT, CHOP, STIR = (ACTIONS / f"{name}.yaml" for name in ("cut", "chop", "stir"))
 
@@ -125,13 +125,8 @@ def test_a_folder_that_is_not_a_library_memory_is_refused(tmp_path: Path, conten
 
 
 @pytest.fixture(scope="module")
-def traces(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
-    folder = tmp_path_factory.mktemp("traces")
-    made = {}
-    for name in ("cut", "chop", "stir"):
-        made[name] = folder / f"{name}.jsonl"
-        assert run_action(ACTIONS / f"{name}.yaml", trace=made[name]).result.outcome.success
-    return made
+def traces(shipped_trace: ShippedTrace) -> dict[str, Path]:
+    return {name: shipped_trace(name) for name in ("cut", "chop", "stir")}
 
 
 def test_traced_runs_cut_then_chop_then_stir(traces: dict[str, Path], tmp_path: Path) -> None:

@@ -14,7 +14,7 @@ from secrun.sec import Pair, observe
 from secrun.sec.encoder import Descriptors, Snapshot, encode, encode_action, encode_file, encode_trace
 from secrun.sec.observed import Observed
 from secrun.sec.trajectory import SAME_TRAJECTORY
-from secrun.testing import run_action
+from tests.support.traces import ShippedTrace
 
 KNIFE_DOWN = (0.0, 0.0, 1.0, 0.0)
 CUCUMBER = (0.55, 0.0, 0.02, 1.0, 0.0, 0.0, 0.0)
@@ -107,14 +107,8 @@ def test_a_file_is_read_as_an_action_or_as_a_trace(tmp_path: Path) -> None:
 
 
 @pytest.fixture(scope="module")
-def runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
-    folder = tmp_path_factory.mktemp("runs")
-    made = {}
-    for name, action, seed in [("cut", "cut", None), ("cut again", "cut", 3), ("chop", "chop", None)]:
-        trace = folder / f"{name.replace(' ', '_')}.jsonl"
-        assert run_action(ACTIONS / f"{action}.yaml", seed=seed, trace=trace).result.outcome.success
-        made[name] = trace
-    return made
+def runs(shipped_trace: ShippedTrace) -> dict[str, Path]:
+    return {"cut": shipped_trace("cut"), "cut again": shipped_trace("cut", 3), "chop": shipped_trace("chop")}
 
 
 def test_a_traced_run_is_encoded_with_all_four_descriptors(runs: dict[str, Path]) -> None:

@@ -20,7 +20,7 @@ from secrun.cli import main
 from secrun.paths import ACTIONS
 from secrun.sec import RowMatch, load_sec, similarity_matrix
 from secrun.sec.files import load_chain
-from tests.support.traces import traced_run
+from tests.support.traces import ShippedTrace
 
 ALL = sorted(p.stem for p in ACTIONS.glob("*.yaml"))
 FAST = ("put_on", "stir")
@@ -28,9 +28,8 @@ LIBRARY = [load_sec(ACTIONS / f"{name}.yaml") for name in ALL]
 
 
 @pytest.fixture(scope="module")
-def traces(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
-    folder = tmp_path_factory.mktemp("observed")
-    return {name: traced_run(name, folder) for name in FAST}
+def traces(shipped_trace: ShippedTrace) -> dict[str, Path]:
+    return {name: shipped_trace(name) for name in FAST}
 
 
 def _assert_most_similar_to_its_own_file(name: str, trace: Path) -> None:
@@ -48,8 +47,10 @@ def test_the_observed_chain_is_most_similar_to_its_own_file(name: str, traces: d
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ALL)
-def test_every_executed_action_is_most_similar_to_its_own_file(name: str, tmp_path: Path) -> None:
-    _assert_most_similar_to_its_own_file(name, traced_run(name, tmp_path, seed=1))
+def test_every_executed_action_is_most_similar_to_its_own_file(
+    name: str, shipped_trace: ShippedTrace
+) -> None:
+    _assert_most_similar_to_its_own_file(name, shipped_trace(name, 1))
 
 
 def test_stir_observed_is_its_file_and_no_other(traces: dict[str, Path]) -> None:

@@ -10,9 +10,7 @@ from __future__ import annotations
 
 import json
 import re
-import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -21,22 +19,16 @@ from secrun.cli import main
 from secrun.paths import ACTIONS
 from secrun.sec.lint import lint_files
 from secrun.spec import Action, lint_document, load_action, load_text
+from tests.support.cli import secrun_script
 from tests.support.data import WARNINGS
 from tests.support.expect import documented_codes, expectation
 
 FIXTURES = sorted(WARNINGS.glob("*.yaml"))
 
 
-def _secrun() -> str:
-    beside = Path(sys.executable).parent / "secrun"
-    found = str(beside) if beside.is_file() else shutil.which("secrun")
-    assert found, "the secrun console script is not installed"
-    return found
-
-
 def _lint(*args: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [_secrun(), "lint", *args], capture_output=True, text=True, timeout=120, check=False
+        [secrun_script(), "lint", *args], capture_output=True, text=True, timeout=120, check=False
     )
 
 

@@ -1,11 +1,15 @@
-"""Traces of runs of the shipped actions."""
+"""Traces of runs of the shipped actions, as the ``shipped_trace`` fixture (tests/conftest.py) keeps them."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 from secrun.paths import ACTIONS
 from secrun.testing import run_action
+
+#: ``shipped_trace(name, seed=None)``: the trace of a successful run of a shipped action.
+ShippedTrace = Callable[..., Path]
 
 
 def traced_run(name: str, folder: Path, seed: int | None = None) -> Path:
