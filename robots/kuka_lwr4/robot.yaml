@@ -29,7 +29,8 @@ mount:
   body: flange
   excludes: [link_6]
 # x starts at 0.40: a top grasp nearer the base folds the elbow (A3, 120 deg) past its limit. Above the
-# far corners the stretched arm (0.79 m) ends the reach at about 0.2 m height; tests/test_ik.py measures it.
+# far corners the stretched arm (0.79 m) ends the reach at about 0.2 m height; tests/sim/test_ik.py
+# measures it.
 workspace:
   x: [0.40, 0.70]
   y: [-0.35, 0.35]

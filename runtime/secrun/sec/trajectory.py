@@ -17,7 +17,7 @@ change, so unevenly spaced) go through a natural cubic spline onto :data:`SAMPLE
 then ``DMP.imitate`` with a small ridge term (:data:`RIDGE`). The forcing term is the path's second
 derivative, so it amplifies what the samples cannot resolve: without the ridge, a 0.5 s stroke seen at
 20 Hz (11 samples) fits 15 kernels with noise and its cosine to the same stroke made in 1 s falls to 0.6;
-with it, above 0.99 (tests/test_trajectory.py). The ridge shrinks every weight in the same proportion,
+with it, above 0.99 (tests/sec/test_trajectory.py). The ridge shrinks every weight in the same proportion,
 whatever the stroke's size, so the cosine does not see it.
 """
 

@@ -41,13 +41,13 @@ HELD_SOLREF = (0.004, 1.0)
 HELD_SOLIMP = (0.95, 0.99, 0.001, 0.5, 2.0)
 #: Contact time constant of every object [s] (damping ratio 1). MuJoCo's default, 0.02 s, lets a cube
 #: dropped 10 cm sink 1.6 cm into what it lands on: through a container's floor, onto the table beneath it.
-#: 5 ms (five physics steps; MuJoCo advises at least two) keeps it to 2.3 mm (tests/test_relations.py).
+#: 5 ms (five physics steps; MuJoCo advises at least two) keeps it to 2.3 mm (tests/sim/test_relations.py).
 OBJECT_SOLREF = (0.005, 1.0)
 #: Contact time constant and impedance of the thin parts of covers, containers and open boxes: 2 ms (two
 #: physics steps, the least MuJoCo advises) and an impedance near 1. An object's contact with them mixes
 #: the two (3.5 ms). A 100 g cube dropped 10 cm onto a 1 mm floor passes 0.6 mm past its underside for 6
 #: steps (1.3 mm for 13 steps with the solids' contact), and a 20 kg cube rests 0.09 mm into a light box's
-#: floor (0.31 mm), less than vision's GAP_INSIDE (secrun.sim.solids; tests/test_floors.py).
+#: floor (0.31 mm), less than vision's GAP_INSIDE (secrun.sim.solids; tests/sim/test_floors.py).
 SHELL_SOLREF = (0.002, 1.0)
 SHELL_SOLIMP = (0.99, 0.99, 0.001, 0.5, 2.0)
 

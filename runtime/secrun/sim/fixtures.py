@@ -1,7 +1,7 @@
 """What every built scene holds ready for fault injection, and the switches that use it at run time.
 
 Faults (:mod:`secrun.sim.faults`) change the running simulation without recompiling it: MuJoCo's model
-and data arrays are writable between steps (``tests/test_faults*.py`` exercise every such write).
+and data arrays are writable between steps (``tests/sim/test_faults*.py`` exercise every such write).
 Some changes need an element compiled in beforehand, so the scene builder adds, inactive and harmless:
 
 - a **pin** per movable object: a weld to the world, off (``secrun_pin_<object>``); switched on, it holds

@@ -47,7 +47,7 @@ MIN_LENGTH = 0.005
 MAX_LENGTH = 1.0
 #: The thinnest wall or floor [m]: an object dropped 10 cm into a box so thin may overlap the floor for a few
 #: milliseconds, and comes to rest on it; vision never reads it touching the table through it
-#: (tests/test_floors.py).
+#: (tests/sim/test_floors.py).
 MIN_WALL = 0.001
 #: The lightest object [kg]: a 0.5 g box slips from under a 4 N poke, 1 g holds; 5 g leaves a margin.
 MIN_MASS = 0.005

@@ -13,7 +13,7 @@ import numpy as np
 from ruckig import InputParameter, OutputParameter, Result, Ruckig, Synchronization, Trajectory
 
 #: Default limits of the TCP reference: linear [m/s, m/s², m/s³] and angular [rad/s, rad/s², rad/s³].
-#: The jerk is low on purpose: a held object slips under a step in acceleration (tests/test_grasp.py).
+#: The jerk is low on purpose: a held object slips under a step in acceleration (tests/sim/test_grasp.py).
 LINEAR_LIMITS = (0.25, 1.0, 5.0)
 ANGULAR_LIMITS = (1.0, 3.0, 15.0)
 
