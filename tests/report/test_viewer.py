@@ -9,10 +9,11 @@ from types import SimpleNamespace
 
 import pytest
 
-from secrun.fsm import Hook, execute
+from secrun.fsm import Hook, compile_action, execute
 from secrun.paths import ACTIONS
 from secrun.report.status import RunStatus
 from secrun.report.viewer import KEY_RIGHT, KEY_SPACE, Pacing, Viewer, display_problem, overlay_text
+from secrun.spec import load_action
 from secrun.testing.scripted import ScriptedWorld
 from tests.support.cli import SECRUN
 
