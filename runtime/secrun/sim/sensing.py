@@ -46,8 +46,9 @@ import numpy as np
 
 from secrun.sim.bodies import TABLE_TOP
 from secrun.sim.contact_sensors import PADS
-from secrun.sim.nearness import Between, PairBounds
+from secrun.sim.nearness import Between
 from secrun.sim.objects import SceneObject
+from secrun.sim.pair_bounds import PairBounds
 from secrun.sim.push_latch import FORCE_MEMORY, FORCE_RELEASE, FORCE_TIME_CONSTANT, PushLatch
 from secrun.sim.scene import BuiltScene
 from secrun.sim.visibility import Visibility
