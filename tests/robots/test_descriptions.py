@@ -94,6 +94,16 @@ def test_the_hands_numbers_are_the_models(description: RobotDescription) -> None
         lo = data.geom_xpos[g] - np.abs(data.geom_xmat[g].reshape(3, 3)) @ model.geom_size[g]
         assert tcp[2] - lo[2] <= hand.pad_below_tcp + 1e-6, model.geom(g).name
 
+    # The palm's lower face: the lowest point of the hand's own geoms (beside the fingers').
+    def low_end(g: int) -> float:
+        half = model.geom_size[g]
+        if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_CYLINDER:
+            half = half[[0, 0, 1]]  # radius, radius, half height
+        return float((data.geom_xpos[g] - np.abs(data.geom_xmat[g].reshape(3, 3)) @ half)[2])
+
+    lowest = min(low_end(g) for g in np.flatnonzero(model.geom_bodyid == model.body(hand.body).id))
+    assert lowest - tcp[2] == pytest.approx(hand.palm_above_tcp, abs=1e-6)
+
 
 def test_the_velocity_limits_are_one_per_joint(description: RobotDescription) -> None:
     model, _ = load_scene(robot=description)

@@ -16,6 +16,7 @@ right: {geom: right_tip, touch: right_tip_touch, bodies: [panda_rightfinger]}
 max_opening: 0.08      # both finger joints at their 0.04 m limit
 home_opening: 0.07     # 0.035 m each: open for a grasp, 5 mm short of the stops
 pad_below_tcp: 0.0095  # the tip's lower end: its centre 0.25 mm past the TCP plane, 18.5 mm tall
+palm_above_tcp: 0.0378 # the palm box ends 65.6 mm out from the flange, the TCP is at 103.4 mm
 pad_half_width: 0.00875
 pad_thickness: 0.0152
 footprint: [0.02, 0.1025]  # the hand's half depth and half width

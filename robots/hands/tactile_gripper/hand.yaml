@@ -16,6 +16,7 @@ right: {geom: right_pad, touch: right_touch, bodies: [right_finger, right_pad]}
 max_opening: 0.10      # both finger joints at their 0.05 m limit
 home_opening: 0.09     # 0.045 m each: open for a grasp, 5 mm short of the stops
 pad_below_tcp: 0.02    # pads 4 cm tall, centred on the TCP plane
+palm_above_tcp: 0.07   # the palm ends 6 cm out from the flange, the TCP is at 13 cm
 pad_half_width: 0.01
 pad_thickness: 0.006
 footprint: [0.04, 0.08]  # the palm's half length; the open fingers' half span with their pads

@@ -19,6 +19,8 @@ from secrun.spec.robot import Hand
 GRASP_DEPTH = 0.025
 #: Least height of the pads' lower ends above the surface an object stands on, in a grasp [m].
 GRASP_CLEARANCE = 0.005
+#: The least the pads reach below an object's top when a grasp is raised for a deep container [m].
+GRASP_HOLD = 0.01
 #: How far ``ungrasp`` opens beyond where the pads let go [m].
 RELEASE_MARGIN = 0.02
 
@@ -46,15 +48,23 @@ def pad_points(hand: Hand, tcp: np.ndarray, yaw: float, half_opening: float) -> 
     return np.array(points)
 
 
-def grasp_height(hand: Hand, top: float, bottom: float) -> float:
+def grasp_height(hand: Hand, top: float, bottom: float, depth: float = 0.0) -> float:
     """World z of the TCP in a grasp of an object from ``bottom`` to ``top`` [m]: the pads' lower ends
-    :data:`GRASP_DEPTH` below its top, but no nearer than :data:`GRASP_CLEARANCE` to what it stands on."""
-    return max(top - GRASP_DEPTH, bottom + hand.pad_below_tcp + GRASP_CLEARANCE)
+    :data:`GRASP_DEPTH` below its top, but no nearer than :data:`GRASP_CLEARANCE` to what it stands on.
+
+    ``depth`` [m] is how deep a container is that the object is to be put into: the object must then hang
+    that far below the palm (and :data:`GRASP_CLEARANCE` more), or the palm lands on the rim before the
+    object reaches the floor. A hand whose fingers are short next to the container's depth grasps higher
+    for it, as far as the pads still reach :data:`GRASP_HOLD` below the object's top."""
+    z = max(top - GRASP_DEPTH, bottom + hand.pad_below_tcp + GRASP_CLEARANCE)
+    hang = bottom + depth + GRASP_CLEARANCE - hand.palm_above_tcp
+    return max(z, min(hang, top + hand.pad_below_tcp - GRASP_HOLD))
 
 
 __all__ = (
     "GRASP_CLEARANCE",
     "GRASP_DEPTH",
+    "GRASP_HOLD",
     "RELEASE_MARGIN",
     "grasp_height",
     "pad_points",

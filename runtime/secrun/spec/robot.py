@@ -141,6 +141,11 @@ class Hand(Model):
     pad_below_tcp: Length = Field(
         ge=0.0, description="how far the pads' lower ends lie below the TCP; nothing of the hand is lower [m]"
     )
+    palm_above_tcp: Length = Field(
+        gt=0.0,
+        description="how far the palm's lower face (the lowest part of the hand beside the fingers) lies "
+        "above the TCP [m]: how deep a held object hangs below it, so how deep into a container it can go",
+    )
     pad_half_width: Length = Field(
         gt=0.0, description="half a pad's extent along the TCP's x axis: the fingers' half thickness [m]"
     )

@@ -23,7 +23,7 @@ from secrun.sim.objects import SceneObject
 from secrun.sim.primitives.base import PrimitiveContext
 from secrun.sim.robot import TABLE_TOP_Z
 from secrun.spec import Anchor, Capability, Position, Role
-from secrun.spec.hand import GRASP_CLEARANCE, GRASP_DEPTH
+from secrun.spec.hand import grasp_height
 
 
 @dataclass(frozen=True)
@@ -136,6 +136,19 @@ def _lookup(
     return obj.position(ctx.data), obj
 
 
+def _depth_to_put_in(ctx: PrimitiveContext, obj: SceneObject) -> float:
+    """How deep the deepest container is that the action puts something inside (0: none) [m]: a grasp of
+    ``obj`` leaves it hanging that far below the palm (:func:`secrun.spec.hand.grasp_height`)."""
+    depth = 0.0
+    for position in ctx.positions.values():
+        if position.relation != "inside" or position.anchor is Anchor.GOAL:
+            continue
+        container = ctx.objects.get(Role(position.anchor.value))
+        if container is not None and container is not obj and container.opening is not None:
+            depth = max(depth, container.top_z(ctx.data) - container.floor_z(ctx.data))
+    return depth
+
+
 def _top(ctx: PrimitiveContext, point: np.ndarray, obj: SceneObject | None) -> float:
     return obj.top_z(ctx.data) if obj is not None else float(point[2])
 
@@ -182,9 +195,8 @@ def _resolve(position: Position, ctx: PrimitiveContext, label: str, what: str) -
         elif tool is not None or obj is None:
             working = np.array([point[0], point[1], _top(ctx, point, obj)])
         else:
-            bottom = obj.bottom_z(data)
-            below = ctx.robot.description.gripper.pad_below_tcp  # the fingertips, the hand's lowest point
-            z = max(obj.top_z(data) - GRASP_DEPTH, bottom + below + GRASP_CLEARANCE)
+            hand = ctx.robot.description.gripper
+            z = grasp_height(hand, obj.top_z(data), obj.bottom_z(data), _depth_to_put_in(ctx, obj))
             working = np.array([point[0], point[1], z])
             yaw = grasp_yaw(obj, data)
     elif relation in ("onto", "covering", "inside"):
