@@ -11,7 +11,7 @@ from __future__ import annotations
 import pytest
 
 from secrun.paths import ACTIONS
-from secrun.sim.run import run_files
+from secrun.runs.action import run_files
 from secrun.spec.hand import GRASP_CLEARANCE, GRASP_HOLD, grasp_height
 from secrun.spec.robot import load_robot, robot_names
 
