@@ -83,7 +83,7 @@ MISUSES: list[Misuse] = [
     Misuse((PUT, "--sc"), 2, "secrun: error: unknown option --sc (did you mean --scene?)"),
     Misuse(("lint", "--bogus", "{work}"), 2, "secrun lint: error: unknown option --bogus; the options are"),
     Misuse(("graph", PUT, "-o", "{work}/g.svg", "--colour=red"), 2, "unknown option --colour"),
-    Misuse(("bogus",), 2, "secrun: error: bogus: no such action file (nor a command: lint, graph, inject,"),
+    Misuse(("bogus",), 2, "secrun: error: bogus: no such action file (nor a command: batch, compare, graph,"),
     Misuse(("{work}/missing.yaml",), 2, "secrun: error: {work}/missing.yaml: no such action file"),
     Misuse(("a" * 300 + ".yaml",), 2, "File name too long"),
     Misuse(("lint", "a" * 300), 2, "File name too long"),

@@ -67,7 +67,7 @@ def test_bad_input_is_one_line_exit_2(
 
 def test_the_usage_lists_secrun_task(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["--help"]) == 0
-    assert "secrun task TASK.yaml [--seed N] [--trace OUT]" in capsys.readouterr().out
+    assert "secrun task TASK.yaml [--seed N] [--inject F]" in capsys.readouterr().out
 
 
 def test_a_fault_names_its_step_and_is_diagnosed_there(
