@@ -191,7 +191,7 @@ def _refused(
             task.seed,
             ERROR,
             err.state or "",
-            "",
+            f"the fault could not be made: {err.reason}",
             err.time or 0.0,
             0.0,
             wall,
