@@ -110,5 +110,5 @@ def test_an_unknown_name_lists_the_commands_and_the_shipped_actions(
     assert main(["put_onn"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1, err
-    assert "put_onn: no such action file (nor a command: lint, " in err
+    assert "put_onn: no such action file (nor a command: batch, " in err
     assert f"nor a shipped action: {', '.join(shipped_actions())})" in err
