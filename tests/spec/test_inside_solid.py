@@ -209,8 +209,7 @@ def test_a_round_wall_counts_only_outside_its_segments_polygon() -> None:
 def test_the_walk_and_the_primitives_share_one_grasp_policy() -> None:
     """The checks without physics and the primitives read the same policy numbers (the hand's geometry is
     the robot's description, checked against each model in tests/robots)."""
-    assert positions.GRASP_DEPTH is spec_hand.GRASP_DEPTH
-    assert positions.GRASP_CLEARANCE is spec_hand.GRASP_CLEARANCE
+    assert positions.grasp_height is spec_hand.grasp_height  # one formula, its depths and clearances
     assert ungrasp.RELEASE_MARGIN is spec_hand.RELEASE_MARGIN
 
 
