@@ -418,6 +418,23 @@ def test_the_console_script_is_the_module_that_sets_up_signals_first() -> None:
     assert installed.value == declared, "reinstall: pip install -e ."
 
 
+@pytest.mark.parametrize("module", ["secrun", "secrun.cli"])
+def test_python_dash_m_is_the_console_script(module: str, tmp_path: Path) -> None:
+    """``python -m secrun`` (for a venv whose scripts are not on the PATH) behaves as ``secrun``: a broken
+    file is a located finding and exit 1 (lint findings), a clean one lints to exit 0."""
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nroles: [\n")
+    run = [sys.executable, "-m", module, "lint"]
+    found = subprocess.run([*run, str(bad)], capture_output=True, text=True, timeout=120, check=False)
+    assert found.returncode == 1, found.stderr
+    assert f"{bad}:" in found.stdout + found.stderr
+    assert "Traceback" not in found.stderr
+    clean = subprocess.run(
+        [*run, str(ACTIONS / "put_on.yaml")], capture_output=True, text=True, timeout=120, check=False
+    )
+    assert clean.returncode == 0, clean.stdout + clean.stderr
+
+
 _WARNS = (
     "import numpy, warnings; from secrun.cli.__main__ import quiet_warnings; quiet_warnings(); "
     "numpy.array([1.0]) / 0; warnings.warn('a library deprecates something', DeprecationWarning)"

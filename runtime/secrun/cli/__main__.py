@@ -1,4 +1,5 @@
-"""The ``secrun`` console script (and ``python -m secrun.cli``): the process around :func:`secrun.cli.main`.
+"""The ``secrun`` console script (and ``python -m secrun``, ``python -m secrun.cli``): the process around
+:func:`secrun.cli.main`.
 
 What holds for every command is settled here, before a command (and with it MuJoCo) is imported:
 
