@@ -82,6 +82,23 @@ def test_a_bad_tilt_is_a_located_error(tmp_path: Path, item: str, code: str, fra
     assert (info.value.code, info.value.line) == (code, line), str(info.value)
 
 
+def test_a_tilt_toward_a_role_the_action_leaves_unused_is_a_lint_error(tmp_path: Path) -> None:
+    """pick_place has no obj2: tipping toward it is found by lint, at the item, before any scene."""
+    text = (ACTIONS / "pick_place.yaml").read_text()
+    assert "obj2: unused" in text
+    carrying = next(line for line in text.splitlines(keepends=True) if line.startswith("  S2:"))
+    pour = carrying.rstrip().removesuffix("]") + ", {tilt: {angle: 60, toward: obj2}}]\n"
+    path = tmp_path / "pick_place.yaml"
+    path.write_text(text.replace(carrying, pour, 1))
+    line = next(i for i, text in enumerate(path.read_text().splitlines(), 1) if text.startswith("  S2:"))
+    found = [(e.code, e.line, e.message) for e in lint_file(path)]
+    message = "states.S2[1]: tilt(60 deg toward obj2) is relative to obj2, which is unused"
+    assert ("unused-role", line, message) in found, found
+    about_an_axis = pour.replace("toward: obj2", "axis: x")
+    path.write_text(text.replace(carrying, about_an_axis, 1))
+    assert [e.code for e in lint_file(path)] == []
+
+
 def test_a_bad_tilt_exits_2_with_one_located_line(tmp_path: Path) -> None:
     path = action_with(tmp_path, "  S2: [{move: lifted}, {tilt: {angle: 270, toward: obj2}}]\n")
     result = subprocess.run(

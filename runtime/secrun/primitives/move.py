@@ -129,6 +129,11 @@ class Move(PrimitiveModel):
     def written_as(cls) -> Any:
         return str | cls | Position
 
+    def anchors(self) -> tuple[str, ...]:
+        if isinstance(self.to, Position) and self.to.anchor.value in ROLES:
+            return (self.to.anchor.value,)
+        return ()
+
     @property
     def label(self) -> str:
         target = self.to if isinstance(self.to, str) else self.to.describe()

@@ -89,6 +89,9 @@ class Tilt(PrimitiveModel):
             raise ValueError("a tilt tips toward an object or the goal, not toward the tool that tilts")
         return self
 
+    def anchors(self) -> tuple[str, ...]:
+        return (self.toward.value,) if self.toward is not None and self.toward is not Anchor.GOAL else ()
+
     @property
     def label(self) -> str:
         if self.axis is not None:

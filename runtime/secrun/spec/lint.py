@@ -16,7 +16,7 @@ from secrun.exceptions import SpecError, SpecErrors
 from secrun.spec.action import Action, state_index
 from secrun.spec.internal import internal_error
 from secrun.spec.library import file_kind
-from secrun.spec.positions import BUILTIN_POSITIONS, Anchor, Position
+from secrun.spec.positions import BUILTIN_POSITIONS, Anchor
 from secrun.spec.primitives import CLOSED_SHAPES, Exert, Move, Shape, primitive_of
 from secrun.spec.producible import producible_warnings
 from secrun.spec.scene_lint import lint_scene
@@ -287,6 +287,15 @@ def _check_primitives(action: Action, doc: Document) -> list[SpecError]:
         for i, item in enumerate(items):
             primitive = primitive_of(item)
             path = ("states", key, i)
+            out += [
+                doc.error(
+                    path,
+                    "unused-role",
+                    f"{_where(path)}: {primitive.label} is relative to {role}, which is unused",
+                )
+                for role in primitive.anchors()
+                if not action.roles.used(Role(role))
+            ]
             if isinstance(primitive, Move):
                 out += _check_move(primitive, path, defined, doc, action)
             if isinstance(primitive, Exert) and primitive.motion is not None:
@@ -322,18 +331,6 @@ def _check_move(move: Move, path: tuple, defined: set[str], doc: Document, actio
                 path,
                 "unknown-position",
                 f"{_where(path)}: position '{move.to}' is not defined; defined: {valid}",
-            )
-        )
-    if (
-        isinstance(move.to, Position)
-        and move.to.anchor is not Anchor.GOAL
-        and not action.roles.used(Role(move.to.anchor.value))
-    ):
-        out.append(
-            doc.error(
-                path,
-                "unused-role",
-                f"{_where(path)}: moves relative to {move.to.anchor.value}, which is unused",
             )
         )
     if move.repetitions > 1 and move.shape not in CLOSED_SHAPES:

@@ -41,6 +41,11 @@ class PrimitiveModel(Model):
         """What traces and failures call it, e.g. ``move(above_obj1)``."""
         return self.kind
 
+    def anchors(self) -> tuple[str, ...]:
+        """The roles (``obj1``, ...) whose objects this item itself names, inline: lint refuses one the action
+        leaves unused (``unused-role``). Default: none; a named position is checked where it is defined."""
+        return ()
+
     @classmethod
     def written_as(cls) -> Any:
         """The forms the item's value may take in the file, for the JSON Schema (default: the model's
