@@ -31,13 +31,14 @@ from secrun.spec import hand as spec_hand
 from secrun.spec.action import Action
 from secrun.spec.inside_solid import CODE, findings, scene_stage, task_problems
 from secrun.spec.layout import draw, draw_goal, draw_task
+from secrun.spec.robot import robot_names
 from secrun.spec.solids import TOLERANCE, WALL_SEGMENTS, depth_in, pieces_of, table_piece
 from secrun.spec.source import load_text
 from secrun.spec.stage import top_of
 from secrun.spec.task import load_task_file
 from secrun.spec.task_lint import step_actions
 from secrun.spec.validate import validate
-from secrun.spec.working_points import walk
+from secrun.spec.working_points import Reach, walk
 from tests.support.data import INSIDE_SOLID
 
 DATA = INSIDE_SOLID
@@ -216,10 +217,8 @@ def test_the_walk_and_the_primitives_share_one_grasp_policy() -> None:
 # --- the walk foresees where the running primitives go --------------------------------------------------
 
 
-def _runtime_targets(path: Path, monkeypatch: pytest.MonkeyPatch) -> list[tuple[str, np.ndarray]]:
-    """Each move's position and where the running primitive sends the working point (the TCP, or a held
-    tool's tip), in the order the run resolves them, over a run of the shipped action in its scene."""
-    seen: list[tuple[str, np.ndarray]] = []
+def _recording(seen: list[tuple[str, np.ndarray]]):  # noqa: ANN202
+    """``positions.resolve`` that also appends each position's name and where it sends the working point."""
     resolve = positions.resolve
 
     def recording(position: object, ctx: positions.PrimitiveContext, label: str = "move") -> positions.Target:
@@ -229,8 +228,15 @@ def _runtime_targets(path: Path, monkeypatch: pytest.MonkeyPatch) -> list[tuple[
         seen.append((target.what, target.pos + tip))
         return target
 
+    return recording
+
+
+def _runtime_targets(path: Path, monkeypatch: pytest.MonkeyPatch) -> list[tuple[str, np.ndarray]]:
+    """Each move's position and where the running primitive sends the working point (the TCP, or a held
+    tool's tip), in the order the run resolves them, over a run of the shipped action in its scene."""
+    seen: list[tuple[str, np.ndarray]] = []
     # The move primitive looks ``resolve`` up in the positions module on each call (it imports it lazily).
-    monkeypatch.setattr(positions, "resolve", recording)
+    monkeypatch.setattr(positions, "resolve", _recording(seen))
     scene = load_scene_file(path)
     result = run_in_scene(scene_action(scene), scene)
     assert result.outcome.success, result.outcome.failure
@@ -243,7 +249,11 @@ def test_the_walk_foresees_where_each_move_sends_the_working_point(
 ) -> None:
     scene = load_scene_file(path)
     foreseen = list(walk(scene_action(scene), scene_stage(scene, draw(scene, None), draw_goal(scene, None))))
-    ran = _runtime_targets(path, monkeypatch)
+    _assert_foreseen(foreseen, _runtime_targets(path, monkeypatch))
+
+
+def _assert_foreseen(foreseen: list[Reach], ran: list[tuple[str, np.ndarray]]) -> None:
+    """Each foreseen move's working point is where the run sent it, in the run's order."""
     at = 0
     for reach in foreseen:
         what = reach.target.name or (reach.target.position.describe() if reach.target.position else "")
@@ -253,6 +263,24 @@ def test_the_walk_foresees_where_each_move_sends_the_working_point(
         miss = ran[at][1] - reach.working
         assert np.linalg.norm(miss if reach.known else miss[2:]) < 0.01, (reach.target.where, ran[at][1])
         at += 1
+
+
+@pytest.mark.parametrize("robot", robot_names())
+def test_the_walk_grasps_as_deep_as_the_container_the_object_goes_into(
+    robot: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """put_in on every hand: a short-fingered hand grasps the cube higher so that its palm clears the bin's
+    rim; the walk foresees that grasp (and the put-down after it) as the run makes it."""
+    scene = load_scene_file(SCENES / "put_in.yaml").run_by(robot)
+    stage = scene_stage(scene, draw(scene, None), draw_goal(scene, None))
+    foreseen = list(walk(scene_action(scene), stage))
+    ran: list[tuple[str, np.ndarray]] = []
+    monkeypatch.setattr(positions, "resolve", _recording(ran))
+    assert run_in_scene(scene_action(scene), scene).outcome.success
+    _assert_foreseen(foreseen, ran)
+    # The grasp's height exactly (the Panda's goes 6 mm higher for the bin than without it).
+    (grasp,) = [r.working[2] for r in foreseen if r.target.name == "grasp_obj1"]
+    assert next(pos[2] for what, pos in ran if what == "grasp_obj1") == pytest.approx(grasp, abs=0.002)
 
 
 def test_the_guides_example_is_what_lint_says() -> None:

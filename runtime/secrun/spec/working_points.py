@@ -92,11 +92,12 @@ def walk(action: Action, stage: Stage) -> Iterator[Reach]:
     """Every move's target in the order the action runs them, with what the hand brings there; the
     stage's objects and hand are left as the action leaves them (a task's next step goes on from there)."""
     hand = stage.hand
+    depths = _put_in_depths(action, stage)
     for _, _, primitive, target in outputs(action):
         if hand.lost:
             return
         if isinstance(primitive, Move) and target is not None:
-            reach = _move(target, stage)
+            reach = _move(target, stage, depths)
             if reach is not None:
                 yield reach
         elif isinstance(primitive, Open | Ungrasp) and hand.tool is not None:
@@ -109,14 +110,34 @@ def walk(action: Action, stage: Stage) -> Iterator[Reach]:
         elif isinstance(primitive, Close) and hand.holding is None and hand.tool is None:
             hand.half_opening = 0.0
         elif isinstance(primitive, Grasp) and hand.tool is None:
-            _grasp(stage)
+            _grasp(stage, depths)
         elif isinstance(primitive, Ungrasp):
             _release(stage)
         elif isinstance(primitive, Exert) and primitive.direction.value not in ("down", "up"):
             forget(stage, hand.last[1], slid=True)  # pressed sideways: it may have slid
 
 
-def _move(target: MoveTarget, stage: Stage) -> Reach | None:
+def _put_in_depths(action: Action, stage: Stage) -> dict[str, float]:
+    """How deep each container is that the action puts something inside [m], by name: a grasp of anything
+    else leaves it hanging that far below the palm, as the running primitive grasps
+    (:func:`secrun.spec.hand.grasp_height`; runtime/secrun/sim/primitives/positions.py)."""
+    depths = {}
+    for position in action.positions.values():
+        if position.relation != "inside" or position.anchor is Anchor.GOAL:
+            continue
+        name = stage.bound.get(Role(position.anchor.value))
+        obj = stage.objects.get(name) if name is not None else None
+        if name is not None and obj is not None and obj.spec.shape in OPEN_SHAPES:
+            depths[name] = 2 * float(obj.half[2]) - obj.spec.floor_thickness
+    return depths
+
+
+def _depth(depths: dict[str, float], name: str) -> float:
+    """The deepest of ``depths`` that ``name`` may be put into (not itself) [m]; 0 for none."""
+    return max((depth for container, depth in depths.items() if container != name), default=0.0)
+
+
+def _move(target: MoveTarget, stage: Stage, depths: dict[str, float]) -> Reach | None:
     hand = stage.hand
     if target.builtin:
         hand.yaw, hand.last = stage.robot.arm.home_yaw, ("home", None, None)
@@ -124,7 +145,7 @@ def _move(target: MoveTarget, stage: Stage) -> Reach | None:
     position = target.position
     if position is None:
         return None
-    found = _resolve(position, stage)
+    found = _resolve(position, stage, depths)
     if found is None:
         hand.last = (position.relation, None, None)
         return None
@@ -144,7 +165,7 @@ def _move(target: MoveTarget, stage: Stage) -> Reach | None:
 
 
 def _resolve(
-    position: Position, stage: Stage
+    position: Position, stage: Stage, depths: dict[str, float]
 ) -> tuple[np.ndarray, float | None, str | None, np.ndarray | None, bool] | None:
     """The working point of ``position`` now, the TCP yaw it asks for, the anchor's name, the rest point
     of a put-down, and whether where things stand around it is known (else only its height is); None
@@ -182,7 +203,8 @@ def _resolve(
         if hand.tool is not None or obj is None:
             working = np.array([point[0], point[1], top])
         else:
-            working = np.array([point[0], point[1], grasp_height(stage.robot.hand, top, bottom)])
+            z = grasp_height(stage.robot.hand, top, bottom, _depth(depths, name) if name else 0.0)
+            working = np.array([point[0], point[1], z])
             yaw = grasp_yaw(obj)
     elif relation == "behind":
         found = _behind(position, stage, obj, point)
@@ -299,7 +321,7 @@ def _pieces(stage: Stage, known: bool, *besides: str | None) -> tuple[Piece, ...
     return tuple(out)
 
 
-def _grasp(stage: Stage) -> None:
+def _grasp(stage: Stage, depths: dict[str, float]) -> None:
     """``grasp``: the pads close on what the last move brought them around (an ``at`` of an object)."""
     hand = stage.hand
     relation, name, _ = hand.last
@@ -309,7 +331,8 @@ def _grasp(stage: Stage) -> None:
         return
     top = top_of(stage, name)  # type: ignore[arg-type]
     assert top is not None
-    hand.holding, hand.grip = name, grasp_height(stage.robot.hand, top, obj.bottom) - obj.bottom
+    depth = _depth(depths, name)  # type: ignore[arg-type]
+    hand.holding, hand.grip = name, grasp_height(stage.robot.hand, top, obj.bottom, depth) - obj.bottom
     hand.turned = (hand.yaw, obj.yaw)
     hand.half_opening = extent(obj, stroke(hand.yaw)) if hand.yaw is not None else None
     forget(stage, name)
