@@ -97,6 +97,18 @@ def add_robot(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def add_retry(parser: argparse.ArgumentParser) -> None:
+    """``--retry N``: re-runs of a state after a postcondition failure (every command that runs)."""
+    parser.add_argument(
+        "--retry",
+        type=retry,
+        default=None,
+        metavar="N",
+        help=f"re-runs of a state after a postcondition failure, {RETRY_RANGE[0]} to {RETRY_RANGE[1]} "
+        "(default: the action's own)",
+    )
+
+
 def add_scene_seed(parser: argparse.ArgumentParser) -> None:
     """``--seed N``: the scene's randomised variant (``secrun ACTION --scene``, ``secrun task``)."""
     parser.add_argument(

@@ -35,13 +35,7 @@ def add_arguments(
     parser.add_argument("--trace", metavar="OUT.jsonl", help=f"write the {what}'s events as JSON lines")
     options.add_scene_seed(parser)
     options.add_robot(parser)
-    parser.add_argument(
-        "--retry",
-        type=options.retry,
-        default=None,
-        help=f"re-runs of a state after a postcondition failure, {options.RETRY_RANGE[0]} to "
-        f"{options.RETRY_RANGE[1]} (default: the action's own)",
-    )
+    options.add_retry(parser)
     parser.add_argument(
         "--viewer",
         action="store_true",

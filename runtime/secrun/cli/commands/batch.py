@@ -79,13 +79,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="inject a fault into every episode, a task's naming its step (2/slip@S3) (repeatable; "
         "`secrun inject --list` lists them)",
     )
-    parser.add_argument(
-        "--retry",
-        type=options.retry,
-        default=None,
-        help=f"re-runs of a state after a postcondition failure, {options.RETRY_RANGE[0]} to "
-        f"{options.RETRY_RANGE[1]} (default: the action's own)",
-    )
+    options.add_retry(parser)
     options.add_robot(parser)
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
     parser.add_argument("--out", metavar="EPISODES.jsonl", help="write each episode as a JSON line")
