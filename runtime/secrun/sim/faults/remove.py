@@ -24,7 +24,8 @@ from secrun.sim.faults.generators import CellKind, generates
 from secrun.sim.faults.physical import PhysicalFault
 from secrun.sim.faults.syntax import register
 from secrun.sim.objects import SceneObject
-from secrun.spec import RelationValue, Role, Sensor, pair_label
+from secrun.sim.sensors import KINDS
+from secrun.spec import RelationValue, Role, pair_label
 
 #: How far a removed liquid is lifted out of its container [m] (out of any camera's view).
 CONTENT_LIFT = 50.0
@@ -116,8 +117,8 @@ def remove_case(cell: Cell) -> None:
         return
     row, value = cell.row, pair.value
     assert row is not None
-    # Gone, an object reads A to the camera; a contact sensor reads N (not touching) as before.
-    unseen = value is RelationValue.N and cell.chain.machine.sensors[row] is not Sensor.VISION
+    # Gone, an object reads A to a kind that sees (the camera); touch and the rest read N as before.
+    unseen = value is RelationValue.N and not KINDS[cell.chain.machine.sensors[row]].sees
     if value is RelationValue.A or unseen:
         cell.skip("remove", f"{pair_label(row)} reads {value.value} with the {pair.target} gone too")
         return
