@@ -27,7 +27,7 @@ from rich.console import Console
 from rich.table import Table
 
 from secrun.paths import ACTIONS, TASKS, default_scene_path
-from secrun.report.task_trace import TaskTraceWriter
+from secrun.report.trace import TraceWriter
 from secrun.runs.action import run_in_scene
 from secrun.runs.task import StepHooks, run_task, step_actions_of
 from secrun.sim.task_scene import TaskWorld
@@ -53,10 +53,10 @@ def chained(task: Task) -> float:
 
 
 def traced(task: Task, folder: Path) -> float:
-    writers: list[TaskTraceWriter] = []
+    writers: list[TraceWriter] = []
 
     def ready(world: TaskWorld) -> StepHooks:
-        writers.append(TaskTraceWriter(folder / "task.jsonl", world))
+        writers.append(TraceWriter(folder / "task.jsonl", world))
         return writers[0].step_hooks
 
     result = run_task(task, on_ready=ready)

@@ -12,7 +12,7 @@ import jsonschema
 import pytest
 
 from secrun.paths import SCHEMAS, TASKS
-from secrun.report.task_trace import TaskTraceWriter
+from secrun.report.trace import TraceWriter, task_summary
 from secrun.runs.task import TaskResult, run_task
 from secrun.sec import observed_chain, read_samples, trace_bindings
 from secrun.sec.pair import Pair
@@ -25,14 +25,14 @@ TASK = TASKS / "cup_round_trip.yaml"
 
 
 def traced(path: Path, task: Path = TASK, seed: int | None = None) -> TaskResult:
-    writers: list[TaskTraceWriter] = []
+    writers: list[TraceWriter] = []
 
     def ready(world: TaskWorld):  # type: ignore[no-untyped-def]
-        writers.append(TaskTraceWriter(path, world, task_file=task, seed=seed))
+        writers.append(TraceWriter(path, world, scene=task, seed=seed))
         return writers[0].step_hooks
 
     result = run_task(load_task_file(task), seed=seed, on_ready=ready)
-    writers[0].summary(result)
+    writers[0].summary(task_summary(result, task, seed))
     writers[0].close()
     return result
 

@@ -115,6 +115,17 @@ def test_the_wrench_is_what_the_world_pushes_on_the_hand(traces: dict[str, Path]
     assert all(abs(f) < 0.5 for f in snapshots[-1]["wrench"])
 
 
+def test_a_held_tools_hand_is_judged_by_its_contact_sensors_as_a_tasks_unbound_pair(
+    traces: dict[str, Path],
+) -> None:
+    # The hand plays no role in cut: its pairs come from the sensors the scene has for it, through/near as
+    # a task's unbound pairs (one reader for both). It grips the knife from the first snapshot to the last.
+    snapshots = _snapshots(traces["cut"])
+    knife = read_header(traces["cut"])["bindings"]["tool"]
+    assert all(sorted(["hand", knife]) in s["touching"] for s in snapshots)
+    assert all("hand" not in s["absent"] for s in snapshots)
+
+
 def test_the_observed_chain_over_object_pairs(traces: dict[str, Path]) -> None:
     observed = observed_chain(traces["put_on"])
     assert observed.sec == Sec.of({"cup-hand": "NTTTN", "bucket-cup": "NNNTT", "cup-table": "TTNNN"})

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 from secrun.paths import SCENES, TASKS
-from secrun.report.task_trace import TaskTraceWriter
+from secrun.report.trace import TraceWriter, task_summary
 from secrun.runs.task import run_task
 from secrun.sim.scene import build_scene, settle
 from secrun.sim.sensing import Sensing
@@ -167,14 +167,14 @@ def _traced_task(path: Path, task_file: Path, direction: Direction) -> tuple[boo
     middle = np.mean([o.pose.pos for o in task.scene.objects.values() if o.pose and o.pose.pos], axis=0)
     camera = Camera(**direction.camera(np.array([*middle, camera_sphere.LOOK_HEIGHT])))
     task = task.model_copy(update={"scene": task.scene.model_copy(update={"camera": camera})})
-    writers: list[TaskTraceWriter] = []
+    writers: list[TraceWriter] = []
 
     def ready(world: TaskWorld):  # type: ignore[no-untyped-def]
-        writers.append(TaskTraceWriter(path, world, task_file=task_file))
+        writers.append(TraceWriter(path, world, scene=task_file))
         return writers[0].step_hooks
 
     result = run_task(task, on_ready=ready)
-    writers[0].summary(result)
+    writers[0].summary(task_summary(result, task_file, None))
     writers[0].close()
     records = [json.loads(line) for line in path.read_text().splitlines()]
     return result.success, [r for r in records if r["event"] == "snapshot"]

@@ -52,16 +52,21 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any, Self
+from typing import TYPE_CHECKING, Any, Self
 
 import numpy as np
 
 from secrun.exceptions import SecrunError
-from secrun.fsm import Event, EventKind, Execution, Hook
+from secrun.fsm import Event, EventKind, Execution, Hook, Machine
 from secrun.report.jsonl import JsonLines
 from secrun.sec.trace import SNAPSHOT_RATE, TRACE_FORMAT, TRACE_VERSION, trace_records
 from secrun.sim.scene_state import SceneReader
 from secrun.sim.world import MujocoWorld
+
+if TYPE_CHECKING:
+    from secrun.runs.task import TaskResult
+    from secrun.sim.task_scene import TaskWorld
+    from secrun.spec.task import Task
 
 #: Decimals kept for times and poses: enough for 1 µs / 1 µm, short enough to read.
 DECIMALS = 6
@@ -109,8 +114,8 @@ def _slot(time: float) -> int:
 
 class RunLines(Hook):
     """A hook for the executor that writes a run's events and snapshots, on a clock ``offset`` + the world's
-    time: a single action's trace (:class:`TraceWriter`, offset 0) or one step of a task's
-    (:class:`secrun.report.task_trace.TaskTraceWriter`, each event line also carrying ``step``).
+    time: a single action's (offset 0) or one step of a task's (each event line also carrying ``step``);
+    :class:`TraceWriter` is one, restarted for each step of a task.
 
     Args:
         write: writes one JSON-ready record as a whole line.
@@ -130,8 +135,12 @@ class RunLines(Hook):
         step: int | None = None,
     ) -> None:
         self._write_line = write
-        self._world = world
         self._reader = reader
+        self._restart(world, offset, step)
+
+    def _restart(self, world: MujocoWorld, offset: float, step: int | None) -> None:
+        """Writes the run in ``world`` from now on (a task's next step)."""
+        self._world = world
         self._offset = offset
         self._step = {} if step is None else {"step": step}
         self._execution: Execution | None = None
@@ -231,16 +240,25 @@ class TraceFile:
 
 
 class TraceWriter(TraceFile, RunLines):
-    """A hook for the executor that appends the header, each event and the snapshots to a JSONL file, one
-    whole line per write.
+    """The trace of a piece of work, a single action or a task: a hook for the executor that appends the
+    header, each event and the snapshots to a JSONL file, one whole line per write.
 
-    Use as a context manager, or call :meth:`close`; :meth:`summary` writes the closing record.
+    A single action's trace is written by this hook as it stands. A task's (docs/trace.md, "Tasks") names
+    the task as its ``action``, binds no role (a task binds them per step), lists every task object (the
+    hand and the table first) and carries ``task``: the task's name and each step's action and bindings;
+    :meth:`step_hooks` (a ``run_task`` watcher) opens each step with a ``step`` line (``index``, ``action``,
+    ``bindings``, ``t``), after which every event line carries ``step``, its index. Times run on from step to
+    step: ``t`` is sim time since the first step began (a step's own ``time`` in its ``failure`` and ``end``
+    data is since that step began).
+
+    Use as a context manager, or call :meth:`close`; :meth:`summary` writes the closing record
+    (:func:`run_summary`, :func:`task_summary`).
     """
 
     def __init__(
         self,
         path: str | Path,
-        world: MujocoWorld,
+        world: MujocoWorld | TaskWorld,
         *,
         scene: str | Path | None = None,
         seed: int | None = None,
@@ -249,29 +267,64 @@ class TraceWriter(TraceFile, RunLines):
 
         Args:
             path: the trace file; its folder must exist.
-            world: the settled world the run happens in (poses, relations, wrench).
-            scene: the scene file, for the header (None: built in code).
+            world: the settled world the run happens in (poses, relations, wrench): a single action's, or a
+                task's (:func:`secrun.sim.task_scene.build_task_world`, each step begun by
+                :meth:`step_hooks`).
+            scene: the scene file, or the task file, for the header (None: built in code).
             seed: the seed that drew the scene's variant (None: the nominal scene).
 
         Raises:
             TraceError: the file cannot be opened or written.
         """
         TraceFile.__init__(self, path)
-        RunLines.__init__(self, self._out.write, world, SceneReader(world))
-        action = world.built.action
-        self.write(
-            {
-                "event": "header",
-                "format": TRACE_FORMAT,
-                "version": TRACE_VERSION,
-                "action": action.name if action is not None else "",
-                "scene": str(scene) if scene is not None else None,
-                "seed": seed,
-                "bindings": self._reader.bindings,
-                "objects": list(self._reader.names),
-                "snapshot_rate": SNAPSHOT_RATE,
+        reader = SceneReader(world)
+        single = isinstance(world, MujocoWorld)
+        RunLines.__init__(self, self._out.write, world if single else None, reader)  # type: ignore[arg-type]
+        self._data = world.data
+        self._origin = float(world.data.time)
+        header: dict[str, Any] = {
+            "event": "header",
+            "format": TRACE_FORMAT,
+            "version": TRACE_VERSION,
+            "action": "",
+            "scene": str(scene) if scene is not None else None,
+            "seed": seed,
+            "bindings": reader.bindings,
+            "objects": list(reader.names),
+            "snapshot_rate": SNAPSHOT_RATE,
+        }
+        self._task: Task | None = None
+        if isinstance(world, MujocoWorld):
+            action = world.built.action
+            header["action"] = action.name if action is not None else ""
+        else:
+            task = self._task = world.task
+            header["action"] = task.name
+            header["task"] = {
+                "name": task.name,
+                "steps": [
+                    {"action": s.action, "bindings": {r.value: n for r, n in s.roles().items()}}
+                    for s in task.steps
+                ],
             }
+        self.write(header)
+
+    def now(self) -> float:
+        """Sim time since the work's first step began [s]."""
+        return float(self._data.time) - self._origin
+
+    def step_hooks(self, index: int, world: MujocoWorld, machine: Machine) -> list[Hook]:
+        """The hook that writes step ``index`` of a task: its ``step`` line now, then its events and the
+        snapshots (a single action's one step has no ``step`` line: the writer is its hook as it stands)."""
+        if self._task is None:
+            return [self]
+        self._reader.begin(world)
+        bindings = {role.value: obj.name for role, obj in world.built.objects.items()}
+        self.write(
+            {"event": "step", "t": self.now(), "index": index, "action": machine.name, "bindings": bindings}
         )
+        self._restart(world, self.now() - world.time, index)
+        return [self]
 
     def summary(self, record: dict[str, Any]) -> None:
         """Writes the closing ``summary`` record."""
@@ -292,6 +345,39 @@ def run_summary(result: Any, scene: str | Path | None, seed: int | None) -> dict
         "seed": seed,
         "faults": [{"fault": f.label, "onset": f.onset, "target": f.target} for f in result.faults],
         **result.outcome.as_dict(),
+    }
+
+
+def task_summary(result: TaskResult, task_file: str | Path | None, seed: int | None) -> dict[str, Any]:
+    """The closing ``summary`` record of a task: its outcome as a run's (the faults each with its ``step``),
+    with ``steps``: each step's outcome, start and end."""
+    failed = result.failed
+    last = result.steps[-1] if result.steps else None
+    return {
+        "action": result.task.name,
+        "scene": str(task_file) if task_file is not None else None,
+        "seed": seed,
+        "faults": [
+            {"step": s.index, "fault": f.label, "onset": f.onset, "target": f.target}
+            for s in result.steps
+            for f in s.faults
+        ],
+        "success": result.success,
+        "state": last.outcome.state if last else None,
+        "failure": failed.outcome.failure.as_dict() if failed and failed.outcome.failure else None,
+        "time": result.sim_time,
+        "steps": [
+            {
+                "index": s.index,
+                "action": s.action,
+                "bindings": s.bindings,
+                "success": s.success,
+                "start": s.start,
+                "end": s.end,
+                "failure": s.outcome.failure.as_dict() if s.outcome.failure else None,
+            }
+            for s in result.steps
+        ],
     }
 
 

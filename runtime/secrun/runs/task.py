@@ -179,7 +179,7 @@ def run_task(
         listener: gets every event of every step.
         on_step: called before each step runs; the hooks it returns watch that step.
         on_ready: called with the settled world before the first step; the step hooks it returns (a
-            trace of the task, :meth:`secrun.report.task_trace.TaskTraceWriter.step_hooks`) watch every
+            trace of the task, :meth:`secrun.report.trace.TraceWriter.step_hooks`) watch every
             step after ``on_step``'s.
         max_time: longest sim time of one step [s] (default: the per-state timeouts only).
 

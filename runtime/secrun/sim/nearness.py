@@ -1,7 +1,7 @@
 """Vision's touching of two objects, beyond "MuJoCo finds a contact": closer than the contact margin with
 nothing between them, and not in contact only through a third object; and the cheap test before the gap's
 that rules out the pairs surely farther apart. Shared by the six relations of a run
-(:mod:`secrun.sim.sensing`) and the every-pair relations of a task's trace (:mod:`secrun.sim.task_state`),
+(:mod:`secrun.sim.sensing`) and the every-pair relations of a trace (:mod:`secrun.sim.scene_state`),
 so that both judge a pair alike.
 
 **A gap a third object lies across is not touching**, however thin the third: a cube on a container's 1 mm

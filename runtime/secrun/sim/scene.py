@@ -24,7 +24,7 @@ import numpy as np
 from secrun.exceptions import SecrunError
 from secrun.paths import ACTIONS
 from secrun.sim.assembly import scene_spec
-from secrun.sim.bodies import CONTENT_GROUP, OBJECT_GROUP
+from secrun.sim.bodies import CONTENT_GROUP, OBJECT_GROUP, TABLE_BODY
 from secrun.sim.contact_sensors import CONTACT_SENSOR, ContactPair, contact_pairs
 from secrun.sim.controller import Controller
 from secrun.sim.fixtures import Fixtures
@@ -56,6 +56,10 @@ class BuiltScene:
             (:data:`CONTACT_SENSOR`, data "found"), keyed ``(first, second)``: ``first`` a role name
             (``tool``, ``obj1``, ...) or ``left_pad`` / ``right_pad``. A pair without a sensor (an unbound
             role, content, which never collides, or the pads of a held tool) is not a key.
+        hand_sensors: in a held-tool scene, where the hand is no role, the ``data.sensordata`` index of the
+            contact sensor "the hand touches the role's object", per bound role but content (for the trace's
+            reader, :class:`secrun.sim.scene_state.SceneReader`, which judges the hand as a task's world
+            judges any pair); empty otherwise.
         fixtures: the inactive pins, joint locks and obstacle faults switch on (:mod:`secrun.sim.fixtures`).
     """
 
@@ -73,6 +77,7 @@ class BuiltScene:
     gripper_opening: float = 0.09
     contact_sensors: dict[tuple[str, Role], int] = field(default_factory=dict)
     fixtures: Fixtures | None = None
+    hand_sensors: dict[Role, int] = field(default_factory=dict)
 
     def held_tool(self) -> SceneObject | None:
         """The tool that starts in the hand, if any."""
@@ -122,15 +127,19 @@ def build_scene(
     for role, obj in bound.items():
         if obj.shape is ObjectShape.CONTENT and obj.inside is not None:
             parts[role] = dataclasses.replace(parts[role], container=parts[obj.inside])
+    sensed = _role_contact_pairs(bound, description)
+    hand = _hand_contact_pairs(bound, description)
     world = build_world_model(
         scene,
         description,
         spec,
         list(parts.values()),
-        _role_contact_pairs(bound, description),
+        sensed + hand,
         lambda key: mujoco_rejects(scene, Role(key) if key is not None else None),
         role=Role,
     )
+    hand_keys = {(pair.first, pair.second) for pair in hand}
+    role_sensors = {k: adr for k, adr in world.contact_sensors.items() if k not in hand_keys}
     built = BuiltScene(
         scene,
         action,
@@ -144,8 +153,9 @@ def build_scene(
         world.camera,
         placements,
         world.robot.opening(world.data),
-        world.contact_sensors,
+        role_sensors,
         world.fixtures,
+        {second: world.contact_sensors[(first, second)] for first, second in hand_keys},
     )
     squeeze_held_tool(built)
     mujoco.mj_forward(built.model, built.data)
@@ -342,6 +352,25 @@ def _role_contact_pairs(bound: dict[Role, ObjectSpec], robot: RobotDescription) 
     tool = bound.get(Role.TOOL)
     hand = Role.TOOL if tool is not None and tool.shape is ObjectShape.HAND else None
     return contact_pairs(bound, lambda role: role.value, hand, robot.gripper)
+
+
+def _hand_contact_pairs(bound: dict[Role, ObjectSpec], robot: RobotDescription) -> list[ContactPair]:
+    """The hand against each bound object (but content, which never collides) in a held-tool scene, where
+    the hand is no role: what the trace's reader judges the hand's pairs by
+    (:attr:`BuiltScene.hand_sensors`)."""
+    tool = bound.get(Role.TOOL)
+    if tool is None or not tool.held:
+        return []
+    kind = mujoco.mjtObj
+    hand = (kind.mjOBJ_XBODY, robot.gripper.body)
+    pairs = []
+    for role, obj in bound.items():
+        if obj.shape is ObjectShape.CONTENT:
+            continue
+        side = (kind.mjOBJ_BODY, TABLE_BODY if obj.shape is ObjectShape.TABLE else obj.name)
+        sensor = CONTACT_SENSOR.format(first="hand", second=role.value)
+        pairs.append(ContactPair("hand", role, hand, side, sensor))
+    return pairs
 
 
 # The geom groups (bodies.py) and the contact sensors' name (contact_sensors.py), for the sensing modules.

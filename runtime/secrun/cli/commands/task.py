@@ -28,7 +28,7 @@ from secrun.spec.task_lint import check_task_file
 
 if TYPE_CHECKING:
     from secrun.fsm import Hook, Machine
-    from secrun.report.task_trace import TaskTraceWriter
+    from secrun.report.trace import TraceWriter
     from secrun.runs.task import StepHooks
     from secrun.sim.task_scene import TaskWorld
     from secrun.sim.world import MujocoWorld
@@ -69,7 +69,7 @@ def run(args: argparse.Namespace) -> int:
 
     from secrun.fsm import compile_action
     from secrun.report.task_live import TaskLiveView, task_table
-    from secrun.report.task_trace import TaskTraceWriter
+    from secrun.report.trace import TraceWriter, task_summary
     from secrun.runs.task import run_task, step_actions_of, step_faults
 
     actions = step_actions_of(task)
@@ -77,12 +77,12 @@ def run(args: argparse.Namespace) -> int:
     # A fault that names no step, or does not exist in its step's action, is bad input found before physics.
     step_faults(task, args.inject, machines)
     console = Console(highlight=False, soft_wrap=True)
-    writers: list[TaskTraceWriter] = []
+    writers: list[TraceWriter] = []
 
     def trace(world: TaskWorld) -> StepHooks | None:
         if not args.trace:
             return None
-        writers.append(TaskTraceWriter(args.trace, world, task_file=path, seed=args.seed))
+        writers.append(TraceWriter(args.trace, world, scene=path, seed=args.seed))
         return writers[0].step_hooks
 
     live = TaskLiveView(task, console)
@@ -102,7 +102,7 @@ def run(args: argparse.Namespace) -> int:
             on_ready=trace,
         )
         for writer in writers:
-            writer.summary(result)
+            writer.summary(task_summary(result, path, args.seed))
     finally:
         for writer in writers:
             writer.close()
