@@ -68,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from secrun.fsm import compile_action
-    from secrun.report.task_live import TaskLiveView, task_table
+    from secrun.report.live import LiveView, task_table
     from secrun.report.trace import TraceWriter, task_summary
     from secrun.runs.task import run_task, step_actions_of, step_faults
 
@@ -85,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
         writers.append(TraceWriter(args.trace, world, scene=path, seed=args.seed))
         return writers[0].step_hooks
 
-    live = TaskLiveView(task, console)
+    live = LiveView(console=console, steps=len(task.steps))
     shown = outputs.Outputs(args)
 
     def on_step(index: int, world: MujocoWorld, machine: Machine) -> list[Hook]:
