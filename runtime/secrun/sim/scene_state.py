@@ -222,6 +222,12 @@ class SceneReader:
             if self._free_pairs
             else None
         )
+        if self._between is not None:
+            # Each object's geoms are one run of rows of the boxes, in member order: one reduce per bound.
+            rows = [self._between.rows(i) for i in self._members]
+            self._box_objects = np.array(list(self._members), dtype=np.int64)
+            self._box_starts = np.array([r[0] for r in rows], dtype=np.int64)
+            self._box_end = int(rows[-1][-1]) + 1
         # The others the camera may miss, two per ray check, with what the hand carries in the tool slot so
         # that it blocks a ray only where it encloses the object looked at.
         # A held tool takes the slot: the robot's own, it hides nothing (a knife over the carrot).
@@ -252,14 +258,17 @@ class SceneReader:
         touching = np.zeros(len(self.pairs), dtype=bool)
         between = self._between
         if between is not None:
-            touching[self._free_pairs] = data.sensordata[self._free_adr] > 0
-            lo, hi = between.boxes(data, self._reads)
-            low, high = self._object_boxes(lo, hi)
+            found = data.sensordata[self._free_adr] > 0
+            touching[self._free_pairs] = found
+            # The objects' boxes only when some pair is not in contact (its gap is looked at).
+            low, high = (
+                self._object_boxes(*between.boxes(data, self._reads)) if not found.all() else (None, None)
+            )
             for k in self._free_pairs:
                 a, b = self.pairs[k]
                 if touching[k]:
                     touching[k] = not between.through(data, a, b, self._reads)
-                elif (np.maximum(low[b] - high[a], low[a] - high[b]) < between.margin).all():
+                elif (np.maximum(low[b] - high[a], low[a] - high[b]) < between.margin).all():  # type: ignore[index]
                     touching[k] = between.near(data, a, b, self._reads)
         for i in self._content:
             touching[self._pair(i, self._container[i])] = True
@@ -315,12 +324,11 @@ class SceneReader:
 
     def _object_boxes(self, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Per object, the world box around its geoms' boxes ``lo``, ``hi`` (empty for content)."""
-        assert self._between is not None
         low = np.full((len(self.names), 3), np.inf)
         high = np.full((len(self.names), 3), -np.inf)
-        for i in self._members:
-            rows = self._between.rows(i)
-            low[i], high[i] = lo[rows].min(0), hi[rows].max(0)
+        end, starts = self._box_end, self._box_starts
+        low[self._box_objects] = np.minimum.reduceat(lo[:end], starts)
+        high[self._box_objects] = np.maximum.reduceat(hi[:end], starts)
         return low, high
 
 
