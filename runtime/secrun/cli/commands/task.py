@@ -7,9 +7,11 @@
         --retry N  --viewer  --record task.mp4         as for a single action, over the whole task
 
 The task is linted first (its steps' bindings, the chain from step to step): every error one located line,
-exit 2, before anything is built. Each step prints its transitions as it runs and a report when it ends;
-the task's summary comes last. A step that fails ends the task (the later steps do not run): its diagnosis,
-naming the step, its action, the state and the relation, is also one line on stderr.
+exit 2, before anything is built. Each step prints its transitions as it runs (the live view of a single
+action, :class:`secrun.report.live.LiveView`) and, in a task of several steps, a heading before it and a
+report when it ends; the task's summary comes last. A step that fails ends the task (the later steps do
+not run): its diagnosis, naming the step, its action, the state and the relation, is also one line on
+stderr.
 
 Exit 0 every step succeeded, 1 a step failed, 2 bad input or usage.
 """
