@@ -1,5 +1,6 @@
 """JSONL traces of a run (docs/design.md §7; docs/trace.md): one JSON object per line, written to the OS
-as each event happens.
+as each event happens. One writer, :class:`TraceWriter`, for a single action and for a task, whose trace is
+this format with its steps one after another (docs/trace.md, "Tasks"; :meth:`TraceWriter.step_hooks`).
 
 A trace cut off by a kill is valid up to its last line, because every line goes to the OS in one write
 before the run goes on (nothing waits in a buffer). A write that fails (a full disk, an I/O error) takes
