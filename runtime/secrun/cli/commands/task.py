@@ -7,9 +7,11 @@
         --retry N  --viewer  --record task.mp4         as for a single action, over the whole task
 
 The task is linted first (its steps' bindings, the chain from step to step): every error one located line,
-exit 2, before anything is built. Each step prints its transitions as it runs and a report when it ends;
-the task's summary comes last. A step that fails ends the task (the later steps do not run): its diagnosis,
-naming the step, its action, the state and the relation, is also one line on stderr.
+exit 2, before anything is built. Each step prints its transitions as it runs (the live view of a single
+action, :class:`secrun.report.live.LiveView`) and, in a task of several steps, a heading before it and a
+report when it ends; the task's summary comes last. A step that fails ends the task (the later steps do
+not run): its diagnosis, naming the step, its action, the state and the relation, is also one line on
+stderr.
 
 Exit 0 every step succeeded, 1 a step failed, 2 bad input or usage.
 """
@@ -28,7 +30,7 @@ from secrun.spec.task_lint import check_task_file
 
 if TYPE_CHECKING:
     from secrun.fsm import Hook, Machine
-    from secrun.report.task_trace import TaskTraceWriter
+    from secrun.report.trace import TraceWriter
     from secrun.runs.task import StepHooks
     from secrun.sim.task_scene import TaskWorld
     from secrun.sim.world import MujocoWorld
@@ -68,8 +70,8 @@ def run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from secrun.fsm import compile_action
-    from secrun.report.task_live import TaskLiveView, task_table
-    from secrun.report.task_trace import TaskTraceWriter
+    from secrun.report.live import LiveView, task_table
+    from secrun.report.trace import TraceWriter, task_summary
     from secrun.runs.task import run_task, step_actions_of, step_faults
 
     actions = step_actions_of(task)
@@ -77,15 +79,15 @@ def run(args: argparse.Namespace) -> int:
     # A fault that names no step, or does not exist in its step's action, is bad input found before physics.
     step_faults(task, args.inject, machines)
     console = Console(highlight=False, soft_wrap=True)
-    writers: list[TaskTraceWriter] = []
+    writers: list[TraceWriter] = []
 
     def trace(world: TaskWorld) -> StepHooks | None:
         if not args.trace:
             return None
-        writers.append(TaskTraceWriter(args.trace, world, task_file=path, seed=args.seed))
+        writers.append(TraceWriter(args.trace, world, scene=path, seed=args.seed))
         return writers[0].step_hooks
 
-    live = TaskLiveView(task, console)
+    live = LiveView(console=console, steps=len(task.steps))
     shown = outputs.Outputs(args)
 
     def on_step(index: int, world: MujocoWorld, machine: Machine) -> list[Hook]:
@@ -102,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
             on_ready=trace,
         )
         for writer in writers:
-            writer.summary(result)
+            writer.summary(task_summary(result, path, args.seed))
     finally:
         for writer in writers:
             writer.close()
