@@ -161,6 +161,14 @@ class Outputs:
             self.viewer.close()
 
 
+def why_failed(failure: Any) -> str:
+    """``(kind): the sentence`` on one line, for the one line on stderr that says a run or a task failed
+    (a script that reads only stderr learns why); ``before its last state`` when it ended unfinished."""
+    if failure is None:
+        return "before its last state"
+    return f"({failure.kind.value}): {' '.join(failure.sentence.split())}"
+
+
 def given_run_options(args: Any) -> list[str]:
     """The run options given on the command line, as written (``--trace``)."""
     return [f"--{name}" for name in RUN_OPTIONS if getattr(args, name) not in (None, False, [])]

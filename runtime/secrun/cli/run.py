@@ -15,7 +15,7 @@ from pathlib import Path
 
 from rich.console import Console
 
-from secrun.cli.outputs import Outputs
+from secrun.cli.outputs import Outputs, why_failed
 from secrun.fsm import Hook
 from secrun.report.live import LiveView, summary_table
 from secrun.report.trace import TraceWriter, run_summary
@@ -63,11 +63,5 @@ def run(args: argparse.Namespace) -> int:
     if result.outcome.success:
         return 0
     # A script that reads only stderr learns why, in one line.
-    failure = result.outcome.failure
-    why = (
-        f"({failure.kind.value}): {' '.join(failure.sentence.split())}"
-        if failure
-        else "before its last state"
-    )
-    print(f"secrun: {action.name} failed {why}", file=sys.stderr)
+    print(f"secrun: {action.name} failed {why_failed(result.outcome.failure)}", file=sys.stderr)
     return 1

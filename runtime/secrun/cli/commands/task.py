@@ -115,11 +115,6 @@ def run(args: argparse.Namespace) -> int:
     failed = result.failed
     if failed is None:
         return 0
-    failure = failed.outcome.failure
-    why = (
-        f"({failure.kind.value}): {' '.join(failure.sentence.split())}"
-        if failure
-        else "before its last state"
-    )
+    why = outputs.why_failed(failed.outcome.failure)
     print(f"secrun: {task.name} failed at step {failed.index + 1} ({failed.action}) {why}", file=sys.stderr)
     return 1
