@@ -9,7 +9,7 @@ Measured side by side in one run, repetitions interleaved so machine noise hits 
 * bare, same motion: ``mj_step`` of the very same model from the very same settled state, with the ``ctrl``
   the runtime sent replayed tick by tick (recorded in the same run): MuJoCo is deterministic, so it is the
   same physics — the same motion, contacts and solver iterations — without anything secrun adds. This is
-  the baseline of the ratio (the issue-5 target is runtime ≤ 1.5× it).
+  the baseline of the ratio (the target is runtime ≤ 1.3× it on every robot).
 * bare, held still: the same number of ``mj_step`` with constant ``ctrl`` (the robot holds its settled pose).
   It is cheaper than the motion itself (a resting scene's warm-started solver needs no iteration), so its
   ratio also counts the physics of moving; printed beside, for comparison with earlier runs.

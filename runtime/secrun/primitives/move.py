@@ -4,7 +4,7 @@ One file, as every primitive: the file model :class:`Move` (``{move: above_obj1}
 height: 0.1}}``, ``{move: {to: stir_point, shape: circle, repetitions: 3}}``) and its behaviour
 :class:`MovePrimitive`, registered together.
 
-Design, for cost (the runtime must stay within 1.5× bare ``mj_step``; bench/control_loop.py): the whole
+Design, for cost (the runtime must stay within 1.3× bare ``mj_step``; bench/control_loop.py): the whole
 Cartesian reference is planned at start, one sample per control tick (20 ms); differential IK (mink, with
 joint position and velocity limits) solves it at waypoints every 80 ms and the joint reference of the
 impedance controller is interpolated between them (:mod:`secrun.sim.primitives.tracking`). After the path,

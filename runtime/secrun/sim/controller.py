@@ -1,6 +1,6 @@
 """Joint-impedance torque control of the LWR IV: τ = K(q_ref − q) − D q̇ + g(q), g from Pinocchio.
 
-Design (why it is split this way): the runtime must cost at most 1.5× bare ``mj_step``, and a Python torque
+Design (why it is split this way): the runtime must cost at most 1.3× bare ``mj_step``, and a Python torque
 law at every 1 ms step costs about 0.25× on its own (measured on a prototype of this loop). So the
 feedback part runs in C inside ``mj_step``: each arm actuator is a MuJoCo ``general`` actuator with force
 ``K·ctrl − K·q − D·q̇`` (gainprm K, biasprm (0, −K, −D)); under ``implicitfast`` its damping is integrated

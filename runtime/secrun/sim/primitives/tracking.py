@@ -7,7 +7,7 @@ velocity, so a moving reference is followed with a lag of (D/K) q̇ (0.06–0.1 
 moving reference without that lag and is exactly the plain law once the reference stops.
 
 Why IK is not solved every tick: one mink QP costs 100–200 µs in Python (the more after a 20 ms physics
-step has cooled the caches), several physics steps' worth, while the whole runtime must stay within 1.5×
+step has cooled the caches), several physics steps' worth, while the whole runtime must stay within 1.3×
 bare physics (bench/control_loop.py). The Cartesian reference and the controller's references run at the
 control tick (50 Hz); the IK runs slower:
 
