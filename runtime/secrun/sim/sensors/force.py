@@ -57,8 +57,8 @@ def _pushes(sensing: Sensing, role: int) -> Callable[[mujoco.MjData], bool]:
             axis = working_point(data) - obj.position(data)
             norm = np.linalg.norm(axis)
             axis = axis / norm if norm > 1e-9 else np.array([0.0, 0.0, 1.0])
-        # counted before the relations are read: this sense() call
         push = float(f_env @ axis)
+        # sensing.ticks is counted before the relations are read: it is this sense() call's.
         return latch.pushing(role, sensing.ticks, float(data.time), push, threshold)
 
     return pushes
