@@ -21,31 +21,12 @@ from secrun.fsm import Hook
 from secrun.paths import ACTIONS
 from secrun.runs.action import run_files
 from secrun.sim.controller import Controller
-from secrun.sim.scene import build_scene, settle
 from secrun.sim.sensing import Sensing
-from secrun.spec import RelationValue, Role, Sensor, load_action
-from secrun.spec.scene import Scene
+from secrun.spec import RelationValue, Role, Sensor
+from tests.support.scenes import code_scene
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
 R1, R2, R3, R4, R5, R6 = range(6)
-
-
-def _scene(objects: dict[str, Any], action: str | None = None, **extra: Any):  # noqa: ANN202
-    """A scene written in code, settled; built for ``action`` (its sensors) or for none (all vision)."""
-    scene = Scene.model_validate(
-        {
-            "action": action or "probe",
-            "objects": {
-                "tool": {"name": "hand", "shape": "hand"},
-                "place": {"name": "table", "shape": "table"},
-                **objects,
-            },
-            **extra,
-        }
-    )
-    built = build_scene(scene, load_action(ACTIONS / f"{action}.yaml") if action else None)
-    settle(built)
-    return built
 
 
 def _cube(size: float = 0.04, **pose: Any) -> dict[str, Any]:
@@ -81,7 +62,7 @@ def _bin(
 def test_touch_force_and_position_never_read_absent(sensor: Sensor) -> None:
     # The camera looks away, above the table: it sees neither object.
     camera = {"pos": [0.5, 0.0, 1.0], "lookat": [0.5, 0.6, 1.0], "fovy": 40}
-    built = _scene({"obj1": _cube(pos=[0.5, 0.0])}, camera=camera)
+    built = code_scene({"obj1": _cube(pos=[0.5, 0.0])}, camera=camera)
     sensing = Sensing(built, sensors=(sensor,) + (Sensor.VISION,) * 5)
     values = sensing.sense()
     assert values[R5] is A, "vision: the cube is out of the camera's view"
@@ -133,7 +114,7 @@ def test_a_cover_lowered_over_an_object_still_hides_it() -> None:
 
 @pytest.mark.parametrize("floor", [0.002, 0.004, 0.01])
 def test_a_cube_on_a_thin_floor_touches_the_container_not_the_table(floor: float) -> None:
-    built = _scene({"obj1": _cube(pos=[0.0, 0.0], rests_on="obj2"), "obj2": _bin(floor=floor)})
+    built = code_scene({"obj1": _cube(pos=[0.0, 0.0], rests_on="obj2"), "obj2": _bin(floor=floor)})
     sensing = Sensing(built, sensors=(Sensor.VISION,) * 6)
     values = sensing.sense()
     gap = built.objects[Role.OBJ1].bottom_z(built.data)
@@ -144,12 +125,12 @@ def test_a_cube_on_a_thin_floor_touches_the_container_not_the_table(floor: float
 
 
 def test_two_boxes_side_by_side_on_the_table_within_the_margin_touch() -> None:
-    built = _scene({"obj1": _cube(pos=[0.5, 0.0]), "obj2": {**_cube(pos=[0.5, 0.042]), "name": "other"}})
+    built = code_scene({"obj1": _cube(pos=[0.5, 0.0]), "obj2": {**_cube(pos=[0.5, 0.042]), "name": "other"}})
     assert Sensing(built, sensors=(Sensor.VISION,) * 6).sense()[R4] is T, "2 mm apart, nothing between"
 
 
 def test_a_cube_dropped_into_a_box_never_touches_the_table_through_its_floor() -> None:
-    built = _scene({"obj1": _cube(pos=[0.0, 0.0], rests_on="obj2"), "obj2": _bin(floor=0.01)})
+    built = code_scene({"obj1": _cube(pos=[0.0, 0.0], rests_on="obj2"), "obj2": _bin(floor=0.01)})
     sensing = Sensing(built, sensors=(Sensor.VISION,) * 6)
     cube = built.objects[Role.OBJ1]
     qpos = built.model.jnt_qposadr[built.model.body_jntadr[cube.body]]
@@ -172,20 +153,20 @@ def _r4(built) -> RelationValue:  # noqa: ANN001
 
 
 def test_inside_reads_T_only_down_in_the_box() -> None:
-    inside = _scene({"obj1": _cube(pos=[0.0, 0.0], rests_on="obj2"), "obj2": _bin()}, action="put_in")
+    inside = code_scene({"obj1": _cube(pos=[0.0, 0.0], rests_on="obj2"), "obj2": _bin()}, action="put_in")
     assert _r4(inside) is T
     # Too wide for the 11.2 cm opening: it rests on the rim, seen from a camera low at the side.
     side = {"pos": [0.55, -0.5, 0.03], "lookat": [0.55, 0.12, 0.03], "fovy": 40}
     rim = {"obj1": _cube(size=0.125, pos=[0.0, 0.0], rests_on="obj2"), "obj2": _bin()}
-    plain = _scene(rim, camera=side)
+    plain = code_scene(rim, camera=side)
     cube, box = plain.objects[Role.OBJ1], plain.objects[Role.OBJ2]
     assert cube.bottom_z(plain.data) == pytest.approx(box.top_z(plain.data), abs=0.002), "rests_on: the rim"
     assert _r4(plain) is T, "touching the bin, plainly"
-    assert _r4(_scene(rim, action="put_in", camera=side)) is N, "on the rim is not inside"
+    assert _r4(code_scene(rim, action="put_in", camera=side)) is N, "on the rim is not inside"
     # Against the outer wall, on the table.
     against = {"obj1": _cube(pos=[0.55, 0.12 - 0.06 - 0.021]), "obj2": _bin()}
-    assert _r4(_scene(against)) is T
-    assert _r4(_scene(against, action="put_in")) is N, "against the outer wall is not inside"
+    assert _r4(code_scene(against)) is T
+    assert _r4(code_scene(against, action="put_in")) is N, "against the outer wall is not inside"
 
 
 def test_put_in_succeeds_and_a_cube_too_wide_for_the_opening_fails_with_the_right_diagnosis(

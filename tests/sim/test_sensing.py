@@ -15,7 +15,8 @@ from secrun.sim.controller import Controller
 from secrun.sim.ik import tcp_down
 from secrun.sim.scene import BuiltScene, build_scene, scene_action, settle
 from secrun.sim.sensing import Sensing
-from secrun.spec import RelationValue, Role, Scene, Sensor, load_scene_file
+from secrun.spec import RelationValue, Role, Sensor, load_scene_file
+from tests.support.scenes import code_scene
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
 R1, R2, R3, R4, R5, R6 = range(6)
@@ -24,23 +25,6 @@ R1, R2, R3, R4, R5, R6 = range(6)
 def _scene_built(stem: str) -> tuple[BuiltScene, Controller]:
     scene = load_scene_file(SCENES / f"{stem}.yaml")
     built = build_scene(scene, scene_action(scene))
-    return built, settle(built)
-
-
-def _free_scene(objects: dict[str, Any], **extra: Any) -> tuple[BuiltScene, Controller]:
-    """A scene written in code, built for no action (every bound role is sensed)."""
-    scene = Scene.model_validate(
-        {
-            "action": "probe",
-            "objects": {
-                "tool": {"name": "hand", "shape": "hand"},
-                "place": {"name": "table", "shape": "table"},
-                **objects,
-            },
-            **extra,
-        }
-    )
-    built = build_scene(scene)
     return built, settle(built)
 
 
@@ -154,7 +138,7 @@ def _cover_and_block(cover_at: tuple[float, float]) -> Sensing:
         "pose": {"pos": list(cover_at)},
         "mass": 0.1,
     }
-    built, _ = _free_scene({"obj1": cover, "obj2": _box("block", 0.50, 0.0, 0.03)})
+    built = code_scene({"obj1": cover, "obj2": _box("block", 0.50, 0.0, 0.03)})
     return Sensing(built)
 
 
@@ -203,17 +187,17 @@ def test_an_object_outside_the_camera_view_is_absent() -> None:
         "lookat": [0.5, 0.6, 1.0],
         "fovy": 40,
     }  # looks sideways, above the table
-    built, _ = _free_scene({"obj1": _box("block", 0.5, 0.0)}, camera=camera)
+    built = code_scene({"obj1": _box("block", 0.5, 0.0)}, camera=camera)
     sensing = Sensing(built)
     assert sensing.sense()[R5] is A, "what the camera does not look at is not known to be there"
     assert sensing.visibility.looked_around == 0, "nor looked at from around"
-    built, _ = _free_scene({"obj1": _box("block", 0.5, 0.0)})
+    built = code_scene({"obj1": _box("block", 0.5, 0.0)})
     assert Sensing(built).sense()[R5] is T
 
 
 @pytest.mark.parametrize(("gap", "expected"), [(0.002, T), (0.006, N)])
 def test_vision_counts_a_gap_under_the_margin_as_touching(gap: float, expected: RelationValue) -> None:
-    built, _ = _free_scene({"obj1": _box("a", 0.5, 0.0), "obj2": _box("b", 0.5, 0.04 + gap)})
+    built = code_scene({"obj1": _box("a", 0.5, 0.0), "obj2": _box("b", 0.5, 0.04 + gap)})
     assert built.data.ncon == 8, "only the two boxes on the table touch: no contact between them"
     sensing = Sensing(built, sensors=(Sensor.VISION,) * 6)
     assert sensing.thresholds.contact_margin == pytest.approx(0.004)
@@ -253,7 +237,7 @@ def test_content_is_seen_when_its_container_is(
     }
     soup = {"name": "soup", "shape": "content", "in": "obj2", "fill": 0.6}
     extra = {"camera": camera} if camera else {}
-    built, _ = _free_scene({"obj1": soup, "obj2": bowl}, **extra)
+    built = code_scene({"obj1": soup, "obj2": bowl}, **extra)
     sensing = Sensing(built)
     sensed = sensing.sense()
     assert sensed[R4] is expected, "soup in the bowl"

@@ -12,12 +12,11 @@ import pytest
 import secrun.sim.sensing
 import secrun.sim.sensors
 from secrun.paths import ACTIONS
-from secrun.sim.scene import build_scene, settle
 from secrun.sim.sensing import Sensing
 from secrun.sim.sensors import KINDS, MODULES, register
 from secrun.sim.sensors._kind import registered
 from secrun.spec import RelationValue, Sensor
-from secrun.spec.scene import Scene
+from tests.support.scenes import code_scene
 
 N, T, A = RelationValue.N, RelationValue.T, RelationValue.A
 R1, R5 = 0, 4
@@ -70,26 +69,10 @@ def test_sensing_names_no_kind() -> None:
     assert re.findall(r"Sensor\.(\w+)", source) == ["VISION"]
 
 
-def _scene(objects: dict[str, Any]) -> Any:  # noqa: ANN401
-    scene = Scene.model_validate(
-        {
-            "action": "probe",
-            "objects": {
-                "tool": {"name": "hand", "shape": "hand"},
-                "place": {"name": "table", "shape": "table"},
-                **objects,
-            },
-        }
-    )
-    built = build_scene(scene)
-    settle(built)
-    return built
-
-
 @pytest.fixture(scope="module")
 def cube_on_the_table() -> Any:  # noqa: ANN401
     cube = {"name": "cube", "shape": "box", "size": [0.04] * 3, "pose": {"pos": [0.5, 0.0]}, "mass": 0.1}
-    return _scene({"obj1": cube | {"capabilities": ["graspable"]}})
+    return code_scene({"obj1": cube | {"capabilities": ["graspable"]}})
 
 
 @pytest.mark.parametrize("sensor", list(KINDS), ids=lambda s: s.value)

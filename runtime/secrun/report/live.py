@@ -108,12 +108,18 @@ class LiveView:
         self.console.print(line)
 
 
-def summary_table(result: RunResult, *, action: str, scene: str) -> Table:
-    """The closing summary of a run: result, sim time, wall time, real-time factor."""
-    outcome, seed = result.outcome, result.seed
+def _report() -> Table:
+    """A report's table: names in bold, then their values; no header, no box."""
     table = Table(show_header=False, box=None, pad_edge=False)
     table.add_column(style="bold")
     table.add_column()
+    return table
+
+
+def summary_table(result: RunResult, *, action: str, scene: str) -> Table:
+    """The closing summary of a run: result, sim time, wall time, real-time factor."""
+    outcome, seed = result.outcome, result.seed
+    table = _report()
     if outcome.success:
         table.add_row("result", Text("success", style="bold green"))
     else:
@@ -146,9 +152,7 @@ class _StepEnd(Hook):
 
 def step_table(index: int, action: str, outcome: Outcome) -> Table:
     """One step's report: its result (and why it failed), the states it went through, its sim time."""
-    table = Table(show_header=False, box=None, pad_edge=False)
-    table.add_column(style="bold")
-    table.add_column()
+    table = _report()
     failure = outcome.failure
     if outcome.success:
         table.add_row("  result", Text("success", style="green"))
@@ -165,9 +169,7 @@ def step_table(index: int, action: str, outcome: Outcome) -> Table:
 
 def task_table(result: TaskResult, *, task: str) -> Table:
     """The closing summary of a task: result, steps done, sim and wall time, real-time factor."""
-    table = Table(show_header=False, box=None, pad_edge=False)
-    table.add_column(style="bold")
-    table.add_column()
+    table = _report()
     failed = result.failed
     if result.success:
         table.add_row("result", Text("success", style="bold green"))
